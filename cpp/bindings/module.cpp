@@ -1,0 +1,14 @@
+// The pybind11 module snakeplan._core: each topic registers itself from its bind_*.cpp.
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+namespace snakeplan::py_bind {
+void bind_geometry(py::module_& m);
+}  // namespace snakeplan::py_bind
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "snakeplan C++ engine (private; use the snakeplan package)";
+  m.attr("__version__") = SNAKEPLAN_VERSION;
+  snakeplan::py_bind::bind_geometry(m);
+}

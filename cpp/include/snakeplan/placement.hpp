@@ -1,0 +1,30 @@
+#pragma once
+// Follow-the-leader placement (Sec. 3.2, Eq. 3-5): with the tip on the guide polyline, each
+// previous joint is the nearest point behind the next one, along the polyline, at exactly one
+// link length. One backward scan: O(n + segments spanned) per pose, no allocation.
+#include "snakeplan/guide_path.hpp"
+
+namespace snakeplan {
+
+/// A point of the polyline: on segment `segment` (points[segment] -> points[segment + 1]) at
+/// `fraction` in [0, 1].
+struct PathLocation {
+  int segment = 0;
+  double fraction = 0.0;
+};
+
+/// Location of arc position s (clamped to the path).
+PathLocation locate_arc(const GuidePath& path, double s) noexcept;
+/// Location of guide point `index`.
+PathLocation locate_point(const GuidePath& path, int index) noexcept;
+/// Arc position of a location.
+double arc_of(const GuidePath& path, const PathLocation& where) noexcept;
+Vec3 point_of(const GuidePath& path, const PathLocation& where) noexcept;
+
+/// Places joints 0 (base) .. n (tip) with the tip at `tip`. `joints` must hold n + 1 points;
+/// `joint_arcs`, if not null, receives each joint's arc position (n + 1 values).
+/// Returns ErrorPathTooShort if the polyline behind the tip cannot hold the arm.
+Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
+                 double link_length, Vec3* joints, double* joint_arcs = nullptr) noexcept;
+
+}  // namespace snakeplan

@@ -1,0 +1,114 @@
+#include "snakeplan/guide_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+void append(GuidePath& path, const Vec3& p) {
+  const double step = path.points.empty() ? 0.0 : (p - path.points.back()).norm();
+  path.arc.push_back(path.arc.empty() ? 0.0 : path.arc.back() + step);
+  path.points.push_back(p);
+}
+
+// Sub-parameters in (t0, t1] such that no chord exceeds max_spacing.
+int refinement_count(const BezierCurve& curve, double t0, double t1, double max_spacing) {
+  int count = std::max(1, static_cast<int>(std::ceil(bezier_arc_length(curve, t0, t1) / max_spacing)));
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    bool fits = true;
+    Vec3 prev = bezier_point(curve, t0);
+    for (int q = 1; q <= count && fits; ++q) {
+      const Vec3 p = bezier_point(curve, t0 + (t1 - t0) * q / count);
+      fits = (p - prev).norm() <= max_spacing;
+      prev = p;
+    }
+    if (fits) break;
+    count *= 2;
+  }
+  return count;
+}
+
+}  // namespace
+
+Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
+                         const GuideOptions& options, GuidePath* out) {
+  using detail::str;
+  if (Outcome ok = validate(arm); !ok.ok()) return ok;
+  if (Outcome ok = validate(chain); !ok.ok()) return ok;
+  if (options.portions_per_segment < 1)
+    return Outcome::error(Status::ErrorInvalidPortions,
+                          "portions_per_segment must be >= 1 (got " + str(options.portions_per_segment) + ")");
+  if (!std::isfinite(options.max_spacing) || options.max_spacing < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter,
+                          "max_spacing must be finite and >= 0 (got " + str(options.max_spacing) + ")");
+  if (!detail::finite(options.rail_direction) || options.rail_direction.norm() < 1e-12)
+    return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
+
+  double curve_length = 0.0;
+  for (const BezierCurve& segment : chain.segments) curve_length += bezier_arc_length(segment);
+  if (!(curve_length > 1e-12 * arm.link_length))
+    return Outcome::error(Status::ErrorDegeneratePath, "the path has zero length (all control points coincide)");
+
+  GuidePath path;
+  path.rail_direction = options.rail_direction.normalized();
+  const Vec3 entrance = chain.segments.front().control_points.front();
+  // One spare link of rail below the rest position keeps the base strictly inside the polyline.
+  const double rail_length = arm.arm_length() + arm.link_length;
+  append(path, entrance - rail_length * path.rail_direction);
+  append(path, entrance);
+  path.entrance_index = 1;
+  path.rest_base_arc = arm.link_length;
+  path.stops.push_back(1);
+
+  const int portions = options.portions_per_segment;
+  for (const BezierCurve& segment : chain.segments) {
+    const std::vector<double> t = sample_parameters(segment, portions, options.sampling);
+    for (int k = 0; k < portions; ++k) {
+      const int sub = options.max_spacing > 0.0 ? refinement_count(segment, t[k], t[k + 1], options.max_spacing) : 1;
+      for (int q = 1; q < sub; ++q) append(path, bezier_point(segment, t[k] + (t[k + 1] - t[k]) * q / sub));
+      append(path, k + 1 == portions ? segment.control_points.back() : bezier_point(segment, t[k + 1]));
+      path.stops.push_back(static_cast<int>(path.points.size()) - 1);
+    }
+  }
+  *out = std::move(path);
+  return Outcome::success();
+}
+
+Outcome guide_path_from_polyline(const Points& polyline, GuidePath* out) {
+  if (polyline.size() < 2)
+    return Outcome::error(Status::ErrorTooFewControlPoints, "a polyline needs at least 2 points");
+  for (size_t i = 0; i < polyline.size(); ++i)
+    if (!detail::finite(polyline[i]))
+      return Outcome::error(Status::ErrorNonFinite, "polyline point " + detail::str(i) + " is not finite");
+  GuidePath path;
+  for (const Vec3& p : polyline) append(path, p);
+  if (!(path.arc.back() > 0.0)) return Outcome::error(Status::ErrorDegeneratePath, "the polyline has zero length");
+  for (size_t i = 0; i < polyline.size(); ++i) path.stops.push_back(static_cast<int>(i));
+  const Vec3 first = polyline[1] - polyline[0];
+  path.rail_direction = first.norm() > 0.0 ? first.normalized() : Vec3(0, 0, 1);
+  *out = std::move(path);
+  return Outcome::success();
+}
+
+double max_curve_spacing(const GuidePath& path) {
+  double spacing = 0.0;
+  for (size_t i = path.entrance_index + 1; i < path.points.size(); ++i)
+    spacing = std::max(spacing, path.arc[i] - path.arc[i - 1]);
+  return spacing;
+}
+
+Vec3 point_at_arc(const GuidePath& path, double s, int* segment) {
+  const int last = static_cast<int>(path.points.size()) - 1;
+  s = std::clamp(s, 0.0, path.arc.back());
+  int j = static_cast<int>(std::upper_bound(path.arc.begin(), path.arc.end(), s) - path.arc.begin()) - 1;
+  j = std::clamp(j, 0, last - 1);
+  if (segment) *segment = j;
+  const double length = path.arc[j + 1] - path.arc[j];
+  const double f = length > 0.0 ? (s - path.arc[j]) / length : 0.0;
+  return path.points[j] + f * (path.points[j + 1] - path.points[j]);
+}
+
+}  // namespace snakeplan

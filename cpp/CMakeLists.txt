@@ -7,6 +7,19 @@ add_library(snakeplan
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp
+  src/tank.cpp
+  src/obstacles.cpp
+  src/paper_obstacles.cpp
+  src/distance.cpp
+  src/collision_world.cpp
+  src/evaluation.cpp
+  src/evaluation_clearance.cpp
+  src/pso_options.cpp
+  src/pso.cpp
+  src/affine_map.cpp
+  src/planner_seeds.cpp
+  src/planner.cpp
+  src/tracker.cpp
 )
 add_library(snakeplan::snakeplan ALIAS snakeplan)
 set_target_properties(snakeplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -16,3 +29,25 @@ target_include_directories(snakeplan PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(snakeplan PUBLIC Eigen3::Eigen fcl PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(snakeplan PRIVATE -Wall -Wextra -Wpedantic)
+
+# Install rules: headers, the library and a CMake package (find_package(snakeplan) ->
+# snakeplan::snakeplan). Off in the Python wheel (pyproject.toml sets SNAKEPLAN_INSTALL=OFF).
+if(SNAKEPLAN_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(SNAKEPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/snakeplan)
+  install(TARGETS snakeplan EXPORT snakeplanTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/snakeplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+  install(EXPORT snakeplanTargets NAMESPACE snakeplan:: DESTINATION ${SNAKEPLAN_CMAKE_DIR})
+  configure_package_config_file(cmake/snakeplanConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/snakeplanConfig.cmake INSTALL_DESTINATION ${SNAKEPLAN_CMAKE_DIR})
+  # 0.x: only the same minor version is API compatible.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/snakeplanConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/snakeplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/snakeplanConfigVersion.cmake
+    DESTINATION ${SNAKEPLAN_CMAKE_DIR})
+endif()

@@ -5,6 +5,9 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(_core MODULE
   module.cpp
   bind_geometry.cpp
+  bind_world.cpp
+  bind_tracker.cpp
+  bind_planner.cpp
 )
 target_link_libraries(_core PRIVATE snakeplan::snakeplan)
 target_compile_definitions(_core PRIVATE SNAKEPLAN_VERSION="${PROJECT_VERSION}")

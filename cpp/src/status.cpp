@@ -20,8 +20,10 @@ const char* status_name(Status status) noexcept {
     case Status::ErrorDimensionMismatch: return "dimension mismatch";
     case Status::ErrorDegeneratePath: return "degenerate path";
     case Status::ErrorPathTooShort: return "path too short";
+    case Status::ErrorFeedLimitExceeded: return "feed limit exceeded";
     case Status::ErrorCapacityExceeded: return "capacity exceeded";
     case Status::ErrorNotInitialized: return "not initialized";
+    case Status::ErrorCallbackFailed: return "callback failed";
   }
   return "unknown status";
 }

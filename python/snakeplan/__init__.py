@@ -16,13 +16,41 @@ from snakeplan.geometry import (
     place_arm,
     sample_curve,
 )
+from snakeplan import coverage  # the subpackage; calling it runs coverage(...)
+from snakeplan.coverage import CoverageResult, Design, SweepResult, sweep
 from snakeplan.manipulator import Manipulator
+from snakeplan.planning import PlanResult, Progress, plan, plan_from_segments
+from snakeplan.plan_io import read_plan, write_plan
+from snakeplan.scenario import Scenario, ScenarioError, builtin_names, load_scenario
+from snakeplan.verify import verify_plan
+from snakeplan.tracker import Tracker
+from snakeplan.world import (
+    CollisionWorld,
+    Obstacle,
+    PathEvaluation,
+    PathEvaluator,
+    Tank,
+    build_world,
+    evaluate_path,
+    make_evaluator,
+    paper_obstacles,
+)
 
 __all__ = [
     "__version__",
     "GuidePath",
     "Manipulator",
     "Motion",
+    "Tracker",
+    "CollisionWorld",
+    "Obstacle",
+    "PathEvaluation",
+    "PathEvaluator",
+    "Tank",
+    "build_world",
+    "evaluate_path",
+    "make_evaluator",
+    "paper_obstacles",
     "bezier_arc_length",
     "bezier_derivatives",
     "bezier_points",
@@ -33,4 +61,11 @@ __all__ = [
     "joint_angles",
     "place_arm",
     "sample_curve",
+    "CoverageResult",
+    "Design",
+    "SweepResult",
+    "coverage",
+    "sweep",
+    "PlanResult", "Progress", "plan", "plan_from_segments", "read_plan", "write_plan",
+    "Scenario", "ScenarioError", "builtin_names", "load_scenario", "verify_plan",
 ]

@@ -9,3 +9,7 @@
 #include "snakeplan/joint_commands.hpp"
 #include "snakeplan/kinematics.hpp"
 #include "snakeplan/motion.hpp"
+#include "snakeplan/distance.hpp"
+#include "snakeplan/world.hpp"
+#include "snakeplan/evaluation.hpp"
+#include "snakeplan/tracker.hpp"

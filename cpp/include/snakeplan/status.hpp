@@ -27,10 +27,14 @@ enum class Status : int {
   // -2xx: geometry that cannot be placed
   ErrorDegeneratePath = -200,        ///< The path has zero length (all control points coincide).
   ErrorPathTooShort = -201,          ///< The polyline behind the tip is shorter than the arm.
+  ErrorFeedLimitExceeded = -202,     ///< Tracker: the base would rise above the feed limit.
 
   // -3xx: capacity (real-time code with buffers sized at setup)
   ErrorCapacityExceeded = -300,      ///< More data than the buffers reserved at setup.
   ErrorNotInitialized = -301,        ///< Used before a successful setup.
+
+  // -4xx: failures reported by caller-supplied code
+  ErrorCallbackFailed = -400,        ///< An objective or callback handed to the engine threw.
 };
 
 /// A short constant description of a status (no allocation).

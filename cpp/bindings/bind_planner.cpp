@@ -1,0 +1,353 @@
+// Particle swarm options and the planner. plan() releases the GIL for the whole search; the
+// Python progress callback (and the Ctrl-C check) run only on the calling thread, between
+// iterations, with the GIL re-acquired. Worker threads never touch Python.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <thread>
+
+#include "common.hpp"
+#include "snakeplan/planner.hpp"
+
+namespace snakeplan::py_bind {
+namespace {
+
+template <class E>
+struct Names {
+  E value;
+  const char* name;
+};
+
+constexpr Names<PsoVariant> kVariants[] = {{PsoVariant::ConstantInertia, "constant_inertia"},
+                                           {PsoVariant::LinearInertia, "linear_inertia"},
+                                           {PsoVariant::Constriction, "constriction"}};
+constexpr Names<BoundHandling> kBounds[] = {
+    {BoundHandling::Reflect, "reflect"}, {BoundHandling::RandomReinit, "random"}, {BoundHandling::Absorb, "absorb"}};
+constexpr Names<StopRule> kStops[] = {{StopRule::Converged, "converged"}, {StopRule::FirstFeasible, "first_feasible"}};
+constexpr Names<Initializer> kInits[] = {{Initializer::Arches, "arches"}, {Initializer::Uniform, "uniform"}};
+
+template <class E, size_t N>
+E from_name(const Names<E> (&table)[N], std::string name, const char* field) {
+  std::replace(name.begin(), name.end(), '-', '_');
+  std::string known;
+  for (const auto& entry : table) {
+    if (name == entry.name) return entry.value;
+    known += (known.empty() ? "'" : ", '") + std::string(entry.name) + "'";
+  }
+  throw py::value_error(std::string(field) + " must be one of " + known + " (got '" + name + "')");
+}
+
+template <class E, size_t N>
+std::string to_name(const Names<E> (&table)[N], E value) {
+  for (const auto& entry : table)
+    if (entry.value == value) return entry.name;
+  return "unknown";
+}
+
+// 0 threads means every core the machine has.
+int resolve_threads(int threads) {
+  if (threads != 0) return threads;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+Array chain_array(const BezierChain& chain, int order) {
+  const py::ssize_t segments = static_cast<py::ssize_t>(chain.segments.size());
+  Array out({segments, static_cast<py::ssize_t>(order + 1), py::ssize_t{3}});
+  double* dst = out.mutable_data();
+  for (const BezierCurve& curve : chain.segments)
+    for (const Vec3& p : curve.control_points) { dst[0] = p.x(); dst[1] = p.y(); dst[2] = p.z(); dst += 3; }
+  return out;
+}
+
+int chain_order(const BezierChain& chain) { return chain.segments.empty() ? 0 : chain.segments.front().order(); }
+
+Array doubles(const std::vector<double>& values) { return from_vector(values, {static_cast<py::ssize_t>(values.size())}); }
+
+AffineMap make_map(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std::vector<double>& lower,
+                   const std::vector<double>& upper, int num_segments, int order) {
+  AffineMap map{num_segments, order, A, b, lower, upper};
+  raise_if_error(validate(map));
+  return map;
+}
+
+// Runs the planner with the GIL released; the hook re-acquires it on the calling thread.
+PlanResult run_plan(const PlanProblem& problem, const PlannerOptions& options, const py::object& progress) {
+  std::optional<py::error_already_set> error;
+  const PsoProgressCallback hook = [&](const PsoProgress& info) -> bool {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {  // Ctrl-C: stop now, raise KeyboardInterrupt afterwards
+      error.emplace();
+      return false;
+    }
+    if (progress.is_none()) return true;
+    try {
+      const py::object answer = progress(info);
+      if (answer.is_none()) return true;
+      const int truth = PyObject_IsTrue(answer.ptr());
+      if (truth < 0) throw py::error_already_set();
+      return truth == 1;
+    } catch (py::error_already_set& e) {
+      error.emplace(std::move(e));
+      return false;
+    }
+  };
+  PlanResult result;
+  Outcome outcome;
+  {
+    py::gil_scoped_release release;
+    outcome = plan(problem, options, hook, &result);
+  }
+  if (error) throw std::move(*error);
+  raise_if_error(outcome);
+  return result;
+}
+
+// A C++ test function for the generic swarm (no Python in the loop).
+PsoResult run_test_function(const std::string& name, const std::vector<double>& lower, const std::vector<double>& upper,
+                            const PsoOptions& options) {
+  PsoProblem problem;
+  problem.lower = lower;
+  problem.upper = upper;
+  const int dim = static_cast<int>(lower.size());
+  if (name == "sphere") {
+    problem.objective = [dim](const double* x, int) {
+      double s = 0.0;
+      for (int j = 0; j < dim; ++j) s += x[j] * x[j];
+      return Fitness{s, 0.0};
+    };
+  } else if (name == "rosenbrock") {
+    problem.objective = [dim](const double* x, int) {
+      double s = 0.0;
+      for (int j = 0; j + 1 < dim; ++j)
+        s += 100.0 * (x[j + 1] - x[j] * x[j]) * (x[j + 1] - x[j] * x[j]) + (1.0 - x[j]) * (1.0 - x[j]);
+      return Fitness{s, 0.0};
+    };
+  } else {
+    throw py::value_error("function must be 'sphere' or 'rosenbrock' (got '" + name + "')");
+  }
+  PsoResult result;
+  Outcome outcome;
+  {
+    py::gil_scoped_release release;
+    outcome = minimize_pso(problem, options, nullptr, &result);
+  }
+  raise_if_error(outcome);
+  return result;
+}
+
+void bind_pso(py::module_& m) {
+  py::class_<PsoOptions>(m, "PsoOptions", "Particle swarm settings (Eq. 13; paper: inertia 0.8, c1 = c2 = 2).")
+      .def(py::init<>())
+      .def_readwrite("swarm_size", &PsoOptions::swarm_size)
+      .def_readwrite("max_iterations", &PsoOptions::max_iterations, "Iteration budget over all restarts.")
+      .def_readwrite("max_evaluations", &PsoOptions::max_evaluations, "Evaluation budget; 0 = none.")
+      .def_property("variant", [](const PsoOptions& o) { return to_name(kVariants, o.variant); },
+                    [](PsoOptions& o, const std::string& v) { o.variant = from_name(kVariants, v, "variant"); },
+                    "'constant_inertia' (paper), 'linear_inertia' (inertia -> inertia_final) or 'constriction'.")
+      .def_readwrite("inertia", &PsoOptions::inertia)
+      .def_readwrite("inertia_final", &PsoOptions::inertia_final)
+      .def_readwrite("c1", &PsoOptions::c1)
+      .def_readwrite("c2", &PsoOptions::c2)
+      .def_readwrite("velocity_clamp", &PsoOptions::velocity_clamp, "|v_j| <= clamp * bound width; 0 = none.")
+      .def_property("bound_handling", [](const PsoOptions& o) { return to_name(kBounds, o.bound_handling); },
+                    [](PsoOptions& o, const std::string& v) { o.bound_handling = from_name(kBounds, v, "bound_handling"); },
+                    "'reflect', 'random' (re-draw inside) or 'absorb' (clamp; piles particles on walls).")
+      .def_property("stop_rule", [](const PsoOptions& o) { return to_name(kStops, o.stop_rule); },
+                    [](PsoOptions& o, const std::string& v) { o.stop_rule = from_name(kStops, v, "stop_rule"); },
+                    "'converged' (stagnation or budget) or 'first_feasible' (the paper's Steps 2 and 6).")
+      .def_readwrite("stagnation_iterations", &PsoOptions::stagnation_iterations)
+      .def_readwrite("stagnation_tolerance", &PsoOptions::stagnation_tolerance)
+      .def_readwrite("restarts", &PsoOptions::restarts, "Re-seeds of a swarm that stagnates while infeasible.")
+      .def_readwrite("seed", &PsoOptions::seed)
+      .def_property("threads", [](const PsoOptions& o) { return o.threads; },
+                    [](PsoOptions& o, int t) { o.threads = resolve_threads(t); }, "OpenMP threads; 0 = all cores.")
+      .def("validate", [](const PsoOptions& o) { raise_if_error(validate(o)); }, "Raises ValueError naming a bad field.")
+      .def("__repr__", [](const PsoOptions& o) {
+        return "PsoOptions(swarm_size=" + std::to_string(o.swarm_size) + ", max_iterations=" +
+               std::to_string(o.max_iterations) + ", variant='" + to_name(kVariants, o.variant) + "', seed=" +
+               std::to_string(o.seed) + ", threads=" + std::to_string(o.threads) + ")";
+      });
+
+  py::class_<PsoProgress>(m, "PsoProgress", "Passed to the progress callback after the initial swarm and each iteration.")
+      .def_readonly("iteration", &PsoProgress::iteration)
+      .def_readonly("restart", &PsoProgress::restart)
+      .def_readonly("evaluations", &PsoProgress::evaluations)
+      .def_property_readonly("best_objective", [](const PsoProgress& p) { return p.best.objective; }, "Best J (rad).")
+      .def_property_readonly("best_violation", [](const PsoProgress& p) { return p.best.violation; })
+      .def_readonly("found_feasible", &PsoProgress::found_feasible)
+      .def_readonly("elapsed_s", &PsoProgress::elapsed_s);
+
+  py::class_<PsoResult>(m, "PsoResult", "Result of the generic swarm.")
+      .def_property_readonly("best_position", [](const PsoResult& r) { return doubles(r.best_position); })
+      .def_property_readonly("best_objective", [](const PsoResult& r) { return r.best.objective; })
+      .def_property_readonly("best_violation", [](const PsoResult& r) { return r.best.violation; })
+      .def_property_readonly("stop_reason", [](const PsoResult& r) { return std::string(stop_reason_name(r.stop_reason)); })
+      .def_readonly("iterations", &PsoResult::iterations)
+      .def_readonly("restarts", &PsoResult::restarts)
+      .def_readonly("evaluations", &PsoResult::evaluations)
+      .def_readonly("found_feasible", &PsoResult::found_feasible)
+      .def_readonly("time_to_first_feasible_s", &PsoResult::time_to_first_feasible_s)
+      .def_readonly("total_time_s", &PsoResult::total_time_s)
+      .def_property_readonly("history_objective", [](const PsoResult& r) {
+        std::vector<double> v;
+        for (const Fitness& f : r.history) v.push_back(f.objective);
+        return doubles(v);
+      });
+
+  m.def("minimize_test_function", &run_test_function, py::arg("function"), py::arg("lower"), py::arg("upper"),
+        py::arg("options") = PsoOptions{},
+        "Runs the C++ swarm on a built-in test function ('sphere', optimum 0 at the origin, or "
+        "'rosenbrock', optimum 0 at (1, ..., 1)) within [lower, upper] (GIL released).");
+}
+
+void bind_plan(py::module_& m) {
+  py::class_<AffineMap>(m, "AffineMap",
+                        "Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A "
+                        "are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).")
+      .def(py::init(&make_map), py::arg("A"), py::arg("b"), py::arg("lower"), py::arg("upper"),
+           py::arg("num_segments") = 1, py::arg("order") = 4)
+      .def_readonly("A", &AffineMap::A)
+      .def_readonly("b", &AffineMap::b)
+      .def_property_readonly("lower", [](const AffineMap& a) { return doubles(a.lower); })
+      .def_property_readonly("upper", [](const AffineMap& a) { return doubles(a.upper); })
+      .def_readonly("num_segments", &AffineMap::num_segments)
+      .def_readonly("order", &AffineMap::order)
+      .def_property_readonly("dimension", &AffineMap::dimension)
+      .def("segments", [](const AffineMap& a, const Array& x) {
+            const std::vector<double> v = to_vector(x, "x");
+            if (static_cast<int>(v.size()) != a.dimension())
+              throw py::value_error("x must have " + std::to_string(a.dimension()) + " entries");
+            BezierChain chain;
+            apply(a, v.data(), &chain);
+            return chain_array(chain, a.order);
+          }, py::arg("x"), "Control points (S, order + 1, 3) for decision vector x.")
+      .def("fit", [](const AffineMap& a, const py::object& segments) { return doubles(fit_decision_vector(a, to_chain(segments))); },
+           py::arg("segments"), "The x in the bounds whose chain best matches `segments` (least squares).");
+
+  m.def("single_target_map", [](const Array& target, const Tank& tank, int order, bool tangent_entry, const Array& rail) {
+        raise_if_error(validate(tank));
+        const Vec3 shrink(tank.wall_clearance, tank.wall_clearance, 0.0);  // the floor is exempt
+        AffineMap map;
+        raise_if_error(single_target_map(tank.entrance, to_vec3(target, "target"), tank.min_corner + shrink,
+                                         tank.max_corner - Vec3::Constant(tank.wall_clearance), order, tangent_entry,
+                                         to_vec3(rail, "rail_direction"), &map));
+        return map;
+      }, py::arg("target"), py::arg("tank") = Tank{}, py::arg("order") = 4, py::arg("tangent_entry") = false,
+      py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),
+      "The default map: one segment from tank.entrance (fixed) to target (fixed), interior points free in "
+      "the tank box (shrunk by wall_clearance). tangent_entry: P1 = entrance + h * rail (one number).");
+
+  m.def("arch_guesses", [](const AffineMap& map, const Tank& tank, int count, const Array& rail) {
+        const auto guesses = arch_guesses(map, tank, to_vec3(rail, "rail_direction"), count);
+        Array result({static_cast<py::ssize_t>(guesses.size()), static_cast<py::ssize_t>(map.dimension())});
+        for (size_t g = 0; g < guesses.size(); ++g) std::copy(guesses[g].begin(), guesses[g].end(), result.mutable_data(g, 0));
+        return result;
+      }, py::arg("map"), py::arg("tank") = Tank{}, py::arg("count") = 15, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),
+      "The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.");
+
+  py::class_<PlanProblem>(m, "PlanProblem", "One planning task: arm, tank, obstacles, margin, affine map, guide sampling.")
+      .def(py::init([](const Manipulator& arm, const Tank& tank, std::vector<Obstacle> obstacles, const AffineMap& map,
+                       double safety_margin, int portions_per_segment, const std::string& sampling, double max_spacing,
+                       const Array& rail) {
+             PlanProblem p;
+             p.manipulator = arm;
+             p.tank = tank;
+             p.obstacles = std::move(obstacles);
+             p.safety_margin = safety_margin;
+             p.map = map;
+             p.guide.portions_per_segment = portions_per_segment;
+             p.guide.sampling = to_sampling(sampling);
+             p.guide.max_spacing = max_spacing;
+             p.guide.rail_direction = to_vec3(rail, "rail_direction");
+             raise_if_error(validate(p));
+             return p;
+           }),
+           py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"), py::arg("safety_margin") = 1.0,
+           py::arg("portions_per_segment") = 60, py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
+           py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+      .def_readonly("manipulator", &PlanProblem::manipulator)
+      .def_readonly("tank", &PlanProblem::tank)
+      .def_readonly("obstacles", &PlanProblem::obstacles)
+      .def_readonly("safety_margin", &PlanProblem::safety_margin)
+      .def_readonly("map", &PlanProblem::map)
+      .def_property_readonly("portions_per_segment", [](const PlanProblem& p) { return p.guide.portions_per_segment; });
+
+  py::class_<PlannerOptions>(m, "PlannerOptions",
+                             "Planner settings: the swarm (`pso`, or the shortcuts swarm_size, max_iterations, seed, "
+                             "threads, stop), the initialiser and the dense re-check.")
+      .def(py::init<>())
+      .def_readwrite("pso", &PlannerOptions::pso)
+      .def_property("initializer", [](const PlannerOptions& o) { return to_name(kInits, o.initializer); },
+                    [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInits, v, "initializer"); },
+                    "'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).")
+      .def_readwrite("seeded_fraction", &PlannerOptions::seeded_fraction)
+      .def_readwrite("dense_substeps", &PlannerOptions::dense_substeps, "Poses per portion of the feasibility re-check.")
+      .def_readwrite("search_margin", &PlannerOptions::search_margin, "Extra clearance demanded during the search.")
+      .def_readwrite("refine_min_improvement", &PlannerOptions::refine_min_improvement,
+                     "Gains in J (rad) below this are not re-checked densely.")
+      .def_readwrite("max_dense_per_iteration", &PlannerOptions::max_dense_per_iteration,
+                     "Dense re-checks per iteration at most (0 = no limit).")
+      .def_readwrite("period", &PlannerOptions::period, "Sample period tau of the motion.")
+      .def_property("swarm_size", [](const PlannerOptions& o) { return o.pso.swarm_size; },
+                    [](PlannerOptions& o, int v) { o.pso.swarm_size = v; })
+      .def_property("max_iterations", [](const PlannerOptions& o) { return o.pso.max_iterations; },
+                    [](PlannerOptions& o, int v) { o.pso.max_iterations = v; })
+      .def_property("seed", [](const PlannerOptions& o) { return o.pso.seed; },
+                    [](PlannerOptions& o, std::uint64_t v) { o.pso.seed = v; })
+      .def_property("threads", [](const PlannerOptions& o) { return o.pso.threads; },
+                    [](PlannerOptions& o, int v) { o.pso.threads = resolve_threads(v); }, "0 = all cores.")
+      .def_property("stop", [](const PlannerOptions& o) { return to_name(kStops, o.pso.stop_rule); },
+                    [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStops, v, "stop"); },
+                    "'converged' or 'first_feasible' ('first-feasible' accepted).")
+      .def("validate", [](const PlannerOptions& o) { raise_if_error(validate(o)); });
+
+  py::class_<PlanResult>(m, "PlanResult", "A plan: best path, motion, dense metrics, history. Angles in radians.")
+      .def_readonly("feasible", &PlanResult::feasible, "From the dense re-check.")
+      .def_readonly("reason", &PlanResult::reason, "Why not feasible ('' when feasible).")
+      .def_property_readonly("decision", [](const PlanResult& r) { return doubles(r.decision); })
+      .def_property_readonly("chain", [](const PlanResult& r) { return chain_array(r.chain, chain_order(r.chain)); },
+                             "Best control points (S, m + 1, 3).")
+      .def_readonly("path", &PlanResult::path)
+      .def_readonly("motion", &PlanResult::motion)
+      .def_readonly("evaluation", &PlanResult::evaluation, "Dense evaluation of the best path.")
+      .def_property_readonly("initial_chain", [](const PlanResult& r) {
+            return chain_array(r.initial_chain, chain_order(r.initial_chain));
+          }, "The first arch guess (S, m + 1, 3), the 'before optimisation' path.")
+      .def_readonly("initial_evaluation", &PlanResult::initial_evaluation)
+      .def_readonly("initial_motion", &PlanResult::initial_motion)
+      .def_property_readonly("history_objective", [](const PlanResult& r) { return doubles(r.history_objective); },
+                             "Best J (rad) after the initial swarm and each iteration.")
+      .def_property_readonly("history_violation", [](const PlanResult& r) { return doubles(r.history_violation); })
+      .def_readonly("evaluations", &PlanResult::evaluations)
+      .def_readonly("dense_evaluations", &PlanResult::dense_evaluations)
+      .def_readonly("evaluations_to_first_feasible", &PlanResult::evaluations_to_first_feasible)
+      .def_readonly("iterations", &PlanResult::iterations)
+      .def_readonly("restarts", &PlanResult::restarts)
+      .def_readonly("time_to_first_feasible_s", &PlanResult::time_to_first_feasible_s, "-1 if never feasible.")
+      .def_readonly("total_time_s", &PlanResult::total_time_s)
+      .def_readonly("seed", &PlanResult::seed)
+      .def_readonly("threads", &PlanResult::threads)
+      .def_property_readonly("stop_reason", [](const PlanResult& r) { return std::string(stop_reason_name(r.stop_reason)); })
+      .def("__repr__", [](const PlanResult& r) {
+        return "PlanResult(feasible=" + std::string(r.feasible ? "True" : "False") + ", max_theta_deg=" +
+               std::to_string(rad_to_deg(r.evaluation.max_theta)) + ", evaluations=" + std::to_string(r.evaluations) +
+               ", total_time_s=" + std::to_string(r.total_time_s) + ")";
+      });
+
+  m.def("plan", &run_plan, py::arg("problem"), py::arg("options") = PlannerOptions{}, py::arg("progress") = py::none(),
+        "Plans with the C++ swarm, GIL released. progress(PsoProgress) runs on the calling thread between "
+        "iterations; returning False stops the search (the best so far is returned). Ctrl-C stops it and "
+        "raises KeyboardInterrupt. An unreachable target returns feasible=False with a reason; bad input "
+        "raises ValueError.");
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  bind_pso(m);
+  bind_plan(m);
+}
+
+}  // namespace snakeplan::py_bind

@@ -1,0 +1,93 @@
+// The real-time tracker, for simulation and prototyping from Python (the tick itself is C++).
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "common.hpp"
+#include "snakeplan/tracker.hpp"
+
+namespace snakeplan::py_bind {
+namespace {
+
+// A tracker with its own output buffers (the C++ API leaves them to the caller).
+class PyTracker {
+ public:
+  PyTracker(const py::object& segments, const Manipulator& arm, double period, int portions_per_segment,
+            const std::string& sampling, double max_spacing, int max_links, int max_path_points)
+      : tracker_(TrackerCapacity{max_links, max_path_points}) {
+    GuideOptions guide;
+    guide.portions_per_segment = portions_per_segment;
+    guide.sampling = to_sampling(sampling);
+    guide.max_spacing = max_spacing;
+    raise_if_error(tracker_.load(to_chain(segments), arm, guide, period));
+    const size_t n = static_cast<size_t>(tracker_.num_links());  // validated by load()
+    joints_.resize(n + 1);
+    theta_.resize(n);
+    phi_relative_.resize(n);
+    phi_azimuth_.resize(n);
+    output_.joints = joints_.data();
+    output_.theta = theta_.data();
+    output_.phi_relative = phi_relative_.data();
+    output_.phi_azimuth = phi_azimuth_.data();
+    check(tracker_.reset(&output_));
+  }
+
+  std::string update(double feed, const std::string& unit) {
+    FeedUnit feed_unit = FeedUnit::PerTick;
+    if (unit == "per_second") feed_unit = FeedUnit::PerSecond;
+    else if (unit != "per_tick") throw py::value_error("unit must be 'per_tick' or 'per_second' (got '" + unit + "')");
+    return check(tracker_.update({feed, feed_unit}, &output_));
+  }
+
+  std::string reset() { return check(tracker_.reset(&output_)); }
+
+  const Tracker& tracker() const { return tracker_; }
+  const TrackerOutput& output() const { return output_; }
+  Array joints() const { return from_points(joints_); }
+  Array theta() const { return from_vector(theta_, {static_cast<py::ssize_t>(theta_.size())}); }
+  Array phi_relative() const { return from_vector(phi_relative_, {static_cast<py::ssize_t>(theta_.size())}); }
+  Array phi_azimuth() const { return from_vector(phi_azimuth_, {static_cast<py::ssize_t>(theta_.size())}); }
+
+ private:
+  static std::string check(Status status) {
+    if (status == Status::Ok || status == Status::Finished) return status_name(status);
+    throw py::value_error(std::string("tracker: ") + status_name(status) + " (status " +
+                          std::to_string(static_cast<int>(status)) + "); the pose is held");
+  }
+
+  Tracker tracker_;
+  Points joints_;
+  std::vector<double> theta_, phi_relative_, phi_azimuth_;
+  TrackerOutput output_;
+};
+
+}  // namespace
+
+void bind_tracker(py::module_& m) {
+  py::class_<PyTracker>(m, "Tracker",
+                        "Real-time follow-the-leader tracker: each update() advances the tip by the feed.")
+      .def(py::init<const py::object&, const Manipulator&, double, int, const std::string&, double, int, int>(),
+           py::arg("segments"), py::arg("manipulator"), py::arg("period"), py::arg("portions_per_segment") = 60,
+           py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0, py::arg("max_links") = 256,
+           py::arg("max_path_points") = 1 << 16)
+      .def("update", &PyTracker::update, py::arg("feed"), py::arg("unit") = "per_tick",
+           "Advances the tip by feed (arc length per tick, or a speed with unit='per_second'); "
+           "returns 'ok' or 'finished', raises ValueError on an error status (the pose is held).")
+      .def("reset", &PyTracker::reset, "Tip back at the entrance; returns 'ok'.")
+      .def("stop_travel", [](const PyTracker& t, int step) { return t.tracker().stop_travel(step); }, py::arg("step"),
+           "Arc length from the entrance to the tip's stop at plan step k.")
+      .def_property_readonly("joints", &PyTracker::joints, "Joint positions (n+1, 3), base first.")
+      .def_property_readonly("theta", &PyTracker::theta, "Bending angles (n,), rad.")
+      .def_property_readonly("phi_relative", &PyTracker::phi_relative, "Relative roll (n,), rad.")
+      .def_property_readonly("phi_azimuth", &PyTracker::phi_azimuth, "Inertial azimuth, Eq. 7 (n,), rad.")
+      .def_property_readonly("base_s", [](const PyTracker& t) { return t.output().base_s; })
+      .def_property_readonly("base_speed", [](const PyTracker& t) { return t.output().base_speed; })
+      .def_property_readonly("travelled", [](const PyTracker& t) { return t.output().travelled; })
+      .def_property_readonly("remaining", [](const PyTracker& t) { return t.output().remaining; })
+      .def_property_readonly("tick", [](const PyTracker& t) { return t.output().tick; })
+      .def_property_readonly("total_travel", [](const PyTracker& t) { return t.tracker().total_travel(); })
+      .def_property_readonly("num_steps", [](const PyTracker& t) { return t.tracker().path().num_steps(); })
+      .def_property_readonly("period", [](const PyTracker& t) { return t.tracker().period(); });
+}
+
+}  // namespace snakeplan::py_bind

@@ -1,0 +1,114 @@
+#pragma once
+// Evaluation of a candidate path (Eq. 12): run the whole follow-the-leader motion and measure
+// the objective (largest bending angle) and every constraint, graded.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "snakeplan/guide_path.hpp"
+#include "snakeplan/manipulator.hpp"
+#include "snakeplan/world.hpp"
+
+namespace snakeplan {
+
+struct EvaluationOptions {
+  /// Poses per portion: 1 = only the stops; k > 1 also places the tip at k - 1 evenly spaced arc
+  /// positions between consecutive stops on the SAME guide polyline (the dense re-check).
+  int substeps = 1;
+};
+
+/// Result of one evaluation. "Pose" p is time step p / substeps (p itself when substeps = 1);
+/// links and joints are numbered base first (link i joins joints i and i + 1; joint 0 bends
+/// link 0 against the rail). Indices are -1 where nothing applies.
+struct PathEvaluation {
+  Status status = Status::Ok;  ///< Not Ok only for invalid input (then feasible = false).
+  std::string message;         ///< Why, when status is not Ok.
+  bool feasible = false;       ///< theta < theta_max, clearance > 0, inside W, entrance ok, feed ok.
+
+  double max_theta = 0.0;  ///< J of Eq. 12: the largest bending angle over all joints and poses (rad).
+  int max_theta_step = -1, max_theta_joint = -1;
+
+  /// Smallest signed clearance between a link axis and an obstacle envelope over the motion
+  /// (negative = penetration depth); +inf without obstacles. Exact, not sampled per link.
+  double min_clearance = std::numeric_limits<double>::infinity();
+  int clearance_step = -1, clearance_link = -1, clearance_obstacle_id = -1;
+
+  double workspace_violation = 0.0;  ///< Largest distance of a link axis outside W (>= 0).
+  int workspace_step = -1, workspace_link = -1;
+  double entrance_violation = 0.0;   ///< Largest excess over the hole radius minus d/2 (>= 0).
+  int entrance_step = -1, entrance_link = -1;
+  double max_base_s = 0.0;           ///< Largest base rise over the motion.
+  double feed_excess = 0.0;          ///< max(0, max_base_s - feed limit).
+
+  /// Graded total >= 0, in length units: link_length * max(0, max_theta - theta_max)
+  /// + penetration + workspace + entrance + feed excess; exactly 0 iff feasible (a constraint
+  /// met with equality counts as kBoundaryViolation * link_length).
+  double violation = std::numeric_limits<double>::infinity();
+
+  int num_poses = 0;
+  long long clearance_checks = 0;  ///< Exact link-obstacle distances computed (diagnostic).
+};
+
+/// Violation charged for a constraint met exactly with equality (theta == theta_max, clearance 0).
+constexpr double kBoundaryViolation = 1e-12;
+
+/// Evaluates paths for one arm in one world. Holds scratch buffers: not thread-safe itself; use
+/// one evaluator per thread (copies share the const world, which must outlive them). After the
+/// first call at the largest path size, evaluate() does not allocate in the evaluator (the core's
+/// build_guide_path still builds its GuidePath anew).
+class PathEvaluator {
+ public:
+  PathEvaluator(const Manipulator& arm, const CollisionWorld& world, const GuideOptions& guide = {},
+                const EvaluationOptions& options = {});
+
+  /// Problems with the arm, world or options found at construction (every evaluate() reports it).
+  const Outcome& setup() const { return setup_; }
+
+  PathEvaluation evaluate(const BezierChain& chain);
+  /// Evaluates a prebuilt guide path (from build_guide_path).
+  PathEvaluation evaluate(const GuidePath& path);
+
+  /// The same evaluation without any pruning: every link of every pose against every obstacle.
+  /// O(poses * links * obstacles); the oracle for the pruned clearance in tests.
+  PathEvaluation evaluate_brute_force(const GuidePath& path);
+
+  const Manipulator& manipulator() const { return arm_; }
+  const CollisionWorld& world() const { return *world_; }
+  const GuideOptions& guide_options() const { return guide_; }
+  const EvaluationOptions& options() const { return options_; }
+  /// Joints of the last evaluated motion: num_poses x (n + 1), pose-major, base first.
+  const Points& last_joints() const { return joints_; }
+
+ private:
+  struct Interval {
+    int obstacle;
+    double arc_lo, arc_hi;
+    double lower_bound;  // no link checked for it has a smaller clearance (below the slack)
+  };
+
+  PathEvaluation run(const GuidePath& path, bool brute_force);
+  bool place_poses(const GuidePath& path, PathEvaluation* out);
+  void measure_angles_and_containment(const GuidePath& path, PathEvaluation* out);
+  void measure_clearance(const GuidePath& path, PathEvaluation* out);
+  void measure_clearance_brute_force(PathEvaluation* out) const;
+  double clearance_pass(const GuidePath& path, double slack, PathEvaluation* out);
+  void finish(PathEvaluation* out) const;
+
+  Manipulator arm_;
+  const CollisionWorld* world_;
+  GuideOptions guide_;
+  EvaluationOptions options_;
+  Outcome setup_;
+
+  GuidePath path_;
+  Points joints_;
+  std::vector<double> arcs_;
+  double max_chord_deviation_ = 0.0;
+  double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;
+  std::vector<int> candidates_;
+  std::vector<Interval> intervals_;
+  std::vector<int> last_interval_;  // per obstacle: index into intervals_ of its open interval
+  std::vector<int> last_segment_;   // per obstacle: last polyline segment marked
+};
+
+}  // namespace snakeplan

@@ -1,0 +1,109 @@
+#pragma once
+// The obstacle-avoiding path planner (Sec. 4.2-4.3): a particle swarm over the free control
+// points of a Bezier chain (an affine map of the decision vector), each candidate judged by the
+// whole follow-the-leader motion (Eq. 12); the winner is re-checked at a dense sampling before it
+// is called feasible.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "snakeplan/affine_map.hpp"
+#include "snakeplan/evaluation.hpp"
+#include "snakeplan/motion.hpp"
+#include "snakeplan/pso.hpp"
+#include "snakeplan/world.hpp"
+
+namespace snakeplan {
+
+/// Everything that defines one planning task, as plain values.
+struct PlanProblem {
+  Manipulator manipulator;
+  Tank tank;
+  std::vector<Obstacle> obstacles;
+  double safety_margin = 1.0;  ///< Between link surface and obstacle surface (paper: 1 cm).
+  AffineMap map;               ///< Decision vector -> control points (see single_target_map).
+  GuideOptions guide;          ///< Portions per segment (paper: 60), sampling, rail direction.
+};
+
+enum class Initializer : int {
+  Uniform = 0,  ///< Every particle uniform in the bounds (the paper).
+  Arches = 1,   ///< A share of the swarm seeded with arch-shaped paths up, over and down to each
+                ///< segment's end; the rest uniform.
+};
+
+/// The swarm settings the planner uses unless told otherwise (chosen by benchmarks/bench_planner.py).
+PsoOptions default_planner_pso();
+
+struct PlannerOptions {
+  PsoOptions pso = default_planner_pso();
+  Initializer initializer = Initializer::Arches;
+  double seeded_fraction = 0.25;  ///< Share of the swarm seeded by Arches, in [0, 1].
+  /// Poses per portion of the dense re-check (>= 1). A global best is feasible only if the
+  /// motion sampled this densely is; the search evaluates only the stops, and re-checks (in
+  /// parallel) the candidates that are feasible there and beat the global best.
+  int dense_substeps = 10;
+  /// Extra clearance (length units, >= 0) demanded during the search, so that candidates that
+  /// pass at the stops also pass between them; the dense re-check uses the true margin.
+  double search_margin = 0.0;
+  /// Candidates that lower a feasible best's J by less than this (rad) are not re-checked and
+  /// do not replace it: saves dense re-checks of negligible gains.
+  double refine_min_improvement = deg_to_rad(0.01);
+  /// Dense re-checks per iteration at most (the most promising candidates); 0 = no limit.
+  int max_dense_per_iteration = 2;
+  double period = 1.0;  ///< Sample period tau of the returned motion (> 0).
+};
+
+/// Checks every field (and the swarm options); the message names the first bad one.
+Outcome validate(const PlannerOptions& options);
+/// Checks the arm, tank, obstacles, map and guide options; builds nothing.
+Outcome validate(const PlanProblem& problem);
+
+struct PlanResult {
+  bool feasible = false;  ///< From the dense re-check, never from the search's own flag.
+  std::string reason;     ///< Why not feasible (empty when feasible).
+  std::vector<double> decision;  ///< Best x.
+  BezierChain chain;      ///< Best control points.
+  GuidePath path;
+  Motion motion;          ///< Joints, theta, phi (relative, azimuth), s, s-dot per step.
+  PathEvaluation evaluation;  ///< Dense evaluation of the best path.
+
+  BezierChain initial_chain;          ///< The first initial guess (before optimisation).
+  PathEvaluation initial_evaluation;  ///< Its dense evaluation.
+  Motion initial_motion;              ///< Its motion (theta before optimisation).
+
+  std::vector<double> history_objective;  ///< Best J (rad) after the initial swarm and each iteration.
+  std::vector<double> history_violation;  ///< Its violation.
+  long evaluations = 0;         ///< Search evaluations (stops only).
+  long dense_evaluations = 0;   ///< Dense re-checks.
+  long evaluations_to_first_feasible = -1;  ///< Search + dense evaluations; -1 if never.
+  int iterations = 0;
+  int restarts = 0;
+  double time_to_first_feasible_s = -1.0;
+  double total_time_s = 0.0;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  PsoStopReason stop_reason = PsoStopReason::Budget;
+};
+
+/// Plans in a prebuilt world (reuse it across plans). `world` must be built with the arm's link
+/// radius. Errors are for bad input only; an unreachable target is a result with
+/// feasible == false, a reason and the best attempt.
+Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMap& map, const GuideOptions& guide,
+             const PlannerOptions& options, const PsoProgressCallback& progress, PlanResult* out);
+
+/// Builds the world (link radius = diameter / 2) and plans.
+Outcome plan(const PlanProblem& problem, const PlannerOptions& options, const PsoProgressCallback& progress,
+             PlanResult* out);
+
+/// Arch-shaped initial guesses in decision space: for each segment, paths that rise from its
+/// start, run over at a range of heights and lateral offsets, and come down to its end, fitted
+/// to the map by least squares and clamped to the bounds. Up to `count` (at most 15) distinct
+/// guesses, deterministic.
+std::vector<std::vector<double>> arch_guesses(const AffineMap& map, const Tank& tank, const Vec3& rail_direction,
+                                              int count);
+
+/// A human-readable reason why an evaluation is not feasible (empty if it is); `substeps` is the
+/// evaluation's, to turn pose indices into time steps.
+std::string infeasibility_reason(const PathEvaluation& evaluation, const Manipulator& arm, int substeps = 1);
+
+}  // namespace snakeplan

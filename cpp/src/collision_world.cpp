@@ -1,0 +1,270 @@
+#include <algorithm>
+#include <cmath>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "snakeplan/distance.hpp"
+#include "snakeplan/world.hpp"
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+using detail::str;
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+Geometry make_geometry(const Obstacle& o) {
+  switch (o.type) {
+    case ObstacleType::Sphere: return std::make_shared<fcl::Sphered>(o.radius);
+    case ObstacleType::Box: return std::make_shared<fcl::Boxd>(2.0 * o.half_extents);
+    case ObstacleType::Cylinder: return std::make_shared<fcl::Cylinderd>(o.radius, o.length);
+    case ObstacleType::Capsule: return std::make_shared<fcl::Capsuled>(o.radius, o.length);
+    case ObstacleType::Mesh: {
+      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Triangle> triangles;
+      triangles.reserve(o.triangles.size());
+      for (const auto& t : o.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+      model->beginModel();
+      model->addSubModel(o.vertices, triangles);
+      model->endModel();
+      model->computeLocalAABB();
+      return model;
+    }
+  }
+  return nullptr;
+}
+
+fcl::Transform3d pose_of(const Obstacle& o) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = o.rotation;
+  tf.translation() = o.center;
+  return tf;
+}
+
+// Every undirected edge used by exactly two triangles: the mesh bounds a volume.
+bool is_closed(const Obstacle& o) {
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : o.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const int u = t[c], v = t[(c + 1) % 3];
+      ++edges[{std::min(u, v), std::max(u, v)}];
+    }
+  for (const auto& [edge, count] : edges)
+    if (count != 2) return false;
+  return true;
+}
+
+// Ray parity; the direction is deliberately not aligned with anything a user would model.
+bool inside_closed_mesh(const Obstacle& o, const Vec3& world_point) {
+  const Vec3 p = o.rotation.transpose() * (world_point - o.center);
+  const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896257, 0.577350269189626).normalized() +
+                   Vec3(1.3e-3, -0.7e-3, 0.29e-3);
+  int hits = 0;
+  for (const auto& t : o.triangles)
+    hits += ray_hits_triangle(p, dir, o.vertices[t[0]], o.vertices[t[1]], o.vertices[t[2]]) ? 1 : 0;
+  return hits % 2 == 1;
+}
+
+// A capsule of radius `radius` around the segment a-b (fcl::Capsule is centred, along z).
+fcl::CollisionObjectd link_object(const Vec3& a, const Vec3& b, double radius) {
+  const Vec3 axis = b - a;
+  const double length = axis.norm();
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  if (length > 0.0)
+    tf.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis / length).toRotationMatrix();
+  tf.translation() = 0.5 * (a + b);
+  fcl::CollisionObjectd object(std::make_shared<fcl::Capsuled>(radius, length), tf);
+  object.computeAABB();
+  return object;
+}
+
+double fcl_unsigned_distance(const fcl::CollisionObjectd& link, const fcl::CollisionObjectd& obstacle) {
+  fcl::DistanceRequestd request;
+  request.rel_err = 0.0;
+  request.abs_err = 0.0;
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  fcl::distance(&link, &obstacle, request, result);
+  return result.min_distance;
+}
+
+double fcl_penetration_depth(const fcl::CollisionObjectd& link, const fcl::CollisionObjectd& obstacle) {
+  fcl::CollisionRequestd request(1000, /*enable_contact=*/true);
+  fcl::CollisionResultd result;
+  fcl::collide(&link, &obstacle, request, result);
+  double depth = 0.0;
+  for (size_t k = 0; k < result.numContacts(); ++k) depth = std::max(depth, result.getContact(k).penetration_depth);
+  return depth;
+}
+
+// A query object whose world AABB is set directly (CollisionObject::aabb is protected).
+class QueryBox : public fcl::CollisionObjectd {
+ public:
+  QueryBox(const Geometry& geometry, const Vec3& lo, const Vec3& hi) : fcl::CollisionObjectd(geometry) {
+    aabb = fcl::AABBd(lo, hi);
+  }
+};
+
+struct QueryData {
+  std::vector<int>* indices;
+};
+
+bool collect(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*/, void* data) {
+  auto* query = static_cast<QueryData*>(data);
+  query->indices->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(tree_object->getUserData())));
+  return false;  // keep going
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  Tank tank;
+  std::vector<Obstacle> obstacles;
+  double link_radius = 0.0;
+  double safety_margin = 0.0;
+  std::vector<BoundingSphere> bounds;
+  std::vector<char> closed_mesh;
+  std::vector<std::pair<int, int>> id_to_index;  // sorted by id
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  Geometry query_geometry = std::make_shared<fcl::Sphered>(1.0);
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
+                              double safety_margin, CollisionWorld* out) {
+  if (Outcome ok = validate(tank); !ok.ok()) return ok;
+  if (!std::isfinite(link_radius)) return Outcome::error(Status::ErrorNonFinite, "link_radius is not finite");
+  if (!(link_radius > 0.0))
+    return Outcome::error(Status::ErrorInvalidDiameter, "link_radius must be > 0 (got " + str(link_radius) + ")");
+  if (!std::isfinite(safety_margin)) return Outcome::error(Status::ErrorNonFinite, "safety_margin is not finite");
+  if (safety_margin < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "safety_margin must be >= 0 (got " + str(safety_margin) + ")");
+  if (link_radius > tank.entrance_radius())
+    return Outcome::error(Status::ErrorInvalidWorkspace, "the link diameter " + str(2.0 * link_radius) +
+                                                             " does not fit through tank.entrance_diameter " +
+                                                             str(tank.entrance_diameter));
+  auto impl = std::make_unique<Impl>();
+  for (size_t k = 0; k < obstacles.size(); ++k) {
+    if (Outcome ok = validate(obstacles[k]); !ok.ok()) {
+      ok.message = "obstacles[" + str(k) + "]: " + ok.message;
+      return ok;
+    }
+    impl->id_to_index.emplace_back(obstacles[k].id, static_cast<int>(k));
+  }
+  std::sort(impl->id_to_index.begin(), impl->id_to_index.end());
+  for (size_t k = 1; k < impl->id_to_index.size(); ++k)
+    if (impl->id_to_index[k].first == impl->id_to_index[k - 1].first)
+      return Outcome::error(Status::ErrorInvalidObstacle,
+                            "obstacle id " + str(impl->id_to_index[k].first) + " is used twice (obstacles[" +
+                                str(impl->id_to_index[k - 1].second) + "] and obstacles[" +
+                                str(impl->id_to_index[k].second) + "]); ids must be unique");
+
+  impl->tank = tank;
+  impl->link_radius = link_radius;
+  impl->safety_margin = safety_margin;
+  std::vector<fcl::CollisionObjectd*> registered;
+  for (size_t k = 0; k < obstacles.size(); ++k) {
+    const Obstacle& o = obstacles[k];
+    impl->bounds.push_back(bounding_sphere(o));
+    impl->closed_mesh.push_back(o.type == ObstacleType::Mesh && is_closed(o));
+    auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(o), pose_of(o));
+    object->computeAABB();
+    object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(k)));
+    registered.push_back(object.get());
+    impl->objects.push_back(std::move(object));
+  }
+  impl->obstacles = std::move(obstacles);
+  impl->manager.registerObjects(registered);
+  impl->manager.setup();
+  out->impl_ = std::move(impl);
+  return Outcome::success();
+}
+
+const Tank& CollisionWorld::tank() const noexcept { return impl_->tank; }
+const std::vector<Obstacle>& CollisionWorld::obstacles() const noexcept { return impl_->obstacles; }
+int CollisionWorld::num_obstacles() const noexcept { return static_cast<int>(impl_->obstacles.size()); }
+double CollisionWorld::link_radius() const noexcept { return impl_->link_radius; }
+double CollisionWorld::safety_margin() const noexcept { return impl_->safety_margin; }
+double CollisionWorld::inflation() const noexcept { return impl_->link_radius + impl_->safety_margin; }
+const BoundingSphere& CollisionWorld::bound(int index) const noexcept { return impl_->bounds[index]; }
+
+int CollisionWorld::index_of_id(int id) const noexcept {
+  const auto& ids = impl_->id_to_index;
+  auto it = std::lower_bound(ids.begin(), ids.end(), std::make_pair(id, -1));
+  return it != ids.end() && it->first == id ? it->second : -1;
+}
+
+double CollisionWorld::link_clearance(const Vec3& a, const Vec3& b, int index) const {
+  const Obstacle& o = impl_->obstacles[index];
+  const double inflation = this->inflation();
+  switch (o.type) {
+    case ObstacleType::Sphere:
+      return segment_point_distance(a, b, o.center) - o.radius - inflation;
+    case ObstacleType::Capsule: {
+      const Vec3 half = 0.5 * o.length * o.rotation.col(2);
+      return segment_segment_distance(a, b, o.center - half, o.center + half) - o.radius - inflation;
+    }
+    case ObstacleType::Box: {
+      const Mat3 to_local = o.rotation.transpose();
+      return segment_box_signed_distance(to_local * (a - o.center), to_local * (b - o.center), o.half_extents) - inflation;
+    }
+    case ObstacleType::Cylinder: {
+      const Mat3 to_local = o.rotation.transpose();
+      return segment_cylinder_signed_distance(to_local * (a - o.center), to_local * (b - o.center), o.radius,
+                                              0.5 * o.length) - inflation;
+    }
+    case ObstacleType::Mesh: {
+      const fcl::CollisionObjectd link = link_object(a, b, inflation);
+      const fcl::CollisionObjectd& mesh = *impl_->objects[index];
+      const double apart = fcl_unsigned_distance(link, mesh);
+      if (apart > 0.0) {
+        // Apart from the surface; a link wholly inside a closed mesh is still a collision
+        // (sign exact, depth = distance to the surface, a lower bound of the deepest point).
+        if (impl_->closed_mesh[index] && inside_closed_mesh(o, a)) return -apart - 2.0 * inflation;
+        return apart;
+      }
+      return -fcl_penetration_depth(link, mesh);
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double CollisionWorld::link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const {
+  const fcl::CollisionObjectd link = link_object(a, b, inflation());
+  const fcl::CollisionObjectd& obstacle = *impl_->objects[index];
+  const double apart = fcl_unsigned_distance(link, obstacle);
+  if (apart > 0.0) return apart;
+  fcl::DistanceRequestd request(false, /*enable_signed_distance=*/true);
+  fcl::DistanceResultd result;
+  fcl::distance(&link, &obstacle, request, result);
+  return std::min(result.min_distance, 0.0);
+}
+
+void CollisionWorld::query_box(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const {
+  if (impl_->obstacles.empty()) return;
+  QueryBox query(impl_->query_geometry, lo, hi);
+  QueryData data{indices};
+  impl_->manager.collide(&query, &data, collect);
+}
+
+ContainmentExcess CollisionWorld::containment_excess(const Vec3& a, const Vec3& b,
+                                                     const Vec3& rail_direction) const noexcept {
+  return link_containment_excess(impl_->tank, impl_->link_radius, rail_direction, a, b);
+}
+
+}  // namespace snakeplan

@@ -1,0 +1,106 @@
+#include "snakeplan/distance.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace snakeplan {
+namespace {
+
+double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+// Minimum of a convex function on [0, 1]. 80 golden-section steps shrink the bracket by
+// 0.618^80 < 2e-17, below the resolution of k; the ends are checked explicitly.
+template <class F>
+double minimize_convex_01(F f) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  double lo = 0.0, hi = 1.0;
+  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 80; ++it) {
+    if (f1 <= f2) {  // by convexity a minimiser lies in [lo, x2]
+      hi = x2; x2 = x1; f2 = f1;
+      x1 = hi - kInvPhi * (hi - lo); f1 = f(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2;
+      x2 = lo + kInvPhi * (hi - lo); f2 = f(x2);
+    }
+  }
+  return std::min({f1, f2, f(0.0), f(1.0)});
+}
+
+}  // namespace
+
+double segment_segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-300;
+  double s = 0.0, t = 0.0;
+  if (a <= kTiny && e <= kTiny) return r.norm();
+  if (a <= kTiny) {
+    t = clamp01(f / e);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      s = clamp01(-c / a);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      // Parallel segments (denom ~ 0): any s works; s = 0 and the clamps below find the nearest pair.
+      s = denom > 1e-14 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = clamp01(-c / a);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = clamp01((b - c) / a);
+      }
+    }
+  }
+  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+}
+
+double point_box_signed_distance(const Vec3& p, const Vec3& half) noexcept {
+  const Vec3 q = p.cwiseAbs() - half;
+  const double outside = q.cwiseMax(0.0).norm();
+  const double inside = std::min(q.maxCoeff(), 0.0);
+  return outside + inside;
+}
+
+double point_cylinder_signed_distance(const Vec3& p, double radius, double half_length) noexcept {
+  const double r = std::hypot(p.x(), p.y()) - radius;
+  const double z = std::abs(p.z()) - half_length;
+  const double outside = std::hypot(std::max(r, 0.0), std::max(z, 0.0));
+  const double inside = std::min(std::max(r, z), 0.0);
+  return outside + inside;
+}
+
+double segment_box_signed_distance(const Vec3& a, const Vec3& b, const Vec3& half) noexcept {
+  const Vec3 d = b - a;
+  return minimize_convex_01([&](double k) { return point_box_signed_distance(a + k * d, half); });
+}
+
+double segment_cylinder_signed_distance(const Vec3& a, const Vec3& b, double radius,
+                                        double half_length) noexcept {
+  const Vec3 d = b - a;
+  return minimize_convex_01(
+      [&](double k) { return point_cylinder_signed_distance(a + k * d, radius, half_length); });
+}
+
+bool ray_hits_triangle(const Vec3& origin, const Vec3& dir, const Vec3& t0, const Vec3& t1,
+                       const Vec3& t2) noexcept {
+  const Vec3 e1 = t1 - t0, e2 = t2 - t0;
+  const Vec3 p = dir.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-300) return false;
+  const double inv = 1.0 / det;
+  const Vec3 s = origin - t0;
+  const double u = s.dot(p) * inv;
+  if (u < 0.0 || u > 1.0) return false;
+  const Vec3 q = s.cross(e1);
+  const double v = dir.dot(q) * inv;
+  if (v < 0.0 || u + v > 1.0) return false;
+  return e2.dot(q) * inv > 0.0;
+}
+
+}  // namespace snakeplan

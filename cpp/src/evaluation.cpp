@@ -1,0 +1,180 @@
+#include "snakeplan/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "snakeplan/joint_commands.hpp"
+#include "snakeplan/placement.hpp"
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+using detail::str;
+
+Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const EvaluationOptions& options) {
+  if (Outcome ok = validate(arm); !ok.ok()) return ok;
+  if (options.substeps < 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "substeps must be >= 1 (got " + str(options.substeps) + ")");
+  if (std::abs(world.link_radius() - 0.5 * arm.diameter) > 1e-12 * arm.diameter)
+    return Outcome::error(Status::ErrorInvalidParameter, "the world's link_radius " + str(world.link_radius()) +
+                                                             " is not half the manipulator diameter " + str(arm.diameter));
+  return Outcome::success();
+}
+
+bool inside_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return p.x() >= lo.x() && p.y() >= lo.y() && p.z() >= lo.z() && p.x() <= hi.x() && p.y() <= hi.y() && p.z() <= hi.z();
+}
+
+bool near_axis(const Vec3& p, const Vec3& origin, const Vec3& axis, double radius2) {
+  const Vec3 v = p - origin;
+  const double along = v.dot(axis);
+  return v.squaredNorm() - along * along <= radius2;
+}
+
+PathEvaluation failed(const Outcome& why) {
+  PathEvaluation out;
+  out.status = why.status;
+  out.message = why.message;
+  return out;
+}
+
+}  // namespace
+
+PathEvaluator::PathEvaluator(const Manipulator& arm, const CollisionWorld& world, const GuideOptions& guide,
+                             const EvaluationOptions& options)
+    : arm_(arm), world_(&world), guide_(guide), options_(options), setup_(check_setup(arm, world, options)) {
+  last_interval_.assign(world.num_obstacles(), -1);
+  last_segment_.assign(world.num_obstacles(), -1);
+}
+
+PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {
+  if (!setup_.ok()) return failed(setup_);
+  if (Outcome ok = build_guide_path(chain, arm_, guide_, &path_); !ok.ok()) return failed(ok);
+  return run(path_, false);
+}
+
+PathEvaluation PathEvaluator::evaluate(const GuidePath& path) {
+  if (!setup_.ok()) return failed(setup_);
+  return run(path, false);
+}
+
+PathEvaluation PathEvaluator::evaluate_brute_force(const GuidePath& path) {
+  if (!setup_.ok()) return failed(setup_);
+  return run(path, true);
+}
+
+PathEvaluation PathEvaluator::run(const GuidePath& path, bool brute_force) {
+  PathEvaluation out;
+  if (path.points.size() < 2 || path.stops.empty())
+    return failed(Outcome::error(Status::ErrorDegeneratePath, "the guide path is empty"));
+  if (!place_poses(path, &out)) return out;
+  measure_angles_and_containment(path, &out);
+  if (brute_force)
+    measure_clearance_brute_force(&out);
+  else
+    measure_clearance(path, &out);
+  finish(&out);
+  return out;
+}
+
+bool PathEvaluator::place_poses(const GuidePath& path, PathEvaluation* out) {
+  const int n = arm_.num_links, steps = path.num_steps(), sub = options_.substeps;
+  const int poses = (steps - 1) * sub + 1;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  joints_.resize(poses * stride);
+  arcs_.resize(poses * stride);
+  out->num_poses = poses;
+  for (int p = 0; p < poses; ++p) {
+    const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k
+    PathLocation tip;
+    if (p == 0 || q == sub) {
+      tip = locate_point(path, path.stops[k]);
+    } else {
+      const double from = path.arc[path.stops[k - 1]], to = path.arc[path.stops[k]];
+      tip = locate_arc(path, from + (to - from) * q / sub);
+    }
+    const Status placed = place_arm(path, tip, n, arm_.link_length, &joints_[p * stride], &arcs_[p * stride]);
+    if (placed != Status::Ok) {
+      *out = failed(Outcome::error(placed, "pose " + str(p) + ": the path behind the tip is shorter than the arm"));
+      return false;
+    }
+  }
+  return true;
+}
+
+void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEvaluation* out) {
+  const int n = arm_.num_links, poses = out->num_poses;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  const double l = arm_.link_length, inv_l = 1.0 / l, l2 = l * l;
+  const Vec3 rail = path.rail_direction;
+  // |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and free of cancellation
+  // near 0; the exact angle is taken once, for the worst joint.
+  const Tank& tank = world_->tank();
+  const Vec3 lo(tank.min_corner.x() + tank.wall_clearance, tank.min_corner.y() + tank.wall_clearance, tank.min_corner.z());
+  const Vec3 hi = tank.max_corner - Vec3::Constant(tank.wall_clearance);
+  const double floor = tank.min_corner.z();
+  const double allowed = tank.entrance_radius() - world_->link_radius();
+  const double allowed2 = allowed * allowed;
+  double worst_bend = -1.0, deviation = 0.0;
+  min_base_arc_ = arcs_[0];
+  max_tip_arc_ = arcs_[n];
+  for (int p = 0; p < poses; ++p) {
+    const Vec3* joint = &joints_[p * stride];
+    const double* arc = &arcs_[p * stride];
+    Vec3 previous = rail;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 u = (joint[i + 1] - joint[i]) * inv_l;
+      const double bend = (previous - u).squaredNorm();
+      if (bend > worst_bend) {
+        worst_bend = bend;
+        out->max_theta_step = p;
+        out->max_theta_joint = i;
+      }
+      previous = u;
+      const double span = arc[i + 1] - arc[i];
+      deviation = std::max(deviation, span * span - l2);
+      // Both ends inside the (convex) shrunk box above the floor: the whole link is, and it
+      // does not cross the floor plane.
+      if (inside_box(joint[i], lo, hi) && inside_box(joint[i + 1], lo, hi)) continue;
+      // Both ends below the floor and near the rail axis: the whole link is (convexity).
+      if (joint[i].z() < floor && joint[i + 1].z() < floor && near_axis(joint[i], tank.entrance, rail, allowed2) &&
+          near_axis(joint[i + 1], tank.entrance, rail, allowed2))
+        continue;
+      const ContainmentExcess excess = world_->containment_excess(joint[i], joint[i + 1], rail);
+      if (excess.workspace > out->workspace_violation) {
+        out->workspace_violation = excess.workspace;
+        out->workspace_step = p;
+        out->workspace_link = i;
+      }
+      if (excess.entrance > out->entrance_violation) {
+        out->entrance_violation = excess.entrance;
+        out->entrance_step = p;
+        out->entrance_link = i;
+      }
+    }
+    out->max_base_s = std::max(out->max_base_s, arc[0] - path.rest_base_arc);
+    min_base_arc_ = std::min(min_base_arc_, arc[0]);
+    max_tip_arc_ = std::max(max_tip_arc_, arc[n]);
+  }
+  // Every chord of length l spanning arc length L lies within sqrt(L^2 - l^2) / 2 of the
+  // polyline between its ends (see measure_clearance).
+  max_chord_deviation_ = 0.5 * std::sqrt(std::max(0.0, deviation));
+  const Vec3* joint = &joints_[out->max_theta_step * stride];
+  const int i = out->max_theta_joint;
+  const Vec3 incoming = i == 0 ? rail : Vec3(joint[i] - joint[i - 1]);
+  out->max_theta = angle_between(incoming, joint[i + 1] - joint[i]);
+  out->feed_excess = std::max(0.0, out->max_base_s - arm_.effective_feed_limit());
+}
+
+void PathEvaluator::finish(PathEvaluation* out) const {
+  const double l = arm_.link_length;
+  out->feasible = out->status == Status::Ok && out->max_theta < arm_.theta_max && out->min_clearance > 0.0 &&
+                  out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0;
+  double violation = l * std::max(0.0, out->max_theta - arm_.theta_max) + std::max(0.0, -out->min_clearance) +
+                     out->workspace_violation + out->entrance_violation + out->feed_excess;
+  if (!out->feasible && !(violation > 0.0)) violation = kBoundaryViolation * l;
+  out->violation = out->feasible ? 0.0 : violation;
+}
+
+}  // namespace snakeplan

@@ -1,0 +1,162 @@
+// Smallest link-obstacle clearance over the whole motion, exact, with conservative pruning.
+//
+// Why the pruning is exact. In follow-the-leader every link at every pose is a chord A-B of the
+// one guide polyline, |AB| = l, whose ends sit at arc positions s0 < s1, L = s1 - s0 >= l.
+// (1) Every point P of the chord is within delta = sqrt(L^2 - l^2) / 2 of the polyline piece
+//     between s0 and s1: the plane through P normal to AB separates A from B, so the piece
+//     crosses it at some X with |XA| + |XB| <= L; with rho = |XP| and P at a, b = l - a along
+//     AB, |XA| + |XB| = sqrt(a^2 + rho^2) + sqrt(b^2 + rho^2) >= 2 sqrt(l^2 / 4 + rho^2)
+//     (convexity), hence rho <= delta. delta_max is the largest delta over the motion.
+// (2) A pass with a slack s uses the reach r = inflation + delta_max + s. For each polyline
+//     segment j the broadphase returns (a superset of) the obstacles whose AABB meets segment j's
+//     AABB grown by r, kept if dist(segment j, bounding-sphere centre) - bounding radius <= r.
+//     Every obstacle NOT kept for segment j is farther than r from every point of segment j.
+// (3) Each obstacle's kept segments form arc intervals; a link is checked against an obstacle
+//     when its arc span [s0, s1] meets one of them (closed intervals). A link not checked has
+//     its whole polyline piece in segments not kept, so by (1) and (2) its axis is farther than
+//     r - delta_max = inflation + s from the obstacle: its clearance exceeds s.
+// (4) Hence if the smallest checked clearance m satisfies m <= s, m is the global minimum. If
+//     m > s, one more pass with s = m checks every pair with clearance <= m and is exact; if
+//     nothing was checked the slack grows until a pair is found or the reach covers the scene.
+#include <algorithm>
+#include <cmath>
+
+#include "snakeplan/distance.hpp"
+#include "snakeplan/evaluation.hpp"
+#include "snakeplan/placement.hpp"
+
+namespace snakeplan {
+namespace {
+
+// The first pass looks this far (in link radii) beyond the envelopes: most evaluated paths
+// either touch an envelope or pass within this of one, so one pass usually suffices.
+constexpr double kInitialSlackInLinkRadii = 0.25;
+
+}  // namespace
+
+void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out) {
+  if (world_->num_obstacles() == 0) return;
+  // Distance beyond which a pass has certainly examined every obstacle at every link.
+  Vec3 lo = path.points.front(), hi = lo;
+  for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  double slack = kInitialSlackInLinkRadii * world_->link_radius();
+  for (int pass = 0;; ++pass) {
+    const double found = clearance_pass(path, slack, out);
+    if (found <= slack) return;
+    if (std::isfinite(found)) {
+      slack = found;  // the next pass is exact
+      continue;
+    }
+    // Nothing within reach: is the whole scene already covered?
+    double scene = 0.0;
+    for (int o = 0; o < world_->num_obstacles(); ++o) {
+      const BoundingSphere& b = world_->bound(o);
+      scene = std::max(scene, (b.center - lo.cwiseMax(b.center.cwiseMin(hi))).norm() + b.radius);
+    }
+    if (slack > scene + (hi - lo).norm()) return;
+    slack = std::max(8.0 * slack, scene);
+  }
+}
+
+double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEvaluation* out) {
+  const int n = arm_.num_links, poses = out->num_poses;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  const double inflation = world_->inflation();
+  const double reach = inflation + max_chord_deviation_ + slack;
+  const std::vector<Obstacle>& obstacles = world_->obstacles();
+
+  // (2) + (3): arc intervals of the polyline near each obstacle. One broadphase query per chunk
+  // of consecutive segments (the chunk's AABB grown by the reach contains every segment's), then
+  // the exact segment test per candidate; an obstacle's segments arrive in increasing order.
+  const int first_segment = locate_arc(path, min_base_arc_).segment;
+  const int last_segment = locate_arc(path, max_tip_arc_).segment;
+  const double chunk_length = std::max(reach, arm_.link_length);
+  intervals_.clear();
+  for (int begin = first_segment; begin <= last_segment;) {
+    int end = begin + 1;  // segments [begin, end)
+    while (end <= last_segment && path.arc[end + 1] - path.arc[begin] <= chunk_length) ++end;
+    Vec3 lo = path.points[begin], hi = lo;
+    for (int k = begin + 1; k <= end; ++k) {
+      lo = lo.cwiseMin(path.points[k]);
+      hi = hi.cwiseMax(path.points[k]);
+    }
+    candidates_.clear();
+    world_->query_box(lo.array() - reach, hi.array() + reach, &candidates_);
+    for (const int o : candidates_) {
+      const BoundingSphere& bound = world_->bound(o);
+      for (int j = begin; j < end; ++j) {
+        const double gap = segment_point_distance(path.points[j], path.points[j + 1], bound.center) - bound.radius;
+        if (gap > reach) continue;
+        const int open = last_interval_[o];
+        if (open >= 0 && last_segment_[o] == j - 1) {
+          intervals_[open].arc_hi = path.arc[j + 1];
+          intervals_[open].lower_bound = std::min(intervals_[open].lower_bound, gap);
+        } else {
+          last_interval_[o] = static_cast<int>(intervals_.size());
+          intervals_.push_back({o, path.arc[j], path.arc[j + 1], gap});
+        }
+        last_segment_[o] = j;
+      }
+    }
+    begin = end;
+  }
+  // (5) Nearest first: an interval's lower bound is min over its segments of dist(segment,
+  // bounding centre) - bounding radius - delta_max - inflation; by (1) and the 1-Lipschitz signed
+  // distance every link checked for it has at least that clearance or more than the slack. Once
+  // the bound reaches the smallest clearance found, no remaining interval can lower it. (Mesh
+  // penetration depths come from FCL's EPA and are not bounded this way: meshes always run.)
+  for (Interval& interval : intervals_) {
+    last_interval_[interval.obstacle] = -1;
+    interval.lower_bound = obstacles[interval.obstacle].type == ObstacleType::Mesh
+                               ? -std::numeric_limits<double>::infinity()
+                               : interval.lower_bound - max_chord_deviation_ - inflation;
+  }
+  std::sort(intervals_.begin(), intervals_.end(),
+            [](const Interval& a, const Interval& b) { return a.lower_bound < b.lower_bound; });
+
+  // Exact clearance of every link whose arc span meets an interval of the obstacle.
+  double found = std::numeric_limits<double>::infinity();
+  for (const Interval& interval : intervals_) {
+    if (interval.lower_bound >= found) break;
+    const Obstacle& obstacle = obstacles[interval.obstacle];
+    const bool sphere = obstacle.type == ObstacleType::Sphere;
+    for (int p = 0; p < poses; ++p) {
+      const double* arc = &arcs_[p * stride];
+      if (arc[n] < interval.arc_lo || arc[0] > interval.arc_hi) continue;
+      const Vec3* joint = &joints_[p * stride];
+      int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
+      for (; i < n && arc[i] <= interval.arc_hi; ++i) {
+        const double clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
+                                        : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+        ++out->clearance_checks;
+        if (clearance < found) found = clearance;
+        if (clearance < out->min_clearance) {
+          out->min_clearance = clearance;
+          out->clearance_step = p;
+          out->clearance_link = i;
+          out->clearance_obstacle_id = obstacle.id;
+        }
+      }
+    }
+  }
+  return found;
+}
+
+void PathEvaluator::measure_clearance_brute_force(PathEvaluation* out) const {
+  const int n = arm_.num_links, poses = out->num_poses;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  for (int o = 0; o < world_->num_obstacles(); ++o)
+    for (int p = 0; p < poses; ++p)
+      for (int i = 0; i < n; ++i) {
+        const double clearance = world_->link_clearance(joints_[p * stride + i], joints_[p * stride + i + 1], o);
+        ++out->clearance_checks;
+        if (clearance < out->min_clearance) {
+          out->min_clearance = clearance;
+          out->clearance_step = p;
+          out->clearance_link = i;
+          out->clearance_obstacle_id = world_->obstacles()[o].id;
+        }
+      }
+}
+
+}  // namespace snakeplan

@@ -1,0 +1,201 @@
+// The planner: swarm search on the stops, dense re-check of every would-be global best.
+#include "snakeplan/planner.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+Fitness to_fitness(const PathEvaluation& e) {
+  if (e.status != Status::Ok) return Fitness{};
+  return Fitness{e.max_theta, e.violation};
+}
+
+// Time step of evaluation pose p, for messages.
+std::string step_text(int pose, int substeps) {
+  if (pose < 0) return "no step";
+  if (substeps <= 1 || pose % substeps == 0) return "at step " + detail::str(pose / std::max(1, substeps));
+  return "at step " + detail::str(static_cast<double>(pose) / substeps);
+}
+
+}  // namespace
+
+PsoOptions default_planner_pso() {
+  // Constriction converges to a lower J than the paper's constant inertia on both of the
+  // paper's cases at a similar cost to the first feasible path (benchmarks/bench_planner.py).
+  PsoOptions o;
+  o.variant = PsoVariant::Constriction;
+  o.c1 = o.c2 = 2.05;
+  return o;
+}
+
+Outcome validate(const PlannerOptions& o) {
+  using detail::str;
+  if (Outcome ok = validate(o.pso); !ok.ok()) return ok;
+  const int init = static_cast<int>(o.initializer);
+  if (init < 0 || init > 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "initializer is not a known Initializer (got " + str(init) + ")");
+  if (!(o.seeded_fraction >= 0.0 && o.seeded_fraction <= 1.0))
+    return Outcome::error(Status::ErrorInvalidParameter, "seeded_fraction must be in [0, 1] (got " + str(o.seeded_fraction) + ")");
+  if (o.dense_substeps < 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "dense_substeps must be >= 1 (got " + str(o.dense_substeps) + ")");
+  if (!std::isfinite(o.search_margin) || o.search_margin < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "search_margin must be finite and >= 0 (got " + str(o.search_margin) + ")");
+  if (o.max_dense_per_iteration < 0)
+    return Outcome::error(Status::ErrorInvalidParameter, "max_dense_per_iteration must be >= 0 (got " +
+                                                             str(o.max_dense_per_iteration) + ")");
+  if (!std::isfinite(o.refine_min_improvement) || o.refine_min_improvement < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "refine_min_improvement must be finite and >= 0 (got " +
+                                                             str(o.refine_min_improvement) + ")");
+  if (!std::isfinite(o.period) || o.period <= 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "period must be finite and > 0 (got " + str(o.period) + ")");
+  return Outcome::success();
+}
+
+Outcome validate(const PlanProblem& p) {
+  if (Outcome ok = validate(p.manipulator); !ok.ok()) return ok;
+  if (Outcome ok = validate(p.tank); !ok.ok()) return ok;
+  for (const Obstacle& obstacle : p.obstacles)
+    if (Outcome ok = validate(obstacle); !ok.ok()) return ok;
+  if (!std::isfinite(p.safety_margin) || p.safety_margin < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter,
+                          "safety_margin must be finite and >= 0 (got " + detail::str(p.safety_margin) + ")");
+  if (Outcome ok = validate(p.map); !ok.ok()) return ok;
+  if (p.guide.portions_per_segment < 1)
+    return Outcome::error(Status::ErrorInvalidPortions, "guide.portions_per_segment must be >= 1 (got " +
+                                                            detail::str(p.guide.portions_per_segment) + ")");
+  return Outcome::success();
+}
+
+std::string infeasibility_reason(const PathEvaluation& e, const Manipulator& arm, int substeps) {
+  using detail::str;
+  if (e.feasible) return {};
+  if (e.status != Status::Ok) return std::string("the path cannot be evaluated: ") + e.message;
+  std::string reason;
+  auto add = [&reason](const std::string& part) { reason += (reason.empty() ? "" : "; ") + part; };
+  if (!(e.max_theta < arm.theta_max))
+    add("bending angle " + str(rad_to_deg(e.max_theta)) + " deg at joint " + str(e.max_theta_joint) + " (" +
+        step_text(e.max_theta_step, substeps) + ") reaches theta_max " + str(rad_to_deg(arm.theta_max)) + " deg");
+  if (!(e.min_clearance > 0.0))
+    add("link " + str(e.clearance_link) + " enters the envelope of obstacle " + str(e.clearance_obstacle_id) +
+        " by " + str(-e.min_clearance) + " (" + step_text(e.clearance_step, substeps) + ")");
+  if (e.workspace_violation > 0.0)
+    add("link " + str(e.workspace_link) + " leaves the tank by " + str(e.workspace_violation) + " (" +
+        step_text(e.workspace_step, substeps) + ")");
+  if (e.entrance_violation > 0.0)
+    add("link " + str(e.entrance_link) + " misses the entrance hole by " + str(e.entrance_violation) + " (" +
+        step_text(e.entrance_step, substeps) + ")");
+  if (e.feed_excess > 0.0)
+    add("the base would rise " + str(e.max_base_s) + ", beyond the feed limit " + str(arm.effective_feed_limit()) +
+        " (the path is too long for the arm)");
+  if (reason.empty()) reason = "constraint violation " + str(e.violation);
+  return reason;
+}
+
+Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMap& map, const GuideOptions& guide,
+             const PlannerOptions& options, const PsoProgressCallback& progress, PlanResult* out) {
+  using detail::str;
+  if (out == nullptr) return Outcome::error(Status::ErrorInvalidParameter, "out must not be null");
+  if (Outcome ok = validate(arm); !ok.ok()) return ok;
+  if (Outcome ok = validate(options); !ok.ok()) return ok;
+  if (Outcome ok = validate(map); !ok.ok()) return ok;
+  if (std::abs(world.link_radius() - 0.5 * arm.diameter) > 1e-12 * arm.diameter)
+    return Outcome::error(Status::ErrorInvalidParameter, "world.link_radius " + str(world.link_radius()) +
+                                                             " does not match manipulator.diameter / 2 = " +
+                                                             str(0.5 * arm.diameter));
+
+  // The search may demand extra clearance; the dense re-check always uses the true world.
+  CollisionWorld inflated;
+  const CollisionWorld* search_world = &world;
+  if (options.search_margin > 0.0) {
+    if (Outcome ok = CollisionWorld::build(world.tank(), world.obstacles(), world.link_radius(),
+                                           world.safety_margin() + options.search_margin, &inflated);
+        !ok.ok())
+      return ok;
+    search_world = &inflated;
+  }
+  const int threads = options.pso.threads;
+  std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, EvaluationOptions{1}));
+  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, EvaluationOptions{options.dense_substeps}));
+  if (!search.front().setup().ok()) return search.front().setup();
+  if (!dense.front().setup().ok()) return dense.front().setup();
+  std::vector<BezierChain> scratch(threads);
+
+  PsoProblem problem;
+  problem.lower = map.lower;
+  problem.upper = map.upper;
+  problem.objective = [&](const double* x, int worker) {
+    apply(map, x, &scratch[worker]);
+    return to_fitness(search[worker].evaluate(scratch[worker]));
+  };
+  problem.refine = [&](const double* x, int worker) {
+    apply(map, x, &scratch[worker]);
+    return to_fitness(dense[worker].evaluate(scratch[worker]));
+  };
+  problem.refine_min_improvement = options.refine_min_improvement;
+  problem.max_refinements_per_iteration = options.max_dense_per_iteration;
+  const std::vector<std::vector<double>> arches = arch_guesses(map, world.tank(), guide.rail_direction, 15);
+  if (options.initializer == Initializer::Arches) {
+    const int seeded = static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size));
+    problem.initial_positions.assign(arches.begin(), arches.begin() + std::min<size_t>(seeded, arches.size()));
+  }
+
+  PsoResult found;
+  if (Outcome ok = minimize_pso(problem, options.pso, progress, &found); !ok.ok()) return ok;
+
+  PlanResult r;
+  r.decision = found.best_position;
+  apply(map, r.decision.data(), &r.chain);
+  r.evaluation = dense.front().evaluate(r.chain);
+  r.feasible = r.evaluation.feasible;
+  r.reason = infeasibility_reason(r.evaluation, arm, options.dense_substeps);
+  if (Outcome ok = compute_motion(r.chain, arm, guide, options.period, &r.path, &r.motion); !ok.ok() && r.reason.empty()) {
+    r.feasible = false;
+    r.reason = "no motion: " + ok.message;
+  }
+  if (!r.feasible && found.stop_reason == PsoStopReason::Requested)
+    r.reason = "stopped by the caller before a feasible path was found; best attempt: " + r.reason;
+
+  if (!arches.empty()) {
+    apply(map, arches.front().data(), &r.initial_chain);
+    r.initial_evaluation = dense.front().evaluate(r.initial_chain);
+    GuidePath initial_path;
+    if (!compute_motion(r.initial_chain, arm, guide, options.period, &initial_path, &r.initial_motion).ok())
+      r.initial_motion = Motion{};
+  }
+
+  r.history_objective.reserve(found.history.size());
+  r.history_violation.reserve(found.history.size());
+  for (const Fitness& f : found.history) {
+    r.history_objective.push_back(f.objective);
+    r.history_violation.push_back(f.violation);
+  }
+  r.evaluations = found.evaluations;
+  r.dense_evaluations = found.refinements;
+  r.evaluations_to_first_feasible = found.evaluations_to_first_feasible;
+  r.iterations = found.iterations;
+  r.restarts = found.restarts;
+  r.time_to_first_feasible_s = found.time_to_first_feasible_s;
+  r.total_time_s = found.total_time_s;
+  r.seed = options.pso.seed;
+  r.threads = threads;
+  r.stop_reason = found.stop_reason;
+  *out = std::move(r);
+  return Outcome::success();
+}
+
+Outcome plan(const PlanProblem& problem, const PlannerOptions& options, const PsoProgressCallback& progress,
+             PlanResult* out) {
+  if (Outcome ok = validate(problem); !ok.ok()) return ok;
+  CollisionWorld world;
+  if (Outcome ok = CollisionWorld::build(problem.tank, problem.obstacles, 0.5 * problem.manipulator.diameter,
+                                         problem.safety_margin, &world);
+      !ok.ok())
+    return ok;
+  return plan(problem.manipulator, world, problem.map, problem.guide, options, progress, out);
+}
+
+}  // namespace snakeplan

@@ -1,0 +1,89 @@
+// Arch-shaped initial guesses: up from a segment's start, over at some height, down to its end.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "snakeplan/planner.hpp"
+
+namespace snakeplan {
+namespace {
+
+// One arch, in units of the segment's horizontal span L: legs of length `leg` * L leaving the
+// start at `depart` degrees from the rail direction (toward the end) and reaching the end at
+// `arrive` degrees; the middle `height` * L above the ends' mean height, bowed sideways by
+// `bow` * L. Leaving tilted, not straight up, clears an obstacle right above the hole.
+struct ArchShape {
+  double leg, depart_deg, height, arrive_deg, bow;
+};
+
+// Ordered so that the first guesses are the most generally useful (tilted departure, long legs,
+// high middle); later ones add variety (height, tilt, sideways bow, vertical legs).
+constexpr std::array<ArchShape, 15> kShapes = {{
+    {0.5, 20, 0.55, 20, 0.0},  {0.4, 20, 0.7, 0, 0.0},     {0.5, 20, 0.4, 40, 0.0},
+    {0.3, 20, 0.7, 20, 0.0},   {0.4, 35, 0.55, 20, 0.0},   {0.5, 20, 0.55, 20, 0.2},
+    {0.5, 20, 0.55, 20, -0.2}, {0.4, 10, 0.4, 20, 0.0},    {0.3, 35, 0.4, 40, 0.0},
+    {0.5, 50, 0.25, 40, 0.0},  {0.4, 20, 0.55, 40, 0.35},  {0.4, 20, 0.55, 40, -0.35},
+    {0.25, 20, 0.3, 20, 0.0},  {0.6, 20, 0.7, 20, 0.0},    {0.4, 0, 0.55, 0, 0.0},
+}};
+
+BezierCurve arch(const Vec3& start, const Vec3& end, int order, const ArchShape& shape, const Vec3& up,
+                 double min_span) {
+  const Vec3 chord = end - start;
+  Vec3 along = chord - chord.dot(up) * up;  // horizontal direction start -> end
+  const double span = std::max(along.norm(), min_span);
+  along = along.norm() > 1e-9 ? along.normalized() : up.unitOrthogonal();
+  const Vec3 across = up.cross(along);
+  const double rad = kPi / 180.0;
+  const Vec3 first = start + shape.leg * span * (std::cos(shape.depart_deg * rad) * up + std::sin(shape.depart_deg * rad) * along);
+  const Vec3 last = end + shape.leg * span * (std::cos(shape.arrive_deg * rad) * up - std::sin(shape.arrive_deg * rad) * along);
+  const double top = 0.5 * (start + end).dot(up) + shape.height * span;
+
+  BezierCurve curve;
+  curve.control_points.resize(order + 1);
+  curve.control_points.front() = start;
+  curve.control_points.back() = end;
+  for (int i = 1; i < order; ++i) {
+    const double t = static_cast<double>(i) / order;
+    Vec3 p;
+    if (order == 2) {
+      p = 0.5 * (start + end) + (top - 0.5 * (start + end).dot(up)) * up;
+    } else if (i == 1) {
+      p = first;
+    } else if (i == order - 1) {
+      p = last;
+    } else {  // between the legs, lifted to the top height
+      const double u = static_cast<double>(i - 1) / (order - 2);
+      p = first + u * (last - first);
+      p += std::max(0.0, top - p.dot(up)) * up;
+    }
+    curve.control_points[i] = p + shape.bow * span * 4.0 * t * (1.0 - t) * across;
+  }
+  return curve;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> arch_guesses(const AffineMap& map, const Tank& tank, const Vec3& rail_direction,
+                                              int count) {
+  std::vector<std::vector<double>> guesses;
+  if (count <= 0 || !validate(map).ok()) return guesses;
+  std::vector<double> middle(map.dimension());
+  for (int j = 0; j < map.dimension(); ++j) middle[j] = 0.5 * (map.lower[j] + map.upper[j]);
+  BezierChain ends;
+  apply(map, middle.data(), &ends);  // the segment ends, fixed in any sensible map
+
+  const Vec3 up = rail_direction.norm() > 1e-12 ? rail_direction.normalized() : Vec3::UnitZ();
+  const double box_height = std::abs((tank.max_corner - tank.min_corner).dot(up));
+  count = std::min<int>(count, kShapes.size());
+  for (int g = 0; g < count; ++g) {
+    BezierChain chain;
+    for (const BezierCurve& segment : ends.segments)
+      chain.segments.push_back(arch(segment.control_points.front(), segment.control_points.back(), map.order,
+                                    kShapes[g], up, 0.5 * box_height));
+    guesses.push_back(fit_decision_vector(map, chain));  // clamped into the bounds
+  }
+  return guesses;
+}
+
+}  // namespace snakeplan

@@ -1,0 +1,87 @@
+#include <algorithm>
+#include <cmath>
+
+#include "snakeplan/world.hpp"
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+using detail::str;
+
+Outcome bad(Status status, const std::string& what) { return Outcome::error(status, "tank." + what); }
+
+double outside_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+}
+
+double off_axis(const Vec3& p, const Vec3& origin, const Vec3& axis) {
+  const Vec3 v = p - origin;
+  return (v - v.dot(axis) * axis).norm();
+}
+
+}  // namespace
+
+Outcome validate(const Tank& tank) {
+  const char* axis[] = {"x", "y", "z"};
+  if (!detail::finite(tank.min_corner)) return bad(Status::ErrorNonFinite, "min_corner is not finite");
+  if (!detail::finite(tank.max_corner)) return bad(Status::ErrorNonFinite, "max_corner is not finite");
+  if (!detail::finite(tank.entrance)) return bad(Status::ErrorNonFinite, "entrance is not finite");
+  for (int c = 0; c < 3; ++c)
+    if (!(tank.max_corner[c] > tank.min_corner[c]))
+      return bad(Status::ErrorInvalidWorkspace, std::string("max_corner.") + axis[c] + " (" + str(tank.max_corner[c]) +
+                                                    ") must be > min_corner." + axis[c] + " (" + str(tank.min_corner[c]) +
+                                                    "): the tank box is empty or inverted");
+  if (!std::isfinite(tank.entrance_diameter)) return bad(Status::ErrorNonFinite, "entrance_diameter is not finite");
+  if (!(tank.entrance_diameter > 0.0))
+    return bad(Status::ErrorInvalidWorkspace, "entrance_diameter must be > 0 (got " + str(tank.entrance_diameter) + ")");
+  if (!std::isfinite(tank.wall_clearance)) return bad(Status::ErrorNonFinite, "wall_clearance is not finite");
+  if (tank.wall_clearance < 0.0)
+    return bad(Status::ErrorInvalidWorkspace, "wall_clearance must be >= 0 (got " + str(tank.wall_clearance) + ")");
+  const Vec3 extent = tank.max_corner - tank.min_corner;
+  if (2.0 * tank.wall_clearance >= std::min(extent.x(), extent.y()) || tank.wall_clearance >= extent.z())
+    return bad(Status::ErrorInvalidWorkspace, "wall_clearance " + str(tank.wall_clearance) + " leaves no room in a tank of " +
+                                                  str(extent) + "");
+  const double floor_tolerance = 1e-9 * std::max(1.0, extent.maxCoeff());
+  if (std::abs(tank.entrance.z() - tank.min_corner.z()) > floor_tolerance)
+    return bad(Status::ErrorInvalidWorkspace, "entrance " + str(tank.entrance) + " must lie on the floor z = " +
+                                                  str(tank.min_corner.z()));
+  const double r = tank.entrance_radius();
+  for (int c = 0; c < 2; ++c)
+    if (tank.entrance[c] - r < tank.min_corner[c] || tank.entrance[c] + r > tank.max_corner[c])
+      return bad(Status::ErrorInvalidWorkspace, "entrance hole (centre " + str(tank.entrance) + ", radius " + str(r) +
+                                                    ") must lie within the floor along " + axis[c]);
+  return Outcome::success();
+}
+
+ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, const Vec3& rail_direction,
+                                          const Vec3& a, const Vec3& b) noexcept {
+  const double floor = tank.min_corner.z(), c = tank.wall_clearance;
+  const Vec3 lo(tank.min_corner.x() + c, tank.min_corner.y() + c, floor);
+  const Vec3 hi(tank.max_corner.x() - c, tank.max_corner.y() - c, tank.max_corner.z() - c);
+  const double allowed = tank.entrance_radius() - link_radius;
+  ContainmentExcess out;
+  const bool a_below = a.z() < floor, b_below = b.z() < floor;
+  if (!a_below && !b_below) {
+    out.workspace = std::max(outside_box(a, lo, hi), outside_box(b, lo, hi));
+    return out;
+  }
+  if (a_below && b_below) {
+    out.entrance = std::max(0.0, std::max(off_axis(a, tank.entrance, rail_direction),
+                                          off_axis(b, tank.entrance, rail_direction)) - allowed);
+    return out;
+  }
+  // The link crosses the floor plane: split it at the crossing point.
+  const Vec3& below = a_below ? a : b;
+  const Vec3& above = a_below ? b : a;
+  const double t = (floor - below.z()) / (above.z() - below.z());
+  Vec3 crossing = below + t * (above - below);
+  crossing.z() = floor;
+  out.workspace = std::max(outside_box(above, lo, hi), outside_box(crossing, lo, hi));
+  const double radial = std::max({(crossing - tank.entrance).norm(), off_axis(below, tank.entrance, rail_direction),
+                                  off_axis(crossing, tank.entrance, rail_direction)});
+  out.entrance = std::max(0.0, radial - allowed);
+  return out;
+}
+
+}  // namespace snakeplan

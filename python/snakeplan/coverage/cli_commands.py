@@ -1,0 +1,143 @@
+"""The ``snakeplan coverage`` and ``snakeplan sweep`` commands (registered in snakeplan.cli).
+
+Exit codes: 0 when every plan ran (unreached targets are results), 1 when some plan ended in
+a planner error, 2 on bad input."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+from rich.console import Console
+from rich.table import Table
+
+from snakeplan.coverage.grid import SURFACE_GROUPS, SURFACES
+from snakeplan.coverage.ranges import parse_range
+
+SURFACE_HELP = f"{', '.join(SURFACE_GROUPS)} or surface names ({', '.join(SURFACES[1:5])}), comma-separated"
+
+
+def _execution_options(command):
+    options = [
+        click.option("--seed", type=int, default=None, help="Base seed (default: the scenario's); each target's seed derives from it and the target's coordinates."),
+        click.option("--workers", type=click.IntRange(min=1), default=None, help="Local worker processes (default: all cores); each plans with one thread."),
+        click.option("--scheduler", metavar="ADDRESS", default=None, help="Run on the Dask distributed cluster at ADDRESS (e.g. tcp://10.0.0.5:8786) instead of local processes."),
+        click.option("--swarm-size", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.swarm_size."),
+        click.option("--iterations", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.iterations."),
+        click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="Override the scenario's planner.stop."),
+        click.option("--verify", is_flag=True, help="Count a plan as reaching its target only if `snakeplan verify`'s independent re-check also passes it (about 0.4 s more per reached target)."),
+        click.option("--progress/--no-progress", default=True, show_default=True, help="Progress bar with ETA on stderr."),
+        click.option("--out", type=click.Path(file_okay=False, path_type=Path), required=True, help="Output directory; rerunning into it resumes from the results already there."),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def _fail(error: Exception) -> None:
+    click.echo(f"error: {error}", err=True)
+    sys.exit(2)
+
+
+def _interrupted(out: Path) -> None:
+    click.echo(f"interrupted: the plans finished so far are kept in {out}; run the same command again to resume",
+               err=True)
+    sys.exit(130)
+
+
+@click.command("coverage")
+@click.argument("scenario")
+@click.option("--grid", "spacing", type=float, default=5.0, show_default=True, help="Grid spacing (scenario units): one target per cell of this side.")
+@click.option("--surface", default="floor", show_default=True, help=SURFACE_HELP)
+@click.option("--standoff", type=float, default=0.0, show_default=True, help="Targets this far inside the surfaces.")
+@click.option("--links", "num_links", type=click.IntRange(min=1), default=None, help="Override manipulator.num_links.")
+@click.option("--length", "link_length", type=float, default=None, help="Override manipulator.link_length.")
+@click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
+@_execution_options
+def coverage_command(scenario, spacing, surface, standoff, num_links, link_length, theta_max_deg, seed, workers,
+                     scheduler, swarm_size, iterations, stop, verify, progress, out):
+    """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
+    file); write coverage.json, coverage.csv and coverage_map.png into --out."""
+    from snakeplan.coverage.api import coverage, prepare_scenario
+    from snakeplan.coverage.tasks import Design
+
+    try:
+        base = prepare_scenario(scenario)
+        arm = base.manipulator
+        design = Design(num_links or arm.num_links, link_length if link_length is not None else arm.link_length,
+                        theta_max_deg if theta_max_deg is not None else arm.theta_max_deg)
+        result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
+                          swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
+                          scheduler=scheduler, out=out, progress=progress)
+    except ValueError as error:
+        _fail(error)
+    except KeyboardInterrupt:
+        _interrupted(out)
+    table = Table(title=f"coverage of {base.name} ({design.num_links} x {design.link_length:g}, "
+                        f"theta_max {design.theta_max_deg:g} deg, grid {spacing:g})")
+    for column in ("surface", "cells", "targets", "reached", "share of targets", "share of surface", "errors"):
+        table.add_column(column, justify="left" if column == "surface" else "right")
+    for name, row in result.summary.items():
+        table.add_row(name, str(row["cells"]), str(row["targets"]), str(row["reached"]),
+                      f"{100 * row['share_of_targets']:.1f} %", f"{100 * row['share_of_surface']:.1f} %", str(row["errors"]))
+    console = Console(highlight=False, soft_wrap=True, markup=False)
+    console.print(table)
+    console.print(f"wrote {out / 'coverage.json'}, {out / 'coverage.csv'}, {out / 'coverage_map.png'}")
+    if result.summary["total"]["errors"]:
+        click.echo(f"{result.summary['total']['errors']} plans ended in an error (see the reason column of "
+                   "coverage.csv)", err=True)
+        sys.exit(1)
+
+
+@click.command("sweep")
+@click.argument("scenario")
+@click.option("--links", default="12:16", show_default=True, help="Module counts: start:stop[:step] (inclusive), values or a comma-separated mix.")
+@click.option("--length", "lengths", default="5:9:1", show_default=True, help="Link lengths: start:stop[:step] (inclusive).")
+@click.option("--theta-max", "thetas", default="30:60:5", show_default=True, help="Bend limits in degrees: start:stop[:step] (inclusive).")
+@click.option("--grid", "spacing", type=float, default=None, help="Plan to a coverage grid of this spacing instead of the scenario's targets.")
+@click.option("--surface", default="floor", show_default=True, help=f"With --grid: {SURFACE_HELP}")
+@click.option("--standoff", type=float, default=0.0, show_default=True, help="With --grid: targets this far inside the surfaces.")
+@_execution_options
+def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, seed, workers, scheduler,
+                  swarm_size, iterations, stop, verify, progress, out):
+    """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
+    of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
+    sweep_plans.csv and sweep_map.png into --out."""
+    from snakeplan.coverage.design_sweep import sweep
+
+    try:
+        result = sweep(scenario, links=parse_range(links, int, "--links"),
+                       link_lengths=parse_range(lengths, float, "--length"),
+                       theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface,
+                       standoff=standoff, seed=seed, swarm_size=swarm_size, iterations=iterations, stop=stop,
+                       verify=verify, workers=workers, scheduler=scheduler, out=out, progress=progress)
+    except ValueError as error:
+        _fail(error)
+    except KeyboardInterrupt:
+        _interrupted(out)
+    count = len(result.targets)
+    table = Table(title=f"sweep of {result.metadata['scenario']['name']}: {count} target{'s' if count != 1 else ''} "
+                        "per design")
+    for column in ("links", "link length", "arm", "theta_max", "reached", "share", "median max theta"):
+        table.add_column(column, justify="right")
+    for row in result.designs:
+        table.add_row(str(row["num_links"]), f"{row['link_length']:g}", f"{row['arm_length']:g}",
+                      f"{row['theta_max_deg']:g}", f"{row['reached']}/{row['targets']}", f"{100 * row['share']:.0f} %",
+                      "-" if row["median_max_theta_deg"] != row["median_max_theta_deg"] else f"{row['median_max_theta_deg']:.1f}")
+    console = Console(highlight=False, soft_wrap=True, markup=False)
+    console.print(table)
+    best = result.smallest
+    console.print("smallest design reaching every target: " + (
+        f"{best.num_links} modules x {best.link_length:g} (arm {best.arm_length:g}), theta_max {best.theta_max_deg:g} deg"
+        if best else "none of these designs reaches every target"))
+    console.print(f"wrote {out / 'sweep.json'}, {out / 'sweep.csv'}, {out / 'sweep_plans.csv'}, {out / 'sweep_map.png'}")
+    errors = int(result.designs["errors"].sum())
+    if errors:
+        click.echo(f"{errors} plans ended in an error (see the reason column of sweep_plans.csv)", err=True)
+        sys.exit(1)
+
+
+def register_commands(group: click.Group) -> None:
+    """Adds ``coverage`` and ``sweep`` to the ``snakeplan`` command group."""
+    group.add_command(coverage_command)
+    group.add_command(sweep_command)

@@ -1,0 +1,113 @@
+"""One coverage task = (scenario as a plain dict, target, design, seed), and the pure function that
+runs its single-target plan in a worker with one planner thread and returns a plain dict.
+
+Tasks and results are plain data so they travel to a process pool or a Dask cluster unchanged.
+A task's seed depends only on the base seed and the target's coordinates (not on its position in
+the grid, nor on the design): the same target gets the same random stream in every run and in
+every design of a sweep, so designs are compared on common random numbers.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from snakeplan.coverage.scenario_dict import plan_metrics
+
+TIMING_FIELDS = ("time_s", "cpu_s", "plan_time_s")
+STATUS_FEASIBLE, STATUS_INFEASIBLE, STATUS_ERROR = "feasible", "infeasible", "error"
+
+
+@dataclass(frozen=True, order=True)
+class Design:
+    """The design variables of a sweep (Table 1 of the paper); the rest comes from the scenario."""
+
+    num_links: int
+    link_length: float
+    theta_max_deg: float
+
+    @property
+    def arm_length(self) -> float:
+        return self.num_links * self.link_length
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"num_links": self.num_links, "link_length": self.link_length, "theta_max_deg": self.theta_max_deg}
+
+
+@dataclass(frozen=True)
+class PlanTask:
+    index: int
+    scenario: Mapping[str, Any]
+    target: tuple[float, float, float]
+    design: Design | None
+    seed: int
+    key: str  # identifies the task's inputs across runs (resume matches on it)
+    verify: bool = False  # re-check a feasible plan with snakeplan.verify before counting it reached
+
+
+def _quantised(value: float) -> str:
+    return f"{round(float(value), 6) + 0.0:.6f}"  # + 0.0 turns -0.0 into 0.0
+
+
+def target_seed(base_seed: int, target: Sequence[float]) -> int:
+    """A 63-bit seed from the base seed and the target's coordinates (rounded to 1e-6)."""
+    text = "|".join([str(int(base_seed)), *(_quantised(c) for c in target)])
+    return int.from_bytes(hashlib.blake2b(text.encode(), digest_size=8).digest(), "little") >> 1
+
+
+def fingerprint(data: Any) -> str:
+    """A short stable hash of JSON-able data."""
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def build_tasks(scenario: Mapping[str, Any], targets: Iterable[Sequence[float]],
+                designs: Sequence[Design | None], base_seed: int, verify: bool = False) -> list[PlanTask]:
+    """Tasks for every design x target, design-major, indexed in that order."""
+    scenario_print = fingerprint(scenario)
+    points = [tuple(float(c) for c in target) for target in targets]
+    seeds = [target_seed(base_seed, target) for target in points]
+    tasks = []
+    for design in designs:
+        design_dict = design.as_dict() if design else None
+        for target, seed in zip(points, seeds):
+            key = fingerprint([scenario_print, [_quantised(c) for c in target], design_dict, seed, verify])
+            tasks.append(PlanTask(len(tasks), scenario, target, design, seed, key, verify))
+    return tasks
+
+
+def _finite_or_none(value: Any) -> float | None:
+    return float(value) if value is not None and math.isfinite(float(value)) else None
+
+
+def run_task(task: PlanTask) -> dict[str, Any]:
+    """Plans to the task's target with one thread. An unreachable target is a result; an error in
+    the planner is recorded as status "error" (one bad task must not end a long sweep)."""
+    start, cpu_start = time.perf_counter(), time.process_time()
+    row: dict[str, Any] = {"key": task.key, "index": task.index, "target": list(task.target), "seed": task.seed}
+    if task.design is not None:
+        row.update(task.design.as_dict())
+    try:
+        metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify)
+        row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,
+                   feasible=bool(metrics["feasible"]),
+                   max_theta_deg=_finite_or_none(metrics["max_theta_deg"]),
+                   min_clearance=_finite_or_none(metrics["min_clearance"]),
+                   evaluations=int(metrics["evaluations"]), reason=str(metrics["reason"]),
+                   verified=metrics.get("verified"), plan_time_s=float(metrics["total_time_s"]))
+    except Exception as error:  # noqa: BLE001 - recorded in the result and reported by the caller
+        row.update(status=STATUS_ERROR, feasible=False, max_theta_deg=None, min_clearance=None,
+                   evaluations=0, verified=None, reason=f"{type(error).__name__}: {error}", plan_time_s=None)
+    row["time_s"] = time.perf_counter() - start
+    row["cpu_s"] = time.process_time() - cpu_start  # this process's CPU time: the plan runs on one thread
+    return row
+
+
+def run_batch(tasks: Sequence[PlanTask], function: Callable[[PlanTask], dict[str, Any]] = run_task) -> list[dict[str, Any]]:
+    """Runs tasks one after the other. Tasks of a batch share one scenario dict, which pickle
+    then sends once for the whole batch instead of once per task."""
+    return [function(task) for task in tasks]

@@ -1,0 +1,295 @@
+"""``snakeplan.plan``: plan a scenario with the C++ particle-swarm planner.
+
+The scenario's targets become a C1 Bezier chain expressed as an affine map (``chaining``); the
+swarm runs entirely in C++ (the GIL is released), calling ``progress`` between iterations from
+the calling thread. The result carries numpy arrays and converts to the plan.json dict.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+
+from snakeplan import _core
+from snakeplan.chaining import ChainMap, chain_map
+from snakeplan.plan_io import FORMAT, VERSION, write_plan
+from snakeplan.scenario import Scenario, load_scenario
+
+
+@dataclass(frozen=True)
+class Progress:
+    """What the progress callback sees after the initial swarm and after each iteration."""
+
+    iteration: int
+    iterations: int            # the budget
+    evaluations: int
+    best_objective_deg: float  # best J so far (largest bending angle of the best path)
+    violation: float           # its total constraint violation (0 = feasible at the stops)
+    feasible: bool             # a feasible global best has been found
+    elapsed_s: float
+
+
+ProgressCallback = Callable[[Progress], Optional[bool]]
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A plan: the best path found, its motion and metrics. Angles in degrees."""
+
+    scenario: Scenario
+    feasible: bool
+    reason: str
+    segments: np.ndarray                 # (S, m + 1, 3) control points
+    path_points: np.ndarray              # (P, 3) guide polyline: rail start, entrance, samples
+    stops: np.ndarray                    # (T,) index of the tip's guide point per step
+    entrance_index: int
+    period: float
+    joints: np.ndarray                   # (T, n + 1, 3) base first
+    theta_deg: np.ndarray                # (T, n)
+    phi_relative_deg: np.ndarray         # (T, n)
+    phi_azimuth_deg: np.ndarray          # (T, n)
+    base_s: np.ndarray                   # (T,)
+    base_speed: np.ndarray               # (T,)
+    metrics: dict[str, Any]
+    optimizer: dict[str, Any]
+    history_objective_deg: np.ndarray
+    history_violation: np.ndarray
+    initial_segments: Optional[np.ndarray] = None
+    initial_theta_deg: Optional[np.ndarray] = None
+    decision: Optional[np.ndarray] = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def max_theta_deg(self) -> float:
+        return float(self.metrics["max_theta_deg"])
+
+    def to_dict(self) -> dict[str, Any]:
+        """The plan.json dict (see the README's table of fields)."""
+        s = self.scenario
+        arm, tank = s.manipulator, s.tank
+        return {
+            "format": FORMAT,
+            "version": VERSION,
+            "snakeplan_version": _core.__version__,
+            "scenario": {"name": s.name, "description": s.description, "source": s.source, "units": s.units,
+                         "planner": _planner_dict(s)},
+            "manipulator": {"num_links": arm.num_links, "link_length": arm.link_length, "diameter": arm.diameter,
+                            "theta_max_deg": arm.theta_max_deg, "feed_limit": arm.feed_limit or arm.arm_length,
+                            "sample_period": arm.sample_period},
+            "tank": {"min": list(tank.min), "max": list(tank.max), "entrance": list(tank.entrance),
+                     "entrance_diameter": tank.entrance_diameter, "wall_clearance": tank.wall_clearance},
+            "safety_margin": s.obstacles.safety_margin,
+            "obstacles": [o.as_dict() for o in s.obstacles.items],
+            "targets": [list(t) for t in s.targets.points],
+            "segments": self.segments,
+            "initial_segments": self.initial_segments,
+            "path": {"points": self.path_points, "stops": [int(k) for k in self.stops],
+                     "entrance_index": int(self.entrance_index)},
+            "motion": {"period": self.period, "joints": self.joints, "theta_deg": self.theta_deg,
+                       "phi_relative_deg": self.phi_relative_deg, "phi_azimuth_deg": self.phi_azimuth_deg,
+                       "base_s": self.base_s, "base_speed": self.base_speed},
+            "initial_motion": None if self.initial_theta_deg is None else {"theta_deg": self.initial_theta_deg},
+            "metrics": dict(self.metrics, feasible=bool(self.feasible), reason=self.reason),
+            "optimizer": self.optimizer,
+            "history": {"best_objective_deg": self.history_objective_deg, "violation": self.history_violation},
+        }
+
+    def save(self, path: Union[str, Path]) -> Path:
+        """Writes plan.json atomically."""
+        return write_plan(self.to_dict(), path)
+
+
+def _planner_dict(s: Scenario) -> dict[str, Any]:
+    return {name: getattr(s.planner, name) for name in s.planner.__dataclass_fields__}
+
+
+def scenario_map(s: Scenario) -> ChainMap:
+    """The scenario's chain as an affine map; free points bounded by the tank box (shrunk by
+    the wall clearance at the sides and ceiling)."""
+    shrink = s.tank.wall_clearance
+    low = np.asarray(s.tank.min) + np.array([shrink, shrink, 0.0])
+    high = np.asarray(s.tank.max) - shrink
+    return chain_map(s.tank.entrance, s.targets.points, s.planner.bezier_order, low, high,
+                     tangent_entry=s.planner.tangent_entry)
+
+
+def core_problem(s: Scenario) -> "_core.PlanProblem":
+    """The C++ PlanProblem of a scenario."""
+    arm = s.manipulator
+    manipulator = _core.Manipulator(num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
+                                    theta_max=math.radians(arm.theta_max_deg), feed_limit=arm.feed_limit)
+    tank = _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
+                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
+                      wall_clearance=s.tank.wall_clearance)
+    obstacles = [core_obstacle(o) for o in s.obstacles.items]
+    return _core.PlanProblem(manipulator=manipulator, tank=tank, obstacles=obstacles,
+                             safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
+                             portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
+
+
+def core_obstacle(o) -> "_core.Obstacle":
+    rotation = np.asarray(o.rotation, dtype=float)
+    center = np.asarray(o.center, dtype=float)
+    if o.type == "sphere":
+        return _core.Obstacle.sphere(o.id, center, o.radius)
+    if o.type == "box":
+        return _core.Obstacle.box(o.id, center, np.asarray(o.half_extents), rotation)
+    if o.type == "cylinder":
+        return _core.Obstacle.cylinder(o.id, center, o.radius, o.length, rotation)
+    if o.type == "capsule":
+        return _core.Obstacle.capsule(o.id, center, o.radius, o.length, rotation)
+    triangles = [tuple(int(v) for v in t) for t in np.asarray(o.triangles)]
+    return _core.Obstacle.mesh(o.id, np.asarray(o.vertices, dtype=float), triangles, center, rotation)
+
+
+def core_options(s: Scenario) -> "_core.PlannerOptions":
+    p = s.planner
+    options = _core.PlannerOptions()
+    if p.swarm_size is not None:
+        options.swarm_size = p.swarm_size
+    if p.iterations is not None:
+        options.max_iterations = p.iterations
+    options.stop = p.stop
+    options.seed = p.seed
+    options.threads = p.threads
+    options.dense_substeps = p.dense_substeps
+    options.initializer = p.initializer
+    options.search_margin = float(p.search_margin)
+    options.period = s.manipulator.sample_period
+    return options
+
+
+def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, threads: Optional[int] = None,
+         stop: Optional[str] = None, progress: Optional[ProgressCallback] = None, **overrides: Any) -> PlanResult:
+    """Plans ``scenario`` (a Scenario, a built-in name such as ``"paper-5.1"`` or a TOML path).
+
+    ``seed``, ``threads`` (0 = all cores) and ``stop`` (``"converged"`` or
+    ``"first-feasible"``) override the scenario's planner settings, as do other keyword
+    arguments naming planner settings (``swarm_size=...``, ``iterations=...``) or manipulator
+    fields (``theta_max_deg=...``, ``num_links=...``). ``progress(Progress)`` is called between
+    iterations; returning False stops the search (the best so far is returned).
+
+    An unreachable target is a result (``feasible`` False, ``reason``), not an error; bad input
+    raises ``ScenarioError`` / ``ValueError``.
+    """
+    s = load_scenario(scenario)
+    for name, value in (("seed", seed), ("threads", threads), ("stop", stop)):
+        if value is not None:
+            overrides[name] = value
+    if overrides:
+        s = s.with_overrides(**overrides)
+    problem = core_problem(s)
+    options = core_options(s)
+    budget = options.max_iterations
+
+    callback = None
+    if progress is not None:
+        def callback(p) -> bool:
+            keep_going = progress(Progress(iteration=p.iteration, iterations=budget, evaluations=p.evaluations,
+                                           best_objective_deg=math.degrees(p.best_objective), violation=p.best_violation,
+                                           feasible=p.found_feasible, elapsed_s=p.elapsed_s))
+            return keep_going is not False
+
+    result = _core.plan(problem, options, callback)
+    return _result(s, options, result)
+
+
+def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrides: Any) -> PlanResult:
+    """A plan for given control points (S, m + 1, 3), without optimising: the motion and the
+    dense evaluation of that path, as ``plan`` returns them (to check or replay a path from
+    elsewhere, e.g. another optimiser or an edited plan)."""
+    s = load_scenario(scenario)
+    if overrides:
+        s = s.with_overrides(**overrides)
+    segments = np.asarray(segments, dtype=float)
+    if segments.ndim != 3 or segments.shape[0] != len(s.targets.points) or segments.shape[2] != 3:
+        raise ValueError(f"segments must have shape ({len(s.targets.points)}, m + 1, 3), got {segments.shape}")
+    problem = core_problem(s)
+    arm = problem.manipulator
+    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    path = _core.build_guide_path(segments, arm, s.planner.portions_per_segment, s.planner.sampling, 0.0)
+    motion = _core.compute_motion(path, arm, s.manipulator.sample_period)
+    e = _core.evaluate_path(segments, arm, world, s.planner.portions_per_segment, s.planner.dense_substeps,
+                            s.planner.sampling, 0.0)
+    reason = "" if e.feasible else _reason(e, s)
+    metrics = _metrics(s, e)
+    metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,
+                   time_to_first_feasible_s=0.0 if e.feasible else None, stop_reason="given path")
+    return PlanResult(
+        scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, path_points=path.points,
+        stops=np.asarray(path.stops), entrance_index=path.entrance_index, period=motion.period, joints=motion.joints,
+        theta_deg=np.degrees(motion.theta), phi_relative_deg=np.degrees(motion.phi_relative),
+        phi_azimuth_deg=np.degrees(motion.phi_azimuth), base_s=motion.base_s, base_speed=motion.base_speed,
+        metrics=metrics, optimizer={"stop": "given path", "seed": None, "threads": 1},
+        history_objective_deg=np.array([math.degrees(e.max_theta)]), history_violation=np.array([e.violation]))
+
+
+def _reason(e, s: Scenario) -> str:
+    parts = []
+    if e.status != "ok" and e.message:
+        parts.append(e.message)
+    if math.degrees(e.max_theta) >= s.manipulator.theta_max_deg:
+        parts.append(f"bending angle {math.degrees(e.max_theta):.3f} deg reaches theta_max {s.manipulator.theta_max_deg:g} deg")
+    if e.min_clearance <= 0:
+        parts.append(f"a link enters the envelope of obstacle {e.clearance_obstacle_id} by {-e.min_clearance:.4g}")
+    if e.workspace_violation > 0:
+        parts.append(f"a link leaves the tank by {e.workspace_violation:.4g}")
+    if e.entrance_violation > 0:
+        parts.append(f"a link misses the entrance hole by {e.entrance_violation:.4g}")
+    if e.feed_excess > 0:
+        parts.append(f"the base would rise {e.feed_excess:.4g} beyond the feed limit")
+    return "; ".join(parts) or "not feasible"
+
+
+def _metrics(s: Scenario, e) -> dict[str, Any]:
+    substeps = s.planner.dense_substeps  # the dense evaluation numbers its poses step * substeps
+    period = s.manipulator.sample_period
+
+    def at_time(pose: int):
+        return None if pose < 0 else pose / substeps * period
+
+    return {
+        "max_theta_deg": math.degrees(e.max_theta),
+        "max_theta_pose": e.max_theta_step, "max_theta_time_s": at_time(e.max_theta_step),
+        "max_theta_joint": e.max_theta_joint,
+        "min_clearance": e.min_clearance,
+        "clearance_pose": e.clearance_step, "clearance_time_s": at_time(e.clearance_step),
+        "clearance_link": e.clearance_link, "clearance_obstacle_id": e.clearance_obstacle_id,
+        "workspace_violation": e.workspace_violation, "entrance_violation": e.entrance_violation,
+        "feed_excess": e.feed_excess, "max_base_s": e.max_base_s, "violation": e.violation,
+        "dense_substeps": substeps,
+    }
+
+
+def _result(s: Scenario, options, r) -> PlanResult:
+    metrics = _metrics(s, r.evaluation)
+    metrics.update({
+        "evaluations": r.evaluations, "dense_evaluations": r.dense_evaluations,
+        "evaluations_to_first_feasible": r.evaluations_to_first_feasible,
+        "iterations": r.iterations, "restarts": r.restarts,
+        "time_to_first_feasible_s": r.time_to_first_feasible_s if r.time_to_first_feasible_s >= 0 else None,
+        "total_time_s": r.total_time_s,
+        "stop_reason": r.stop_reason,
+    })
+    optimizer = {"swarm_size": options.swarm_size, "iterations": options.max_iterations, "seed": int(r.seed),
+                 "threads": int(r.threads), "stop": s.planner.stop, "initializer": options.initializer,
+                 "search_margin": options.search_margin,
+                 "variant": options.pso.variant, "inertia": options.pso.inertia, "c1": options.pso.c1, "c2": options.pso.c2,
+                 "iterations_run": r.iterations, "restarts": r.restarts, "stop_reason": r.stop_reason,
+                 "bezier_order": s.planner.bezier_order,
+                 "portions_per_segment": s.planner.portions_per_segment, "sampling": s.planner.sampling,
+                 "tangent_entry": s.planner.tangent_entry, "decision": list(map(float, r.decision))}
+    motion, path = r.motion, r.path
+    initial_theta = np.degrees(r.initial_motion.theta) if r.initial_motion.num_steps else None
+    initial_segments = np.asarray(r.initial_chain) if len(r.initial_chain) else None
+    return PlanResult(
+        scenario=s, feasible=bool(r.feasible), reason=r.reason, segments=np.asarray(r.chain),
+        path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
+        period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta),
+        phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
+        base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
+        history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),
+        initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision))

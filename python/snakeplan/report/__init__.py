@@ -1,0 +1,20 @@
+"""Figures, animation and a self-contained report.html from a plan.json dict.
+
+    from snakeplan.report import build_report
+    paths = build_report(plan_dict, Path("out"))
+
+Needs matplotlib and Pillow (``pip install snakeplan[report]``).
+"""
+from __future__ import annotations
+
+try:
+    import matplotlib  # noqa: F401
+    import PIL  # noqa: F401
+except ImportError as error:  # pragma: no cover - depends on the environment
+    raise ImportError(f"snakeplan.report needs matplotlib and Pillow ({error}); "
+                      "install them with: pip install 'snakeplan[report]'") from error
+
+from snakeplan.report.builder import FIGURES, build_report
+from snakeplan.report.plan_view import PlanView, read_plan
+
+__all__ = ["FIGURES", "PlanView", "build_report", "read_plan"]

@@ -1,0 +1,30 @@
+"""Fig. 10 / 14 / 17 of the paper: the base feed s along the rail and its speed ṡ (Eq. 8)."""
+from __future__ import annotations
+
+from matplotlib.figure import Figure
+
+from snakeplan.report import style
+from snakeplan.report.figure_output import new_figure
+from snakeplan.report.plan_view import PlanView
+
+
+def make_base_figure(view: PlanView) -> Figure:
+    figure = new_figure(9.0, 5.6, layout="constrained")
+    top, bottom = figure.subplots(2, 1, sharex=True)
+    (line,) = top.plot(view.times, view.base_s, color="tab:blue", lw=1.8, label="base displacement s")
+    line.set_gid("base-s")
+    top.axhline(view.feed_limit, color=style.LIMIT_COLOR, ls="--", lw=1.3,
+                label=f"feed limit {view.feed_limit:g} {view.unit}")
+    top.set_ylim(min(0.0, float(view.base_s.min())) - 2, max(view.feed_limit, float(view.base_s.max())) * 1.08)
+    top.set_ylabel(f"s [{view.unit}]")
+    top.legend(loc="upper left", fontsize=9)
+    (line,) = bottom.plot(view.times, view.base_speed, color="tab:orange", lw=1.6, drawstyle="steps-post",
+                          label="base speed ṡ")
+    line.set_gid("base-speed")
+    bottom.set_ylabel(f"ṡ [{view.unit}/s]")
+    bottom.set_xlabel("time [s]")
+    bottom.legend(loc="lower right", fontsize=9)
+    for ax in (top, bottom):
+        ax.grid(True, lw=0.4, alpha=0.6)
+    figure.suptitle(f"{view.name}: base feed along the rail (sample period {view.period:g} s)")
+    return figure

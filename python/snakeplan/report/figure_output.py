@@ -1,0 +1,24 @@
+"""Figures without pyplot: an Agg canvas per figure, PNG bytes without metadata."""
+from __future__ import annotations
+
+import io
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from snakeplan.report.style import DPI
+
+
+def new_figure(width: float, height: float, **kwargs) -> Figure:
+    """A figure bound to its own Agg canvas; nothing is registered with pyplot, so nothing
+    stays open once the figure goes out of scope."""
+    figure = Figure(figsize=(width, height), dpi=DPI, **kwargs)
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def png_bytes(figure: Figure) -> bytes:
+    buffer = io.BytesIO()
+    # no Software/URL text chunk: the HTML page must not contain external references
+    figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
+    return buffer.getvalue()

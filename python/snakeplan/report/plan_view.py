@@ -1,0 +1,203 @@
+"""A plan.json dict read into typed numpy arrays, with errors that name the missing or
+malformed field. Everything the figures need, and nothing they compute."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Optional
+
+import numpy as np
+
+_MISSING = object()
+
+
+def _get(data: Mapping[str, Any], dotted: str, default: Any = _MISSING) -> Any:
+    node: Any = data
+    for key in dotted.split("."):
+        if not isinstance(node, Mapping) or key not in node or node[key] is None:
+            if default is _MISSING:
+                raise ValueError(f"plan: missing field '{dotted}'")
+            return default
+        node = node[key]
+    return node
+
+
+def _array(value: Any, name: str, shape_tail: tuple[int, ...] = (), ndim: Optional[int] = None) -> np.ndarray:
+    try:
+        out = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"plan: field '{name}' is not numeric ({exc})") from None
+    if ndim is not None and out.ndim != ndim:
+        raise ValueError(f"plan: field '{name}' must have {ndim} dimensions, got shape {out.shape}")
+    if shape_tail and out.shape[out.ndim - len(shape_tail):] != shape_tail:
+        raise ValueError(f"plan: field '{name}' must end with shape {shape_tail}, got {out.shape}")
+    return out
+
+
+@dataclass(frozen=True)
+class ObstacleView:
+    id: int
+    type: str  # sphere | box | cylinder | capsule | mesh (lower case)
+    center: np.ndarray
+    rotation: np.ndarray  # local -> world, 3 x 3
+    radius: float = 0.0
+    half_extents: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    length: float = 0.0  # cylinder / capsule: full length of the straight part, along local z
+    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # local frame
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=int))
+
+
+OBSTACLE_TYPES = ("sphere", "box", "cylinder", "capsule", "mesh")
+
+
+def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:
+    name = f"obstacles[{index}]"
+    kind = str(_get(raw, "type", "sphere")).lower()
+    if kind not in OBSTACLE_TYPES:
+        raise ValueError(f"plan: field '{name}.type' is '{kind}', expected one of {', '.join(OBSTACLE_TYPES)}")
+    rotation = _array(_get(raw, "rotation", np.eye(3)), f"{name}.rotation")
+    if rotation.shape == (9,):
+        rotation = rotation.reshape(3, 3)
+    if rotation.shape != (3, 3):
+        raise ValueError(f"plan: field '{name}.rotation' must be 3 x 3, got shape {rotation.shape}")
+    vertices = _array(_get(raw, "vertices", np.zeros((0, 3))), f"{name}.vertices")
+    triangles = np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
+    if kind == "mesh":
+        vertices = vertices.reshape(-1, 3)
+        triangles = triangles.reshape(-1, 3)
+        if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices)):
+            raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
+    return ObstacleView(
+        id=int(_get(raw, "id", index)),
+        type=kind,
+        center=_array(_get(raw, "center", np.zeros(3)), f"{name}.center", (3,), 1),
+        rotation=rotation,
+        radius=float(_get(raw, "radius", 0.0)),
+        half_extents=_array(_get(raw, "half_extents", np.zeros(3)), f"{name}.half_extents", (3,), 1),
+        length=float(_get(raw, "length", 0.0)),
+        vertices=vertices.reshape(-1, 3),
+        triangles=triangles.reshape(-1, 3),
+    )
+
+
+@dataclass(frozen=True)
+class PlanView:
+    name: str
+    unit: str
+    num_links: int
+    link_length: float
+    diameter: float
+    theta_max_deg: float
+    feed_limit: float
+    tank_min: np.ndarray
+    tank_max: np.ndarray
+    entrance: np.ndarray
+    entrance_diameter: float
+    wall_clearance: float
+    safety_margin: float
+    obstacles: list[ObstacleView]
+    targets: np.ndarray  # (K, 3)
+    segments: list[np.ndarray]
+    initial_segments: Optional[list[np.ndarray]]
+    path_points: np.ndarray  # (M, 3)
+    stops: np.ndarray
+    period: float
+    joints: np.ndarray  # (T, n+1, 3), base first
+    theta_deg: np.ndarray  # (T, n)
+    phi_relative_deg: np.ndarray
+    phi_azimuth_deg: np.ndarray
+    base_s: np.ndarray  # (T,)
+    base_speed: np.ndarray
+    initial_theta_deg: Optional[np.ndarray]
+    metrics: dict
+    optimizer: dict
+    best_objective_deg: np.ndarray
+    violation: np.ndarray
+
+    @property
+    def num_steps(self) -> int:
+        return int(self.joints.shape[0])
+
+    @property
+    def times(self) -> np.ndarray:
+        return np.arange(self.num_steps) * self.period
+
+    @property
+    def envelope_inflation(self) -> float:
+        """What the envelope adds to an obstacle: the link radius plus the safety margin."""
+        return self.diameter / 2.0 + self.safety_margin
+
+    def worst_bend(self) -> tuple[int, int, float]:
+        """(step, joint, degrees) of the largest bending angle; theta_i sits at joint i."""
+        step, joint = np.unravel_index(int(np.argmax(self.theta_deg)), self.theta_deg.shape)
+        return int(step), int(joint), float(self.theta_deg[step, joint])
+
+    def closest_obstacle(self) -> Optional[ObstacleView]:
+        """The obstacle where the plan's smallest clearance occurs, when the metrics name one."""
+        wanted = self.metrics.get("clearance_obstacle_id")
+        if wanted is None or isinstance(wanted, bool):
+            return None
+        return next((o for o in self.obstacles if o.id == int(wanted)), None)
+
+    @property
+    def feasible(self) -> bool:
+        return bool(self.metrics.get("feasible", False))
+
+
+def _segments(raw: Any, name: str) -> list[np.ndarray]:
+    return [_array(seg, f"{name}[{k}]", (3,), 2) for k, seg in enumerate(raw)]
+
+
+def read_plan(plan: Mapping[str, Any]) -> PlanView:
+    """Checks shapes against each other (joints vs num_links, theta vs joints) so a figure
+    never silently shows a truncated or misaligned series."""
+    num_links = int(_get(plan, "manipulator.num_links"))
+    link_length = float(_get(plan, "manipulator.link_length"))
+    feed_limit = float(_get(plan, "manipulator.feed_limit", 0.0))
+    joints = _array(_get(plan, "motion.joints"), "motion.joints", (num_links + 1, 3), 3)
+    steps = joints.shape[0]
+
+    def series(key: str, width: Optional[int]) -> np.ndarray:
+        values = _array(_get(plan, key), key)
+        expected = (steps,) if width is None else (steps, width)
+        if values.shape != expected:
+            raise ValueError(f"plan: field '{key}' must have shape {expected}, got {values.shape}")
+        return values
+
+    initial_theta = _get(plan, "initial_motion.theta_deg", None)
+    if initial_theta is not None:
+        initial_theta = _array(initial_theta, "initial_motion.theta_deg", (num_links,), 2)
+    initial_segments = _get(plan, "initial_segments", None)
+    targets = _array(_get(plan, "targets", np.zeros((0, 3))), "targets").reshape(-1, 3)
+    return PlanView(
+        name=str(_get(plan, "scenario.name", "unnamed")),
+        unit=str(_get(plan, "scenario.units", None) or _get(plan, "scenario.unit", "cm")),
+        num_links=num_links,
+        link_length=link_length,
+        diameter=float(_get(plan, "manipulator.diameter")),
+        theta_max_deg=float(_get(plan, "manipulator.theta_max_deg")),
+        feed_limit=feed_limit if feed_limit > 0 else num_links * link_length,
+        tank_min=_array(_get(plan, "tank.min"), "tank.min", (3,), 1),
+        tank_max=_array(_get(plan, "tank.max"), "tank.max", (3,), 1),
+        entrance=_array(_get(plan, "tank.entrance", [0.0, 0.0, 0.0]), "tank.entrance", (3,), 1),
+        entrance_diameter=float(_get(plan, "tank.entrance_diameter")),
+        wall_clearance=float(_get(plan, "tank.wall_clearance", 0.0)),
+        safety_margin=float(_get(plan, "safety_margin", 0.0)),
+        obstacles=[_obstacle(raw, k) for k, raw in enumerate(_get(plan, "obstacles", []))],
+        targets=targets,
+        segments=_segments(_get(plan, "segments"), "segments"),
+        initial_segments=None if initial_segments is None else _segments(initial_segments, "initial_segments"),
+        path_points=_array(_get(plan, "path.points"), "path.points", (3,), 2),
+        stops=np.asarray(_get(plan, "path.stops", []), dtype=int),
+        period=float(_get(plan, "motion.period", 1.0)),
+        joints=joints,
+        theta_deg=series("motion.theta_deg", num_links),
+        phi_relative_deg=series("motion.phi_relative_deg", num_links),
+        phi_azimuth_deg=series("motion.phi_azimuth_deg", num_links),
+        base_s=series("motion.base_s", None),
+        base_speed=series("motion.base_speed", None),
+        initial_theta_deg=initial_theta,
+        metrics=dict(_get(plan, "metrics", {})),
+        optimizer=dict(_get(plan, "optimizer", {})),
+        best_objective_deg=_array(_get(plan, "history.best_objective_deg", []), "history.best_objective_deg").ravel(),
+        violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
+    )

@@ -1,0 +1,91 @@
+"""The real-time tracker: plays a plan tick by tick as a controller would (the tick runs in C++,
+allocation-free). Use it to simulate a controller loop or to check a plan at the rate it runs.
+"""
+from __future__ import annotations
+
+from typing import Sequence, Union
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from snakeplan import _core
+from snakeplan.geometry import _segments
+from snakeplan.manipulator import Manipulator
+
+Segments = Union[ArrayLike, Sequence[ArrayLike]]
+
+
+class Tracker:
+    """Follow-the-leader tracker over a plan's Bezier chain.
+
+    ``update(feed)`` advances the tip by ``feed`` (arc length per tick, or a speed along the
+    path with ``unit="per_second"``; negative retracts) and returns ``"ok"`` or ``"finished"``;
+    an error status (e.g. the base would pass its feed limit) raises ValueError and holds the
+    pose. After each call: ``joints`` (n+1, 3), ``theta``/``phi_relative``/``phi_azimuth``
+    (n,) in radians, ``base_s``, ``base_speed``, ``travelled``, ``remaining``, ``tick``.
+    """
+
+    def __init__(self, segments: Segments, manipulator: Manipulator, period: float,
+                 portions_per_segment: int = 60, sampling: str = "uniform_t", max_spacing: float = 0.0,
+                 max_links: int = 256, max_path_points: int = 1 << 16) -> None:
+        self.manipulator = manipulator
+        self._core = _core.Tracker(_segments(segments), manipulator.to_core(), float(period),
+                                   portions_per_segment, sampling, float(max_spacing), max_links, max_path_points)
+
+    def update(self, feed: float, unit: str = "per_tick") -> str:
+        return self._core.update(float(feed), unit)
+
+    def reset(self) -> str:
+        return self._core.reset()
+
+    def stop_travel(self, step: int) -> float:
+        """Arc length from the entrance to the tip's stop at plan step ``step``."""
+        return self._core.stop_travel(step)
+
+    @property
+    def joints(self) -> np.ndarray:
+        return self._core.joints
+
+    @property
+    def theta(self) -> np.ndarray:
+        return self._core.theta
+
+    @property
+    def phi_relative(self) -> np.ndarray:
+        return self._core.phi_relative
+
+    @property
+    def phi_azimuth(self) -> np.ndarray:
+        return self._core.phi_azimuth
+
+    @property
+    def base_s(self) -> float:
+        return self._core.base_s
+
+    @property
+    def base_speed(self) -> float:
+        return self._core.base_speed
+
+    @property
+    def travelled(self) -> float:
+        return self._core.travelled
+
+    @property
+    def remaining(self) -> float:
+        return self._core.remaining
+
+    @property
+    def tick(self) -> int:
+        return self._core.tick
+
+    @property
+    def total_travel(self) -> float:
+        return self._core.total_travel
+
+    @property
+    def num_steps(self) -> int:
+        return self._core.num_steps
+
+    @property
+    def period(self) -> float:
+        return self._core.period

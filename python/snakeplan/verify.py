@@ -1,0 +1,264 @@
+"""Re-checks a plan.json independently of the optimiser and of the C++ engine, in numpy.
+
+The stored motion is checked for consistency (link lengths, joints on the guide polyline and
+where follow-the-leader puts them, angles matching the positions, targets reached by the tip),
+then the motion is replayed at a dense sampling (``substeps`` tip positions per portion) and
+every pose is checked against the limits: theta <= theta_max, clearance of every link to every
+obstacle by brute force (spheres, capsules, boxes and meshes exactly; cylinders by a
+conservative sampled bound), the workspace, every link that crosses the floor plane inside the
+entrance hole, and the feed limit.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+from snakeplan import replay, shapes
+
+RAIL = np.array([0.0, 0.0, 1.0])
+
+
+@dataclass(frozen=True)
+class Check:
+    name: str
+    passed: bool
+    detail: str
+
+
+@dataclass(frozen=True)
+class VerifyReport:
+    checks: tuple[Check, ...]
+    substeps: int
+    num_poses: int
+    max_theta_deg: float
+    min_clearance: float
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def passed(self) -> bool:
+        return all(c.passed for c in self.checks)
+
+    @property
+    def failed(self) -> list[Check]:
+        return [c for c in self.checks if not c.passed]
+
+
+def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyReport:
+    """All checks of a plan dict (as read by ``plan_io.read_plan``)."""
+    arm = plan["manipulator"]
+    n, l, d = int(arm["num_links"]), float(arm["link_length"]), float(arm["diameter"])
+    theta_max = float(arm["theta_max_deg"])
+    feed_limit = float(arm["feed_limit"]) if float(arm["feed_limit"]) > 0 else n * l
+    tank = plan["tank"]
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    stops = np.asarray(plan["path"]["stops"], dtype=int)
+    entrance_index = int(plan["path"]["entrance_index"])
+    motion = plan["motion"]
+    joints = np.asarray(motion["joints"], dtype=float)
+    tol = 1e-6 * l
+    checks: list[Check] = []
+    arc = replay.cumulative_arc(points)
+    rest_base_arc = arc[entrance_index] - n * l
+
+    # --- the stored motion -------------------------------------------------------------
+    lengths = np.linalg.norm(np.diff(joints, axis=1), axis=-1)
+    error = float(np.abs(lengths - l).max())
+    checks.append(Check("link lengths", error <= tol, f"largest |link - l| = {error:.3g} (tolerance {tol:.1g})"))
+
+    off_path = _distance_to_polyline(joints.reshape(-1, 3), points)
+    worst = int(np.argmax(off_path))
+    checks.append(Check("joints on the path", off_path[worst] <= tol,
+                        f"largest distance of a joint from the guide polyline = {off_path[worst]:.3g} "
+                        f"(step {worst // (n + 1)}, joint {worst % (n + 1)})"))
+
+    try:
+        placed, bases = replay.replay(points, arc[stops], n, l)
+        placement_error = float(np.linalg.norm(placed - joints, axis=-1).max())
+        checks.append(Check("follow-the-leader placement", placement_error <= tol,
+                            f"largest distance from the independent placement = {placement_error:.3g}"))
+        base_s = bases - rest_base_arc
+        s_error = float(np.abs(base_s - np.asarray(motion["base_s"], dtype=float)).max())
+        checks.append(Check("base displacement", s_error <= tol, f"largest |s - replayed s| = {s_error:.3g}"))
+    except ValueError as problem:
+        checks.append(Check("follow-the-leader placement", False, str(problem)))
+
+    theta, roll, azimuth = replay.joint_angles(joints, RAIL)
+    theta_error = float(np.abs(np.degrees(theta) - np.asarray(motion["theta_deg"], dtype=float)).max())
+    checks.append(Check("theta matches the joints", theta_error <= 1e-6,
+                        f"largest |stored theta - theta from the joints| = {theta_error:.3g} deg"))
+
+    checks.append(_targets_check(plan, joints, tol))
+    checks.append(_segments_check(plan, tol))
+
+    # --- the dense replay ----------------------------------------------------------------
+    substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    tips = replay.tip_arcs(arc, stops, substeps)
+    try:
+        dense, dense_bases = replay.replay(points, tips, n, l)
+    except ValueError as problem:
+        checks.append(Check("dense replay", False, str(problem)))
+        return VerifyReport(tuple(checks), substeps, 0, float("nan"), float("nan"))
+
+    dense_theta = np.degrees(replay.joint_angles(dense, RAIL)[0])
+    worst = np.unravel_index(int(np.argmax(dense_theta)), dense_theta.shape)
+    max_theta = float(dense_theta[worst])
+    checks.append(Check("theta <= theta_max", max_theta <= theta_max,
+                        f"max theta {max_theta:.3f} deg vs theta_max {theta_max:g} deg (pose {worst[0]}, joint {worst[1]}; "
+                        f"{len(dense)} poses, {substeps} per portion)"))
+
+    clearance, where = _clearance(dense, plan["obstacles"], 0.5 * d + float(plan["safety_margin"]), l)
+    checks.append(Check("clearance", clearance >= 0.0,
+                        f"min clearance {clearance:.4f} (link {where[1]} at pose {where[0]}, obstacle id {where[2]})"
+                        if where else "no obstacles"))
+
+    workspace = _workspace_violation(dense, tank)
+    checks.append(Check("workspace", workspace <= 1e-9, f"largest distance outside the tank = {workspace:.3g}"))
+
+    entrance = _entrance_violation(dense, tank, d)
+    checks.append(Check("entrance crossing", entrance <= 1e-9,
+                        f"largest distance outside the hole (radius - d/2) where a link crosses the floor = {entrance:.3g}"))
+
+    rise = float((dense_bases - rest_base_arc).max())
+    checks.append(Check("feed limit", rise <= feed_limit + tol, f"largest base rise {rise:.3f} vs feed limit {feed_limit:g}"))
+
+    return VerifyReport(tuple(checks), substeps, len(dense), max_theta, clearance)
+
+
+def _distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
+    best = np.full(len(query), np.inf)
+    for start in range(0, len(points) - 1, 256):
+        b = points[start + 1:start + 257]
+        a = points[start:start + len(b)]
+        best = np.minimum(best, shapes.point_segment_distance(query[:, None, :], a[None], b[None]).min(axis=1))
+    return best
+
+
+def _targets_check(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> Check:
+    tips = joints[:, -1]
+    step = 0
+    for k, target in enumerate(np.asarray(plan["targets"], dtype=float)):
+        gaps = np.linalg.norm(tips[step:] - target, axis=1)
+        if len(gaps) == 0 or gaps.min() > tol:
+            closest = float(gaps.min()) if len(gaps) else float("nan")
+            return Check("targets reached", False, f"target {k} {target.tolist()} not reached in order (closest tip {closest:.4g} away)")
+        step += int(np.argmin(gaps))
+    return Check("targets reached", True, f"the tip passes through all {len(plan['targets'])} targets in order")
+
+
+def _segments_check(plan: Mapping[str, Any], tol: float) -> Check:
+    segments = [np.asarray(s, dtype=float) for s in plan["segments"]]
+    start = np.asarray(plan["tank"]["entrance"], dtype=float)
+    for k, (segment, target) in enumerate(zip(segments, np.asarray(plan["targets"], dtype=float))):
+        if np.linalg.norm(segment[0] - start) > tol or np.linalg.norm(segment[-1] - target) > tol:
+            return Check("segments chained", False, f"segment {k} does not run from {start.tolist()} to target {k}")
+        if k > 0:
+            previous = segments[k - 1]
+            out = (len(previous) - 1) * (previous[-1] - previous[-2])
+            into = (len(segment) - 1) * (segment[1] - segment[0])
+            if np.linalg.norm(out - into) > tol * max(1.0, np.linalg.norm(out)):
+                return Check("segments chained", False, f"first derivatives differ at junction {k}: {out.tolist()} vs {into.tolist()}")
+        start = target
+    return Check("segments chained", True, f"{len(segments)} segment(s), continuous and C1 at the junctions")
+
+
+def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: float):
+    """Smallest (distance from a link axis to an obstacle) - envelope over all poses, links and
+    obstacles, and where: (pose, link, obstacle id)."""
+    a, b = joints[:, :-1], joints[:, 1:]
+    best, where = np.inf, None
+    for obstacle in obstacles:
+        kind = obstacle["type"]
+        if kind == "sphere":
+            distance = shapes.point_segment_distance(np.asarray(obstacle["center"], float), a, b) - obstacle["radius"]
+        elif kind == "capsule":
+            rotation = shapes.rotation_of(obstacle)
+            axis = rotation[:, 2] * 0.5 * obstacle["length"]
+            center = np.asarray(obstacle["center"], dtype=float)
+            distance = shapes.segment_segment_distance(a, b, center - axis, center + axis) - obstacle["radius"]
+        elif kind in ("box", "mesh"):
+            distance = _near_only(a, b, obstacle, envelope, link_length,
+                                  lambda pa, pb: shapes.segment_signed_distance(pa, pb, obstacle))
+        else:
+            distance = _sampled_distance(a, b, obstacle, envelope, link_length)
+        distance = distance - envelope
+        index = np.unravel_index(int(np.argmin(distance)), distance.shape)
+        if distance[index] < best:
+            best, where = float(distance[index]), (int(index[0]), int(index[1]), obstacle["id"])
+    return best, where
+
+
+def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float, exact) -> np.ndarray:
+    """``exact`` for the links near the obstacle's bounding sphere; the (smaller) bounding
+    sphere distance for the rest."""
+    center = np.asarray(obstacle["center"], dtype=float)
+    distance = shapes.point_segment_distance(center, a, b) - shapes.bounding_radius(obstacle)
+    near = distance < envelope + 0.1 * link_length
+    if near.any():
+        distance[near] = exact(a[near], b[near])
+    return distance
+
+
+def _sampled_distance(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float) -> np.ndarray:
+    """A lower bound of the link-to-shape distance: the distance is 1-Lipschitz along a link,
+    so sampling at spacing h and subtracting h / 2 never overestimates it. Links far from the
+    shape's bounding sphere keep that sphere's (smaller) distance; a coarse pass (h = l / 20)
+    settles the rest except those that may collide or hold the minimum, which are refined
+    (h = l / 400)."""
+    center = np.asarray(obstacle["center"], dtype=float)
+    distance = shapes.point_segment_distance(center, a, b) - shapes.bounding_radius(obstacle)
+    near = np.argwhere(distance < envelope + 0.1 * link_length)
+    if len(near) == 0:
+        return distance
+    coarse = _sampled_bound(a, b, near, obstacle, 20)
+    refine = (coarse < envelope) | (coarse <= coarse.min() + 0.5 * link_length / 20)
+    fine = coarse.copy()
+    fine[refine] = _sampled_bound(a, b, near[refine], obstacle, 400)
+    distance[tuple(near.T)] = fine
+    return distance
+
+
+def _sampled_bound(a: np.ndarray, b: np.ndarray, index: np.ndarray, obstacle, pieces: int) -> np.ndarray:
+    if len(index) == 0:
+        return np.empty(0)
+    a_near, b_near = a[tuple(index.T)], b[tuple(index.T)]
+    t = np.linspace(0.0, 1.0, pieces + 1)
+    samples = a_near[:, None, :] + t[None, :, None] * (b_near - a_near)[:, None, :]
+    sampled = shapes.signed_distance(samples.reshape(-1, 3), obstacle).reshape(len(a_near), len(t))
+    spacing = np.linalg.norm(b_near - a_near, axis=1) / pieces
+    return sampled.min(axis=1) - 0.5 * spacing
+
+
+def _workspace_violation(joints: np.ndarray, tank: Mapping[str, Any]) -> float:
+    """Largest distance of a link point above the floor outside the tank box (shrunk by the
+    wall clearance). The box is convex, so the joints above the floor and the floor crossings
+    bound every link."""
+    low = np.asarray(tank["min"], dtype=float) + float(tank["wall_clearance"])
+    high = np.asarray(tank["max"], dtype=float) - float(tank["wall_clearance"])
+    floor = float(tank["min"][2])
+    above = joints[joints[..., 2] >= floor]
+    outside = np.maximum(np.maximum(low - above, above - high), 0.0)
+    outside[:, 2] = np.maximum(above[:, 2] - high[2], 0.0)  # the floor itself is allowed
+    return float(outside.max()) if len(above) else 0.0
+
+
+def _entrance_violation(joints: np.ndarray, tank: Mapping[str, Any], diameter: float) -> float:
+    """Every link with one end below the floor and the other at or above it must cross the
+    floor plane within (hole radius - d/2) of the hole's centre, and stay that close to the
+    rail axis below the floor."""
+    floor = float(tank["min"][2])
+    center = np.asarray(tank["entrance"], dtype=float)
+    allowed = 0.5 * float(tank["entrance_diameter"]) - 0.5 * diameter
+    a, b = joints[:, :-1], joints[:, 1:]
+    crossing = ((a[..., 2] < floor) & (b[..., 2] >= floor)) | ((b[..., 2] < floor) & (a[..., 2] >= floor))
+    pa, pb = a[crossing], b[crossing]
+    t = (floor - pa[:, 2]) / (pb[:, 2] - pa[:, 2])
+    # Below the floor the arm runs on the rail (the vertical through the hole): the radial
+    # distance is convex along a link, so the joints below the floor and the crossings bound it.
+    below = joints[joints[..., 2] < floor]
+    points = np.concatenate([pa + t[:, None] * (pb - pa), below])
+    if len(points) == 0:
+        return 0.0
+    radial = np.hypot(points[:, 0] - center[0], points[:, 1] - center[1])
+    return float(np.maximum(radial - allowed, 0.0).max())

@@ -1,0 +1,259 @@
+// The planner on the paper's cases, checked by an independent brute-force evaluation of the
+// returned motion (tests/cpp/plan_check.hpp), not by the planner's own flag.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "plan_check.hpp"
+#include "snakeplan/motion.hpp"
+#include "snakeplan/planner.hpp"
+
+namespace snakeplan {
+namespace {
+
+PlanProblem paper_problem(const Vec3& target, bool tangent_entry = false) {
+  PlanProblem p;
+  p.obstacles = paper_obstacles();
+  EXPECT_TRUE(single_target_map(p.tank.entrance, target, p.tank.min_corner, p.tank.max_corner, 4, tangent_entry,
+                                Vec3::UnitZ(), &p.map)
+                  .ok());
+  return p;
+}
+
+// Two 4th-order segments through t1 to t2, C1 at t1 (Eq. 16): P2,1 = 2 t1 - P1,3.
+AffineMap two_segment_c1(const Tank& tank, const Vec3& t1, const Vec3& t2) {
+  AffineMap map;
+  map.num_segments = 2;
+  map.order = 4;
+  const int dim = 15;
+  map.A = Eigen::MatrixXd::Zero(30, dim);
+  map.b = Eigen::VectorXd::Zero(30);
+  auto row = [](int k, int i) { return (k * 5 + i) * 3; };
+  map.b.segment(row(0, 0), 3) = tank.entrance;
+  for (int i = 1; i <= 3; ++i) map.A.block(row(0, i), (i - 1) * 3, 3, 3).setIdentity();
+  map.b.segment(row(0, 4), 3) = t1;
+  map.b.segment(row(1, 0), 3) = t1;
+  map.A.block(row(1, 1), 6, 3, 3) = -Eigen::Matrix3d::Identity();
+  map.b.segment(row(1, 1), 3) = 2.0 * t1;
+  map.A.block(row(1, 2), 9, 3, 3).setIdentity();
+  map.A.block(row(1, 3), 12, 3, 3).setIdentity();
+  map.b.segment(row(1, 4), 3) = t2;
+  for (int j = 0; j < dim; ++j) {
+    map.lower.push_back(tank.min_corner[j % 3]);
+    map.upper.push_back(tank.max_corner[j % 3]);
+  }
+  return map;
+}
+
+testing::BruteForceVerdict independent_check(const PlanProblem& problem, const PlanResult& r, int substeps = 10) {
+  return testing::brute_force_check(r.path, problem.manipulator.num_links, problem.manipulator.link_length,
+                                    problem.manipulator.diameter, problem.tank, problem.obstacles,
+                                    problem.safety_margin, substeps);
+}
+
+TEST(Planner, PaperCase51IsFeasibleByAnIndependentCheck) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    PlannerOptions options;
+    options.pso.seed = seed;
+    PlanResult r;
+    ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+    ASSERT_TRUE(r.feasible) << "seed " << seed << ": " << r.reason;
+    EXPECT_TRUE(r.reason.empty());
+    const testing::BruteForceVerdict v = independent_check(problem, r);
+    EXPECT_TRUE(v.feasible(problem.manipulator.theta_max))
+        << "seed " << seed << " theta " << rad_to_deg(v.max_theta) << " clearance " << v.min_clearance << " box "
+        << v.worst_box_excess << " hole " << v.worst_hole_excess;
+    EXPECT_EQ(v.poses, 60 * 10 + 1);
+    // The planner's own dense numbers agree with the brute force.
+    EXPECT_NEAR(r.evaluation.max_theta, v.max_theta, 1e-9);
+    EXPECT_NEAR(r.evaluation.min_clearance, v.min_clearance, 1e-9);
+    // The sphere above the hole alone forces about 23.6 deg.
+    EXPECT_GT(rad_to_deg(v.max_theta), 23.0);
+    // The motion and the result's bookkeeping.
+    EXPECT_EQ(r.motion.num_steps, 61);
+    EXPECT_EQ(r.motion.num_links, 12);
+    EXPECT_LT((r.motion.joint(60, 12) - Vec3(50, 30, 0)).norm(), 1e-9);  // the tip reaches the target
+    EXPECT_EQ(r.chain.segments[0].control_points.front(), Vec3(0, 0, 0));
+    EXPECT_EQ(r.chain.segments[0].control_points.back(), Vec3(50, 30, 0));
+    EXPECT_EQ(r.history_objective.size(), static_cast<size_t>(r.iterations + 1));
+    EXPECT_EQ(r.history_violation.back(), 0.0);
+    EXPECT_GT(r.time_to_first_feasible_s, 0.0);
+    EXPECT_LE(r.time_to_first_feasible_s, r.total_time_s);
+    EXPECT_GT(r.evaluations_to_first_feasible, 0);
+    EXPECT_EQ(r.seed, seed);
+  }
+}
+
+TEST(Planner, InitialGuessIsReportedForTheBeforeFigure) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  PlannerOptions options;
+  options.pso.max_iterations = 0;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  ASSERT_EQ(r.initial_chain.segments.size(), 1u);
+  EXPECT_EQ(r.initial_motion.num_steps, 61);
+  EXPECT_EQ(r.initial_motion.theta.size(), 61u * 12);
+  EXPECT_GT(r.initial_evaluation.num_poses, 600);
+}
+
+TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  PlannerOptions options;
+  options.pso.seed = 11;
+  options.pso.max_iterations = 60;
+  PlanResult one, two;
+  options.pso.threads = 1;
+  ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
+  options.pso.threads = 2;
+  ASSERT_TRUE(plan(problem, options, nullptr, &two).ok());
+  ASSERT_EQ(one.decision.size(), two.decision.size());
+  EXPECT_EQ(std::memcmp(one.decision.data(), two.decision.data(), one.decision.size() * sizeof(double)), 0);
+  EXPECT_EQ(one.history_objective, two.history_objective);
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  EXPECT_EQ(one.dense_evaluations, two.dense_evaluations);
+  EXPECT_EQ(two.threads, 2);
+}
+
+TEST(Planner, PaperCase52WithATwoSegmentC1Chain) {
+  PlanProblem problem = paper_problem(Vec3(50, 40, 0));
+  problem.map = two_segment_c1(problem.tank, Vec3(20, 15, 15), Vec3(50, 40, 0));
+  PlannerOptions options;
+  options.pso.seed = 5;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  ASSERT_TRUE(r.feasible) << r.reason;
+  const testing::BruteForceVerdict v = independent_check(problem, r);
+  EXPECT_TRUE(v.feasible(problem.manipulator.theta_max)) << rad_to_deg(v.max_theta) << " " << v.min_clearance;
+  EXPECT_EQ(r.motion.num_steps, 121);
+  EXPECT_LT((r.path.points[r.path.stops[60]] - Vec3(20, 15, 15)).norm(), 1e-9);  // passes the first target
+  const Vec3 d_end = bezier_derivative(r.chain.segments[0], 1.0), d_start = bezier_derivative(r.chain.segments[1], 0.0);
+  EXPECT_LT((d_end - d_start).norm(), 1e-9);
+}
+
+TEST(Planner, UnreachableTargetIsAResultWithAReason) {
+  PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  problem.obstacles.push_back(Obstacle::sphere(100, Vec3(50, 30, 0), 3.0));  // sits on the target
+  PlannerOptions options;
+  options.pso.max_iterations = 40;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.reason.find("obstacle 100"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.decision.size(), 9u);  // the best attempt is still there
+  EXPECT_EQ(r.motion.num_steps, 61);
+  EXPECT_FALSE(independent_check(problem, r).feasible(problem.manipulator.theta_max));
+}
+
+TEST(Planner, TooLongPathIsReportedAsFeedExcess) {
+  PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  problem.manipulator.num_links = 6;  // 54 cm of arm cannot reach 58 cm away
+  PlannerOptions options;
+  options.pso.max_iterations = 20;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.reason.find("feed limit"), std::string::npos) << r.reason;
+}
+
+TEST(Planner, ProgressCanStopThePlan) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  PlannerOptions options;
+  options.initializer = Initializer::Uniform;
+  int calls = 0;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, [&](const PsoProgress&) { return ++calls < 1; }, &r).ok());
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(r.stop_reason, PsoStopReason::Requested);
+  EXPECT_EQ(r.iterations, 0);
+  if (!r.feasible) {
+    EXPECT_NE(r.reason.find("stopped by the caller"), std::string::npos) << r.reason;
+  }
+}
+
+TEST(Planner, FirstFeasibleStopRuleStopsEarly) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  PlannerOptions options;
+  options.pso.stop_rule = StopRule::FirstFeasible;
+  PlanResult first;
+  ASSERT_TRUE(plan(problem, options, nullptr, &first).ok());
+  ASSERT_TRUE(first.feasible) << first.reason;
+  options.pso.stop_rule = StopRule::Converged;
+  PlanResult converged;
+  ASSERT_TRUE(plan(problem, options, nullptr, &converged).ok());
+  EXPECT_EQ(first.stop_reason, PsoStopReason::FirstFeasible);
+  EXPECT_LE(first.iterations, converged.iterations);
+  EXPECT_LE(converged.evaluation.max_theta, first.evaluation.max_theta);
+  EXPECT_EQ(converged.evaluations_to_first_feasible, first.evaluations_to_first_feasible);
+}
+
+TEST(Planner, TangentEntryLeavesTheHoleAlongTheRail) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0), /*tangent_entry=*/true);
+  EXPECT_EQ(problem.map.dimension(), 7);
+  PlannerOptions options;
+  options.pso.max_iterations = 30;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  const Vec3 d0 = bezier_derivative(r.chain.segments[0], 0.0);
+  EXPECT_NEAR(d0.normalized().z(), 1.0, 1e-12);
+}
+
+TEST(Planner, ArchGuessesStayInTheBoundsAndDiffer) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  const auto guesses = arch_guesses(problem.map, problem.tank, Vec3::UnitZ(), 40);
+  ASSERT_EQ(guesses.size(), 15u);
+  for (size_t g = 0; g < guesses.size(); ++g) {
+    for (int j = 0; j < problem.map.dimension(); ++j) {
+      EXPECT_GE(guesses[g][j], problem.map.lower[j]);
+      EXPECT_LE(guesses[g][j], problem.map.upper[j]);
+    }
+    for (size_t h = 0; h < g; ++h) EXPECT_NE(guesses[g], guesses[h]);
+    // Interior control points are lifted off the floor.
+    EXPECT_GT(guesses[g][2], 5.0);
+    EXPECT_GT(guesses[g][8], 5.0);
+  }
+}
+
+void expect_error(const PlanProblem& problem, const PlannerOptions& options, const char* field) {
+  PlanResult r;
+  const Outcome out = plan(problem, options, nullptr, &r);
+  EXPECT_FALSE(out.ok()) << field;
+  EXPECT_NE(out.message.find(field), std::string::npos) << out.message;
+}
+
+TEST(Planner, BadInputNamesTheField) {
+  const PlanProblem good = paper_problem(Vec3(50, 30, 0));
+  auto options_with = [](auto edit) { PlannerOptions o; edit(o); return o; };
+  expect_error(good, options_with([](PlannerOptions& o) { o.dense_substeps = 0; }), "dense_substeps");
+  expect_error(good, options_with([](PlannerOptions& o) { o.seeded_fraction = 1.5; }), "seeded_fraction");
+  expect_error(good, options_with([](PlannerOptions& o) { o.search_margin = -1; }), "search_margin");
+  expect_error(good, options_with([](PlannerOptions& o) { o.period = 0; }), "period");
+  expect_error(good, options_with([](PlannerOptions& o) { o.pso.swarm_size = 0; }), "swarm_size");
+  expect_error(good, options_with([](PlannerOptions& o) { o.pso.threads = 0; }), "threads");
+  PlannerOptions o;
+  PlanProblem p = good;
+  p.map.lower.pop_back();
+  expect_error(p, o, "map.lower");
+  p = good;
+  p.manipulator.link_length = -1;
+  expect_error(p, o, "link_length");
+  p = good;
+  p.safety_margin = std::nan("");
+  expect_error(p, o, "safety_margin");
+  p = good;
+  p.guide.portions_per_segment = 0;
+  expect_error(p, o, "portions_per_segment");
+  p = good;
+  p.tank.max_corner.z() = -1;
+  expect_error(p, o, "tank");
+
+  // A world built for another arm diameter.
+  CollisionWorld world;
+  ASSERT_TRUE(CollisionWorld::build(good.tank, good.obstacles, 1.0, 1.0, &world).ok());
+  PlanResult r;
+  const Outcome out = plan(good.manipulator, world, good.map, good.guide, o, nullptr, &r);
+  EXPECT_NE(out.message.find("link_radius"), std::string::npos) << out.message;
+}
+
+}  // namespace
+}  // namespace snakeplan

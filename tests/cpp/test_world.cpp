@@ -1,0 +1,182 @@
+// Tank, obstacles, validation messages, containment (workspace + entrance) and the broadphase.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "snakeplan/world.hpp"
+#include "world_cases.hpp"
+
+namespace snakeplan {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void expect_error(const Outcome& outcome, Status status, const std::string& fragment) {
+  EXPECT_EQ(outcome.status, status) << outcome.message;
+  EXPECT_NE(outcome.message.find(fragment), std::string::npos) << "message '" << outcome.message << "' lacks '" << fragment << "'";
+}
+
+TEST(Tank, PaperTankIsValid) { EXPECT_TRUE(validate(Tank{}).ok()); }
+
+TEST(Tank, BadFieldsAreNamed) {
+  Tank t;
+  t.max_corner.x() = -70;
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "max_corner.x");
+  t = Tank{};
+  t.min_corner.y() = kNaN;
+  expect_error(validate(t), Status::ErrorNonFinite, "min_corner");
+  t = Tank{};
+  t.entrance = Vec3(0, 0, 5);
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "floor");
+  t = Tank{};
+  t.entrance = Vec3(58, 0, 0);
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "within the floor");
+  t = Tank{};
+  t.entrance_diameter = -1;
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "entrance_diameter");
+  t = Tank{};
+  t.wall_clearance = -0.5;
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "wall_clearance");
+  t = Tank{};
+  t.wall_clearance = 30;
+  expect_error(validate(t), Status::ErrorInvalidWorkspace, "wall_clearance");
+}
+
+TEST(Obstacle, BadFieldsAreNamed) {
+  expect_error(validate(Obstacle::sphere(3, Vec3(0, 0, 0), -1)), Status::ErrorInvalidObstacle, "obstacle 3 (sphere): radius");
+  expect_error(validate(Obstacle::sphere(3, Vec3(0, kNaN, 0), 1)), Status::ErrorNonFinite, "center");
+  expect_error(validate(Obstacle::box_from_corners(4, Vec3(0, 0, 0), Vec3(1, -1, 1))), Status::ErrorInvalidObstacle,
+               "half_extents.y");
+  expect_error(validate(Obstacle::cylinder(5, Vec3(0, 0, 0), 1, -2)), Status::ErrorInvalidObstacle, "length");
+  Mat3 skew = Mat3::Identity();
+  skew(0, 1) = 0.3;
+  expect_error(validate(Obstacle::box(6, Vec3(0, 0, 0), Vec3(1, 1, 1), skew)), Status::ErrorInvalidObstacle, "rotation");
+  expect_error(validate(Obstacle::mesh(7, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {{0, 1, 3}})),
+               Status::ErrorInvalidObstacle, "triangles[0]");
+  expect_error(validate(Obstacle::mesh(8, {Vec3(0, 0, 0), Vec3(1, 0, 0)}, {{0, 1, 1}})), Status::ErrorInvalidObstacle,
+               "3 vertices");
+  expect_error(validate(Obstacle::sphere(-2, Vec3(0, 0, 0), 1)), Status::ErrorInvalidObstacle, "id must be >= 0");
+}
+
+TEST(CollisionWorld, BuildRejectsBadInputAndLeavesTheOutputAlone) {
+  CollisionWorld world;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, {Obstacle::sphere(9, Vec3(1, 1, 1), 1)}, 2.0, 1.0, &world).ok());
+  expect_error(CollisionWorld::build(Tank{}, {Obstacle::sphere(1, Vec3(0, 0, 5), 1), Obstacle::sphere(1, Vec3(5, 0, 5), 1)},
+                                     2.0, 1.0, &world),
+               Status::ErrorInvalidObstacle, "id 1 is used twice");
+  expect_error(CollisionWorld::build(Tank{}, {Obstacle::sphere(0, Vec3(0, 0, 5), -1)}, 2.0, 1.0, &world),
+               Status::ErrorInvalidObstacle, "obstacles[0]: obstacle 0 (sphere): radius");
+  expect_error(CollisionWorld::build(Tank{}, {}, -2.0, 1.0, &world), Status::ErrorInvalidDiameter, "link_radius");
+  expect_error(CollisionWorld::build(Tank{}, {}, 2.0, -1.0, &world), Status::ErrorInvalidParameter, "safety_margin");
+  expect_error(CollisionWorld::build(Tank{}, {}, 6.0, 1.0, &world), Status::ErrorInvalidWorkspace, "entrance_diameter");
+  EXPECT_EQ(world.num_obstacles(), 1);  // untouched by the failed builds
+  EXPECT_EQ(world.index_of_id(9), 0);
+  EXPECT_EQ(world.index_of_id(1), -1);
+  EXPECT_DOUBLE_EQ(world.inflation(), 3.0);
+}
+
+TEST(PaperObstacles, FortyTwoUnitSpheresInSixRows) {
+  const std::vector<Obstacle> obstacles = paper_obstacles();
+  ASSERT_EQ(obstacles.size(), 42u);
+  for (int k = 0; k < 42; ++k) {
+    EXPECT_EQ(obstacles[k].id, k);
+    EXPECT_EQ(obstacles[k].type, ObstacleType::Sphere);
+    EXPECT_EQ(obstacles[k].radius, 1.0);
+    EXPECT_EQ(obstacles[k].center.y(), -30.0 + 10.0 * (k % 7));
+  }
+  EXPECT_EQ(obstacles[0].center, Vec3(30, -30, 10));   // Obstacle 1, first
+  EXPECT_EQ(obstacles[17].center, Vec3(0, 0, 10));     // Obstacle 3: the sphere above the hole
+  EXPECT_EQ(obstacles[27].center, Vec3(50, 30, 20));   // Obstacle 4, last: above the target
+  EXPECT_EQ(obstacles[41].center, Vec3(0, 30, 20));    // Obstacle 6, last
+  CollisionWorld world;
+  EXPECT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &world).ok());
+}
+
+// --- containment -----------------------------------------------------------------------------
+
+ContainmentExcess excess(const Vec3& a, const Vec3& b, const Tank& tank = Tank{}) {
+  return link_containment_excess(tank, 2.0, Vec3::UnitZ(), a, b);
+}
+
+TEST(Containment, InsideTheTankAndOnTheFloorIsFine) {
+  EXPECT_EQ(excess(Vec3(0, 0, 5), Vec3(9, 0, 5)).workspace, 0.0);
+  EXPECT_EQ(excess(Vec3(41, 30, 0), Vec3(50, 30, 0)).workspace, 0.0);  // on the floor, the paper's target
+  EXPECT_EQ(excess(Vec3(0, 0, -9), Vec3(0, 0, 0)).entrance, 0.0);      // on the rail
+}
+
+TEST(Containment, WallsCeilingAndWallClearance) {
+  EXPECT_NEAR(excess(Vec3(55, 0, 10), Vec3(61, 0, 10)).workspace, 1.0, 1e-12);
+  EXPECT_NEAR(excess(Vec3(0, 0, 25), Vec3(0, 0, 31.5)).workspace, 1.5, 1e-12);
+  EXPECT_NEAR(excess(Vec3(0, 38, 10), Vec3(0, 42, 13)).workspace, 2.0, 1e-12);
+  Tank tank;
+  tank.wall_clearance = 2.0;
+  EXPECT_NEAR(excess(Vec3(50, 0, 10), Vec3(59, 0, 10), tank).workspace, 1.0, 1e-12);
+  EXPECT_NEAR(excess(Vec3(0, 0, 20), Vec3(0, 0, 29), tank).workspace, 1.0, 1e-12);
+  EXPECT_EQ(excess(Vec3(41, 30, 0), Vec3(50, 30, 0), tank).workspace, 0.0);  // the floor is exempt
+  // A corner: the distance to the box, not the sum of the per-axis excesses.
+  EXPECT_NEAR(excess(Vec3(55, 35, 10), Vec3(63, 44, 10)).workspace, 5.0, 1e-12);
+}
+
+TEST(Containment, LinkCrossingTheFloorOffCentreFailsEvenWithGoodJoints) {
+  // Joint below on the rail axis, joint above well inside the tank; the crossing point is at
+  // x = 4.5 > entrance radius 5 - link radius 2 = 3.
+  const ContainmentExcess e = excess(Vec3(0, 0, -2), Vec3(9, 0, 2));
+  EXPECT_NEAR(e.entrance, 1.5, 1e-12);
+  EXPECT_EQ(e.workspace, 0.0);
+  EXPECT_EQ(excess(Vec3(0, 0, -2), Vec3(0, 0, -2)).entrance, 0.0);
+  EXPECT_EQ(excess(Vec3(9, 0, 2), Vec3(9, 0, 2)).entrance, 0.0);
+  // Crossing at x = 2.25: inside the allowed radius.
+  EXPECT_EQ(excess(Vec3(0, 0, -6), Vec3(3, 0, 2)).entrance, 0.0);
+  // Diagonal crossing at (2.4, 2.4): radius 3.39 > 3.
+  EXPECT_NEAR(excess(Vec3(0, 0, -1), Vec3(9.6, 9.6, 3)).entrance, std::hypot(2.4, 2.4) - 3.0, 1e-12);
+}
+
+TEST(Containment, BelowTheFloorStaysNearTheRailAxis) {
+  EXPECT_NEAR(excess(Vec3(3.5, 0, -9), Vec3(0, 0, -1)).entrance, 0.5, 1e-12);
+  EXPECT_NEAR(excess(Vec3(0, 0, -9), Vec3(0, 4, -1)).entrance, 1.0, 1e-12);
+  // Off-centre entrance and a tilted rail.
+  Tank tank;
+  tank.entrance = Vec3(10, 5, 0);
+  const Vec3 rail = Vec3(1, 0, 1).normalized();
+  const Vec3 on_rail = tank.entrance - 6.0 * rail;
+  EXPECT_EQ(link_containment_excess(tank, 2.0, rail, on_rail, tank.entrance + 0.5 * rail).entrance, 0.0);
+  const Vec3 off = on_rail + Vec3(0, 4, 0);
+  EXPECT_NEAR(link_containment_excess(tank, 2.0, rail, off, on_rail).entrance, 1.0, 1e-12);
+}
+
+// --- broadphase ------------------------------------------------------------------------------
+
+TEST(CollisionWorld, BroadphaseQueryMatchesBruteForceAabbOverlap) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-60, 60), y(-40, 40), z(0, 30), size(0.1, 3), q(0, 15);
+  std::vector<Obstacle> obstacles;
+  for (int k = 0; k < 1000; ++k) {
+    const Vec3 c(x(rng), y(rng), z(rng));
+    if (k % 3 == 0) obstacles.push_back(Obstacle::sphere(k, c, size(rng)));
+    else if (k % 3 == 1) obstacles.push_back(Obstacle::box(k, c, Vec3(size(rng), size(rng), size(rng))));
+    else obstacles.push_back(Obstacle::capsule(k, c, size(rng), size(rng)));
+  }
+  CollisionWorld world;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &world).ok());
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 lo(x(rng), y(rng), z(rng)), hi = lo + Vec3(q(rng), q(rng), q(rng));
+    std::vector<int> found;
+    world.query_box(lo, hi, &found);
+    std::sort(found.begin(), found.end());
+    std::vector<int> expected;
+    for (int k = 0; k < 1000; ++k) {
+      const Obstacle& o = obstacles[k];
+      Vec3 half = o.type == ObstacleType::Sphere ? Vec3::Constant(o.radius)
+                  : o.type == ObstacleType::Box  ? o.half_extents
+                                                 : Vec3(o.radius, o.radius, o.radius + 0.5 * o.length);
+      if (((o.center - half).array() <= hi.array()).all() && ((o.center + half).array() >= lo.array()).all())
+        expected.push_back(k);
+    }
+    ASSERT_EQ(found, expected) << "query box " << test_support::str(lo) << " - " << test_support::str(hi);
+  }
+}
+
+}  // namespace
+}  // namespace snakeplan

@@ -77,8 +77,8 @@ def main() -> None:
           f"ratio 2/1 = {rate_two / rate_one:.2f}x")
     cpu_two = float(np.mean([r["cpu_s"] for r in two]))
     print(f"  CPU time per plan, 2 workers / 1 worker = {cpu_two * 1e3:.1f} / {plan_cpu.mean() * 1e3:.1f} ms = "
-          f"{cpu_two / plan_cpu.mean():.2f} (1.00: plans do not slow each other; on 2 free cores the 2/1 ratio "
-          f"would approach 2 / this)")
+          f"{cpu_two / plan_cpu.mean():.2f} (about 1: parallel plans do not slow each other down, so the 2/1 "
+          f"wall ratio is bounded by the cores the machine has free, not by the runner)")
     print(f"  Dask, local cluster of 2 workers: {dask_s:7.2f} s  {len(tasks) / dask_s:7.2f} plans/s   "
           f"ratio to the 2-process pool = {two_s / dask_s:.2f}x (cluster start-up excluded, client connection included)")
 

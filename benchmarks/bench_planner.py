@@ -17,7 +17,7 @@ Wall-clock times on a shared machine are noisy: compare the ratios printed in th
 OMP_WAIT_POLICY defaults to PASSIVE here: with the cores shared, spinning OpenMP workers steal
 the CPU from their own descheduled siblings (set it yourself to compare).
 
-    python benchmarks/bench_planner.py [--quick] [--seeds N]
+    python benchmarks/bench_planner.py [--quick] [--seeds N] [--speedup-only]
 """
 from __future__ import annotations
 
@@ -166,6 +166,32 @@ def peer_cma(problem: _core.PlanProblem, seed: int, budget: int) -> Run:
     return counter.run()
 
 
+def machine_parallelism(problem: _core.PlanProblem, evaluations: int = 3000) -> float:
+    """Control for the thread speed-up: the same evaluations on one thread, then split over two
+    Python threads (the evaluator releases the GIL). What 2 threads can gain on this machine now."""
+    import threading
+
+    world = _core.CollisionWorld(problem.tank, problem.obstacles, 0.5 * problem.manipulator.diameter,
+                                 problem.safety_margin)
+    path = np.array([(0, 0, 0), (3, 5, 20), (25, 15, 30), (42, 26, 26), (50, 30, 0)], float)
+    evaluators = [_core.PathEvaluator(problem.manipulator, world) for _ in range(2)]
+
+    def work(evaluator, count):
+        for _ in range(count):
+            evaluator.evaluate(path)
+
+    start = time.perf_counter()
+    work(evaluators[0], evaluations)
+    one = time.perf_counter() - start
+    threads = [threading.Thread(target=work, args=(e, evaluations // 2)) for e in evaluators]
+    start = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return one / (time.perf_counter() - start)
+
+
 def median(values) -> float:
     values = [v for v in values if not math.isnan(v)]
     return float(np.median(values)) if values else math.nan
@@ -205,6 +231,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer seeds (a smoke run)")
     parser.add_argument("--seeds", type=int, default=None, help="seeds for our planner on 5.1 (default 50)")
+    parser.add_argument("--speedup-only", action="store_true", help="only the 1 vs 2 threads section")
     args = parser.parse_args()
     n = args.seeds or (10 if args.quick else 50)
     n_peer = min(n, 5 if args.quick else 20)
@@ -226,8 +253,12 @@ def main() -> None:
     print(f"  speed-up 1 -> 2 threads: converged run {median([r.total_time_s for r in one]) / median([r.total_time_s for r in two]):.2f}x "
           f"(median total {median([r.total_time_s for r in one]) * 1e3:.0f} -> {median([r.total_time_s for r in two]) * 1e3:.0f} ms), "
           f"time to first feasible {median([r.time_to_feasible_s for r in one]) * 1e3 / ref_ms:.2f}x")
+    print(f"  control, same run: independent evaluations on 1 vs 2 Python threads (GIL released): "
+          f"{machine_parallelism(problem):.2f}x -- the most 2 threads can gain on this machine right now")
     same = all(a.final_theta_deg == b.final_theta_deg and a.evaluations == b.evaluations for a, b in zip(one, two))
     print(f"  1- and 2-thread plans identical for every seed: {same}")
+    if args.speedup_only:
+        return
 
     print(f"\nWhat the defaults buy, Sec. 5.1, seeds 1..{n} (2 threads):")
     print(line("default (arches + constriction)", two))

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 extras="report"
-[[ "${1:-}" == "--test" ]] && extras="report,test"
+[[ "${1:-}" == "--test" ]] && extras="report,cluster,test"
 
 debian_packages=(g++ cmake ninja-build pkg-config python3-dev python3-venv
                  libeigen3-dev libfcl-dev libgtest-dev libgmock-dev valgrind)

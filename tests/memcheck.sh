@@ -27,6 +27,9 @@ cmake --build "$BUILD" -j "$JOBS"
 # errors - libgomp keeps its thread pool alive until exit ("possibly lost"/"still reachable").
 OPTIONS="--error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite"
 OPTIONS+=" --track-origins=yes --num-callers=30 --gen-suppressions=all"
+# Tests that replace operator new themselves (allocation_counter.cpp) keep their own: valgrind
+# then sees the malloc underneath instead of redirecting the executable's operator new.
+OPTIONS+=" --soname-synonyms=somalloc=nouserintercepts"
 OPTIONS+=" --suppressions=$ROOT/tests/valgrind.supp"
 ctest --test-dir "$BUILD" -T memcheck -j "$JOBS" --timeout 3000 --output-on-failure \
   --overwrite MemoryCheckCommand="$(command -v valgrind)" \

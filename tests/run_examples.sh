@@ -5,7 +5,7 @@
 #  3. runs every C++ example and every Python example (the Python ones need the snakeplan
 #     package importable, e.g. after `pip install .`),
 #  4. checks that with SNAKEPLAN_INSTALL=OFF (the wheel's setting) nothing C++ is installed.
-# Usage: tests/run_examples.sh            (JOBS=2 by default; KEEP=1 keeps the temp dir)
+# Usage: tests/run_examples.sh   (JOBS=2 by default; KEEP=1 keeps the temp dir; BUILD_DIR=dir reuses a build)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,11 +18,15 @@ if command -v ninja >/dev/null; then GENERATOR=(-G Ninja); fi
 
 step() { printf '\n== %s\n' "$*"; }
 
-step "build and install the engine into $WORK/prefix"
-cmake -S "$ROOT" -B "$WORK/build" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DSNAKEPLAN_BUILD_TESTS=OFF -DSNAKEPLAN_BUILD_BENCHMARKS=OFF -DSNAKEPLAN_BUILD_PYTHON=OFF >/dev/null
-cmake --build "$WORK/build" -j "$JOBS"
-cmake --install "$WORK/build" --prefix "$WORK/prefix" >/dev/null
+# BUILD_DIR=<existing build of this tree> reuses it (brought up to date, then installed).
+ENGINE_BUILD="${BUILD_DIR:-$WORK/build}"
+step "build and install the engine ($ENGINE_BUILD) into $WORK/prefix"
+if [[ -z "${BUILD_DIR:-}" ]]; then
+  cmake -S "$ROOT" -B "$ENGINE_BUILD" "${GENERATOR[@]}" -DCMAKE_BUILD_TYPE=Release \
+    -DSNAKEPLAN_BUILD_TESTS=OFF -DSNAKEPLAN_BUILD_BENCHMARKS=OFF -DSNAKEPLAN_BUILD_PYTHON=OFF >/dev/null
+fi
+cmake --build "$ENGINE_BUILD" -j "$JOBS"
+cmake --install "$ENGINE_BUILD" --prefix "$WORK/prefix" >/dev/null
 test -f "$WORK/prefix/include/snakeplan/snakeplan.hpp"
 test -f "$WORK/prefix/lib/cmake/snakeplan/snakeplanConfigVersion.cmake" ||
   test -f "$WORK/prefix/lib64/cmake/snakeplan/snakeplanConfigVersion.cmake"

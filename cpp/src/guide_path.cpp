@@ -47,12 +47,18 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
   if (!detail::finite(options.rail_direction) || options.rail_direction.norm() < 1e-12)
     return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
 
-  double curve_length = 0.0;
-  for (const BezierCurve& segment : chain.segments) curve_length += bezier_arc_length(segment);
-  if (!(curve_length > 1e-12 * arm.link_length))
+  // A Bezier curve has zero length exactly when all its control points coincide (the Bernstein
+  // basis is linearly independent), which is much cheaper to test than the arc length.
+  double spread = 0.0;
+  for (const BezierCurve& segment : chain.segments)
+    for (const Vec3& p : segment.control_points) spread = std::max(spread, (p - segment.control_points.front()).norm());
+  if (!(spread > 1e-12 * arm.link_length))
     return Outcome::error(Status::ErrorDegeneratePath, "the path has zero length (all control points coincide)");
 
-  GuidePath path;
+  GuidePath& path = *out;  // every check has passed: build in place, reusing its capacity
+  path.points.clear();
+  path.arc.clear();
+  path.stops.clear();
   path.rail_direction = options.rail_direction.normalized();
   const Vec3 entrance = chain.segments.front().control_points.front();
   // One spare link of rail below the rest position keeps the base strictly inside the polyline.
@@ -64,16 +70,18 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
   path.stops.push_back(1);
 
   const int portions = options.portions_per_segment;
+  const bool uniform = options.sampling == Sampling::UniformT;
+  std::vector<double> arc_parameters;  // only arc-length sampling needs a table
   for (const BezierCurve& segment : chain.segments) {
-    const std::vector<double> t = sample_parameters(segment, portions, options.sampling);
+    if (!uniform) arc_parameters = sample_parameters(segment, portions, options.sampling);
+    const auto t = [&](int k) { return uniform ? static_cast<double>(k) / portions : arc_parameters[k]; };
     for (int k = 0; k < portions; ++k) {
-      const int sub = options.max_spacing > 0.0 ? refinement_count(segment, t[k], t[k + 1], options.max_spacing) : 1;
-      for (int q = 1; q < sub; ++q) append(path, bezier_point(segment, t[k] + (t[k + 1] - t[k]) * q / sub));
-      append(path, k + 1 == portions ? segment.control_points.back() : bezier_point(segment, t[k + 1]));
+      const int sub = options.max_spacing > 0.0 ? refinement_count(segment, t(k), t(k + 1), options.max_spacing) : 1;
+      for (int q = 1; q < sub; ++q) append(path, bezier_point(segment, t(k) + (t(k + 1) - t(k)) * q / sub));
+      append(path, k + 1 == portions ? segment.control_points.back() : bezier_point(segment, t(k + 1)));
       path.stops.push_back(static_cast<int>(path.points.size()) - 1);
     }
   }
-  *out = std::move(path);
   return Outcome::success();
 }
 

@@ -37,10 +37,18 @@ Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
   int j = tip.segment;
   double limit = tip.fraction;  // the next joint lies on segment j at fraction <= limit
   Vec3 next = point_of(path, tip);
+  double next_arc = arc_of(path, tip);
   joints[num_links] = next;
-  if (joint_arcs) joint_arcs[num_links] = arc_of(path, tip);
+  if (joint_arcs) joint_arcs[num_links] = next_arc;
 
   for (int i = num_links - 1; i >= 0; --i) {
+    // A chord is never longer than its arc: polyline points less than one link length of arc
+    // behind `next` are closer than l to it and cannot hold the joint. Skip their segments.
+    const double window = next_arc - link_length * (1.0 - 1e-9);
+    while (j > 0 && path.arc[j] > window) {
+      --j;
+      limit = 1.0;
+    }
     // Nearest point behind `next` at distance l: the smaller root of |a + f w - next|^2 = l^2
     // on segment j (restricted to f <= limit), else on the segments before it.
     bool found = false;
@@ -62,7 +70,8 @@ Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
             f = std::clamp(f, 0.0, limit);
             next = a + f * w;
             joints[i] = next;
-            if (joint_arcs) joint_arcs[i] = path.arc[j] + f * (path.arc[j + 1] - path.arc[j]);
+            next_arc = path.arc[j] + f * (path.arc[j + 1] - path.arc[j]);
+            if (joint_arcs) joint_arcs[i] = next_arc;
             limit = f;
             found = true;
             break;

@@ -102,16 +102,19 @@ class Swarm {
   // Serial, in particle order: update pbests and the run's best. With a refine function only
   // refined candidates may become a feasible run best.
   void absorb(bool fresh, PsoResult& r) {
+    if (fresh) {  // a new run: any candidate allowed to lead beats "nothing yet"
+      run_best_fit_ = Fitness{};
+      run_best_.assign(position(0), position(0) + d_);
+    }
     for (int i = 0; i < n_; ++i) {
       const Fitness cand = sanitized(fit_[i]);
-      const bool first = fresh && i == 0;
       r.refinements += refined_[i];
       const bool may_lead = !p_.refine || !cand.feasible() || refined_[i];
       if (fresh || better(cand, pbest_fit_[i])) {
         pbest_fit_[i] = cand;
         std::copy_n(position(i), d_, pbest_.data() + i * d_);
       }
-      if (first || (may_lead && better(cand, run_best_fit_))) {
+      if (may_lead && better(cand, run_best_fit_)) {
         run_best_fit_ = cand;
         run_best_.assign(position(i), position(i) + d_);
       }
@@ -176,16 +179,21 @@ class Swarm {
     if (p_.max_refinements_per_iteration > 0 && static_cast<int>(candidates_.size()) > p_.max_refinements_per_iteration)
       candidates_.resize(p_.max_refinements_per_iteration);
     const int count = static_cast<int>(candidates_.size());
-#pragma omp parallel for num_threads(o_.threads) schedule(dynamic, 1)
-    for (int c = 0; c < count; ++c) {
-      const int i = candidates_[c];
-      try {
-        fit_[i] = sanitized(p_.refine(position(i), omp_get_thread_num()));
-        refined_[i] = 1;
-      } catch (...) {
-        failed_[i] = 1;
-        fit_[i] = Fitness{};
-      }
+    if (count == 1) {  // no fork for a single re-check
+      refine_one(candidates_[0], 0);
+      return;
+    }
+#pragma omp parallel for num_threads(std::min(o_.threads, std::max(count, 1))) schedule(dynamic, 1)
+    for (int c = 0; c < count; ++c) refine_one(candidates_[c], omp_get_thread_num());
+  }
+
+  void refine_one(int i, int worker) {
+    try {
+      fit_[i] = sanitized(p_.refine(position(i), worker));
+      refined_[i] = 1;
+    } catch (...) {
+      failed_[i] = 1;
+      fit_[i] = Fitness{};
     }
   }
 

@@ -307,6 +307,23 @@ TEST(Pso, RefineIsCalledOnlyForCandidatesBeatingTheGlobalBest) {
   EXPECT_LT(coarse.best.objective, 1e-2);
 }
 
+TEST(Pso, UnrefinedCandidatesNeverBecomeAFeasibleBest) {
+  // The cheap objective calls everything feasible; the re-check calls everything infeasible.
+  // Only one re-check per iteration: the other "feasible" particles must not lead.
+  PsoProblem problem = box_problem(2, -1.0, 1.0, [](const double* x, int) { return Fitness{x[0] * x[0], 0.0}; });
+  problem.refine = [](const double* x, int) { return Fitness{x[0] * x[0], 1.0 + x[1] * x[1]}; };
+  problem.max_refinements_per_iteration = 1;
+  PsoOptions o;
+  o.max_iterations = 30;
+  o.restarts = 0;
+  PsoResult r;
+  ASSERT_TRUE(minimize_pso(problem, o, nullptr, &r).ok());
+  EXPECT_FALSE(r.found_feasible);
+  EXPECT_GE(r.best.violation, 1.0);
+  EXPECT_EQ(r.refinements, r.iterations + 1);  // exactly one per iteration
+  for (const Fitness& f : r.history) EXPECT_FALSE(f.feasible());
+}
+
 TEST(Pso, UnreachableConstraintRestartsThenReportsInfeasible) {
   PsoProblem problem = box_problem(2, -1.0, 1.0, [](const double* x, int) { return Fitness{0.0, 1.0 + x[0] * x[0]}; });
   PsoOptions o;

@@ -78,3 +78,14 @@ def test_search_margin_buys_clearance_at_the_price_of_bending():
     assert plain.metrics["min_clearance"] < 0.1 <= 0.49 < kept.metrics["min_clearance"]
     assert kept.max_theta_deg > plain.max_theta_deg
     assert kept.optimizer["search_margin"] == 0.5
+
+
+@pytest.mark.parametrize("name,theta_max", [("paper-5.2", 30.0), ("paper-5.3", 60.0)])
+def test_the_papers_multitarget_cases_are_feasible_as_built_in(name, theta_max):
+    """The issue's done criterion, with the built-in settings (default budget), checked by the
+    independent re-check rather than the optimiser's flag."""
+    result = snakeplan.plan(name, threads=2)
+    report = snakeplan.verify_plan(result.to_dict())
+    assert report.passed, (result.reason, report.failed)
+    assert report.max_theta_deg <= theta_max
+    assert result.feasible

@@ -1,7 +1,13 @@
 """snakeplan: path planning and joint commands for super-redundant snake-arm manipulators."""
 from __future__ import annotations
 
-from snakeplan._core import __version__
+import os
+
+# libgomp reads this when _core loads it. Spinning idle workers steal the core their partner
+# needs on a shared or loaded machine (measured 3-6x slower at 2 threads); a user's own setting wins.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+from snakeplan._core import __version__  # noqa: E402
 from snakeplan.geometry import (
     GuidePath,
     Motion,

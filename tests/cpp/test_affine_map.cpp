@@ -2,6 +2,8 @@
 // chain, least-squares fitting, and input errors.
 #include <gtest/gtest.h>
 
+#include "chain_maps.hpp"
+
 #include "snakeplan/affine_map.hpp"
 
 namespace snakeplan {
@@ -53,26 +55,7 @@ TEST(AffineMap, TangentEntryPutsP1OnTheRail) {
 
 // Two 4th-order segments, C1 at the junction (Eq. 16): P2,1 = 2 P1,4 - P1,3.
 AffineMap two_segment_c1(const Vec3& t1, const Vec3& t2) {
-  AffineMap map;
-  map.num_segments = 2;
-  map.order = 4;
-  const int dim = 15;  // P1,1..P1,3 and P2,2..P2,3
-  map.A = Eigen::MatrixXd::Zero(30, dim);
-  map.b = Eigen::VectorXd::Zero(30);
-  auto row = [](int k, int i) { return (k * 5 + i) * 3; };
-  for (int i = 1; i <= 3; ++i) map.A.block(row(0, i), (i - 1) * 3, 3, 3).setIdentity();
-  map.b.segment(row(0, 4), 3) = t1;
-  map.b.segment(row(1, 0), 3) = t1;
-  map.A.block(row(1, 1), 6, 3, 3) = -Eigen::Matrix3d::Identity();
-  map.b.segment(row(1, 1), 3) = 2.0 * t1;
-  map.A.block(row(1, 2), 9, 3, 3).setIdentity();
-  map.A.block(row(1, 3), 12, 3, 3).setIdentity();
-  map.b.segment(row(1, 4), 3) = t2;
-  for (int j = 0; j < dim; ++j) {
-    map.lower.push_back(kBoxMin[j % 3]);
-    map.upper.push_back(kBoxMax[j % 3]);
-  }
-  return map;
+  return test_support::two_segment_c1(Vec3::Zero(), t1, t2, kBoxMin, kBoxMax);
 }
 
 TEST(AffineMap, TwoSegmentC1ChainIsContinuousAndSmooth) {

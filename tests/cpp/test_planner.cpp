@@ -2,6 +2,8 @@
 // returned motion (tests/cpp/plan_check.hpp), not by the planner's own flag.
 #include <gtest/gtest.h>
 
+#include "chain_maps.hpp"
+
 #include <cstring>
 
 #include "plan_check.hpp"
@@ -22,27 +24,7 @@ PlanProblem paper_problem(const Vec3& target, bool tangent_entry = false) {
 
 // Two 4th-order segments through t1 to t2, C1 at t1 (Eq. 16): P2,1 = 2 t1 - P1,3.
 AffineMap two_segment_c1(const Tank& tank, const Vec3& t1, const Vec3& t2) {
-  AffineMap map;
-  map.num_segments = 2;
-  map.order = 4;
-  const int dim = 15;
-  map.A = Eigen::MatrixXd::Zero(30, dim);
-  map.b = Eigen::VectorXd::Zero(30);
-  auto row = [](int k, int i) { return (k * 5 + i) * 3; };
-  map.b.segment(row(0, 0), 3) = tank.entrance;
-  for (int i = 1; i <= 3; ++i) map.A.block(row(0, i), (i - 1) * 3, 3, 3).setIdentity();
-  map.b.segment(row(0, 4), 3) = t1;
-  map.b.segment(row(1, 0), 3) = t1;
-  map.A.block(row(1, 1), 6, 3, 3) = -Eigen::Matrix3d::Identity();
-  map.b.segment(row(1, 1), 3) = 2.0 * t1;
-  map.A.block(row(1, 2), 9, 3, 3).setIdentity();
-  map.A.block(row(1, 3), 12, 3, 3).setIdentity();
-  map.b.segment(row(1, 4), 3) = t2;
-  for (int j = 0; j < dim; ++j) {
-    map.lower.push_back(tank.min_corner[j % 3]);
-    map.upper.push_back(tank.max_corner[j % 3]);
-  }
-  return map;
+  return test_support::two_segment_c1(tank.entrance, t1, t2, tank.min_corner, tank.max_corner);
 }
 
 testing::BruteForceVerdict independent_check(const PlanProblem& problem, const PlanResult& r, int substeps = 10) {

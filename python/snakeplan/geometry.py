@@ -45,18 +45,22 @@ def sample_curve(control_points: ArrayLike, portions: int = 60, sampling: str = 
     return _core.sample_curve(_points(control_points, "control_points"), portions, sampling)
 
 
-def _segments(segments: Segments):
-    array = np.asarray(segments, dtype=float) if not isinstance(segments, (list, tuple)) else None
-    if array is not None:
+def as_segments(segments: Segments):
+    """One segment (m+1, 3), a chain (S, m+1, 3), or a list of segments of different orders."""
+    try:
+        array = np.asarray(segments, dtype=float)
+    except ValueError:  # ragged: segments of different orders
+        return [_points(s, f"segments[{k}]") for k, s in enumerate(segments)]
+    if array.ndim in (2, 3) and array.shape[-1] == 3:
         return array
-    return [_points(s, f"segments[{k}]") for k, s in enumerate(segments)]
+    raise ValueError(f"segments must have shape (m+1, 3) or (S, m+1, 3), got {array.shape}")
 
 
 def build_guide_path(segments: Segments, manipulator: Manipulator, portions_per_segment: int = 60,
                      sampling: str = "uniform_t", max_spacing: float = 0.0) -> GuidePath:
     """The rail below the entrance followed by the sampled chain; ``stops[k]`` is the tip's
     point index at step k."""
-    return _core.build_guide_path(_segments(segments), manipulator.to_core(), portions_per_segment, sampling, max_spacing)
+    return _core.build_guide_path(as_segments(segments), manipulator.to_core(), portions_per_segment, sampling, max_spacing)
 
 
 def guide_path_from_polyline(points: ArrayLike) -> GuidePath:

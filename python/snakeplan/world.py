@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
-from snakeplan.geometry import Segments, _segments
+from snakeplan.geometry import Segments, as_segments
 from snakeplan.manipulator import Manipulator
 
 Obstacle = _core.Obstacle
@@ -107,7 +107,7 @@ def evaluate_path(segments: Segments, manipulator: ArmLike, world: CollisionWorl
                   max_spacing: float = 0.0) -> PathEvaluation:
     """Runs the follow-the-leader motion along the path and measures J (the largest bending
     angle, rad) and every constraint. ``substeps > 1`` re-checks intermediate tip positions."""
-    return _core.evaluate_path(_segments(segments), _arm(manipulator), world, portions_per_segment, substeps,
+    return _core.evaluate_path(as_segments(segments), _arm(manipulator), world, portions_per_segment, substeps,
                                sampling, max_spacing)
 
 

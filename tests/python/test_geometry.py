@@ -108,3 +108,17 @@ def test_bad_paths_raise_value_error():
         snakeplan.compute_motion(snakeplan.guide_path_from_polyline([[0, 0, 0], [0, 0, 5]]), arm)
     with pytest.raises(ValueError, match="shape"):
         snakeplan.sample_curve(np.zeros((4, 2)))
+
+
+def test_segments_given_as_nested_lists_or_ragged_chains():
+    arm = snakeplan.Manipulator()
+    one = [[0, 0, 0], [0, 0, 3], [10, 6, 35], [48, 29, 25], [50, 30, 0]]
+    np.testing.assert_allclose(snakeplan.build_guide_path(one, arm).points,
+                               snakeplan.build_guide_path(np.array(one, float), arm).points)
+    first = [[0, 0, 0], [0, 0, 10], [20, 15, 15]]  # order 2, then order 3 from its end
+    second = [[20, 15, 15], [30, 20, 20], [45, 30, 10], [50, 40, 0]]
+    path = snakeplan.build_guide_path([first, second], arm, portions_per_segment=10)
+    assert path.num_steps == 21
+    np.testing.assert_allclose(path.points[path.stops[10]], [20, 15, 15], atol=1e-12)
+    with pytest.raises(ValueError, match="shape"):
+        snakeplan.build_guide_path([[0, 0], [1, 1]], arm)

@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
-from snakeplan.geometry import _segments
+from snakeplan.geometry import as_segments
 from snakeplan.manipulator import Manipulator
 
 Segments = Union[ArrayLike, Sequence[ArrayLike]]
@@ -29,7 +29,7 @@ class Tracker:
                  portions_per_segment: int = 60, sampling: str = "uniform_t", max_spacing: float = 0.0,
                  max_links: int = 256, max_path_points: int = 1 << 16) -> None:
         self.manipulator = manipulator
-        self._core = _core.Tracker(_segments(segments), manipulator.to_core(), float(period),
+        self._core = _core.Tracker(as_segments(segments), manipulator.to_core(), float(period),
                                    portions_per_segment, sampling, float(max_spacing), max_links, max_path_points)
 
     def update(self, feed: float, unit: str = "per_tick") -> str:

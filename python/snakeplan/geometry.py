@@ -53,7 +53,7 @@ def as_segments(segments: Segments):
         return [_points(s, f"segments[{k}]") for k, s in enumerate(segments)]
     if array.ndim in (2, 3) and array.shape[-1] == 3:
         return array
-    raise ValueError(f"segments must have shape (m+1, 3) or (S, m+1, 3), got {array.shape}")
+    raise ValueError(f"segments must have shape (k, 3) for one segment or (S, k, 3) for a chain, got {array.shape}")
 
 
 def build_guide_path(segments: Segments, manipulator: Manipulator, portions_per_segment: int = 60,

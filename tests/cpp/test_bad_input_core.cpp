@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "expect_outcome.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -11,10 +13,7 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-void expect_error(const Outcome& outcome, Status status, const std::string& field) {
-  EXPECT_EQ(outcome.status, status) << outcome.message;
-  EXPECT_NE(outcome.message.find(field), std::string::npos) << "message '" << outcome.message << "' lacks '" << field << "'";
-}
+using test_support::expect_error;
 }  // namespace
 
 TEST(BadInputCore, ManipulatorFieldsAreNamed) {

@@ -1,6 +1,8 @@
 // Tank, obstacles, validation messages, containment (workspace + entrance) and the broadphase.
 #include <gtest/gtest.h>
 
+#include "expect_outcome.hpp"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -13,10 +15,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void expect_error(const Outcome& outcome, Status status, const std::string& fragment) {
-  EXPECT_EQ(outcome.status, status) << outcome.message;
-  EXPECT_NE(outcome.message.find(fragment), std::string::npos) << "message '" << outcome.message << "' lacks '" << fragment << "'";
-}
+using test_support::expect_error;
 
 TEST(Tank, PaperTankIsValid) { EXPECT_TRUE(validate(Tank{}).ok()); }
 

@@ -163,11 +163,13 @@ def _segments_check(plan: Mapping[str, Any], tol: float) -> Check:
     return Check("segments chained", True, f"{len(segments)} segment(s), continuous and C1 at the junctions")
 
 
-def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: float):
-    """Smallest (distance from a link axis to an obstacle) - envelope over all poses, links and
-    obstacles, and where: (pose, link, obstacle id)."""
+def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length: float):
+    """Per pose and link (P, n): the smallest (distance from the link axis to an obstacle) -
+    envelope over the obstacles, and the id of that obstacle (-1 without obstacles). Far from
+    a non-spherical obstacle the distance is the (smaller) bounding-sphere one."""
     a, b = joints[:, :-1], joints[:, 1:]
-    best, where = np.inf, None
+    best = np.full(a.shape[:2], np.inf)
+    ids = np.full(a.shape[:2], -1)
     for obstacle in obstacles:
         kind = obstacle["type"]
         if kind == "sphere":
@@ -183,10 +185,19 @@ def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: floa
         else:
             distance = _sampled_distance(a, b, obstacle, envelope, link_length)
         distance = distance - envelope
-        index = np.unravel_index(int(np.argmin(distance)), distance.shape)
-        if distance[index] < best:
-            best, where = float(distance[index]), (int(index[0]), int(index[1]), obstacle["id"])
-    return best, where
+        closer = distance < best
+        best[closer], ids[closer] = distance[closer], obstacle["id"]
+    return best, ids
+
+
+def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: float):
+    """Smallest (distance from a link axis to an obstacle) - envelope over all poses, links and
+    obstacles, and where: (pose, link, obstacle id)."""
+    if not len(obstacles):
+        return np.inf, None
+    distance, ids = link_clearances(joints, obstacles, envelope, link_length)
+    index = np.unravel_index(int(np.argmin(distance)), distance.shape)
+    return float(distance[index]), (int(index[0]), int(index[1]), ids[index])
 
 
 def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float, exact) -> np.ndarray:

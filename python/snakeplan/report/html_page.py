@@ -1,14 +1,19 @@
-"""report.html: one self-contained page (inline CSS, images as data URIs, no scripts, no
-external references) with the metrics, the scenario summary and every figure."""
+"""report.html: one self-contained page (inline CSS, images as data URIs, the interactive view's
+scripts inline, no external references): the summary first (verdict, each constraint with its
+value, limit, margin and where it is reached, the run's provenance), then the interactive 3D
+view, the detailed tables and every figure."""
 from __future__ import annotations
 
 import base64
 import html
 import math
 from dataclasses import dataclass
-from typing import Any, Optional
+from typing import Any
 
+from snakeplan.report.constraint_margins import ConstraintRow
+from snakeplan.report.metric_labels import label_of
 from snakeplan.report.plan_view import PlanView
+from snakeplan.run_info import RunInfo
 
 CSS = """
 body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 2em auto;
@@ -23,6 +28,11 @@ th, td { text-align: left; padding: 0.25em 0.9em 0.25em 0; border-bottom: 1px so
 th { font-weight: 600; color: #444; }
 td.num { font-variant-numeric: tabular-nums; }
 .fail { color: #c62828; font-weight: 600; }
+.thin { color: #e65100; font-weight: 600; }
+.reason { color: #c62828; font-weight: 600; }
+.provenance { color: #555; font-size: 0.9em; }
+.provenance code { background: #f4f4f4; padding: 0.1em 0.3em; }
+.scene3d { width: 100%; min-height: 680px; border: 1px solid #ddd; }
 figure { margin: 1em 0 2em 0; }
 figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
 figcaption { color: #555; font-size: 0.92em; margin-top: 0.3em; }
@@ -63,33 +73,41 @@ def _rows(rows: list[tuple[str, str, bool]]) -> str:
 
 
 def metrics_rows(view: PlanView) -> list[tuple[str, str, bool]]:
-    m, opt, unit = view.metrics, view.optimizer, view.unit
-    max_theta: Optional[float] = m.get("max_theta_deg")
-    clearance: Optional[float] = m.get("min_clearance")
-    rows = [
-        ("feasible", _number(bool(m.get("feasible", False))), not view.feasible),
-        ("reason", _number(m.get("reason") or "—"), not view.feasible),
-        ("max θ / θmax", f"{_number(max_theta, '', 4)}° / {view.theta_max_deg:g}°",
-         max_theta is not None and max_theta >= view.theta_max_deg),
-        ("min clearance to an envelope", _number(clearance, unit), clearance is not None and clearance < 0),
-        ("workspace violation", _number(m.get("workspace_violation"), unit), bool(m.get("workspace_violation"))),
-        ("entrance violation", _number(m.get("entrance_violation"), unit), bool(m.get("entrance_violation"))),
-        ("feed excess", _number(m.get("feed_excess"), unit), bool(m.get("feed_excess"))),
-        ("total violation", _number(m.get("violation")), bool(m.get("violation"))),
-        ("evaluations", _number(m.get("evaluations")), False),
-        ("time to first feasible", _number(m.get("time_to_first_feasible_s"), "s"), False),
-        ("total time", _number(m.get("total_time_s"), "s"), False),
-        ("dense re-check substeps", _number(m.get("dense_substeps")), False),
-        ("seed", _number(opt.get("seed")), False),
+    """Every scalar metric and optimiser setting under a human label, with its unit."""
+    rows: list[tuple[str, str, bool]] = []
+    for key, value in view.metrics.items():
+        if isinstance(value, (str, int, float, bool)) and key not in ("feasible", "reason"):
+            label, unit = label_of(key, view.unit)
+            rows.append((label, _number(value, unit, 4), False))
+    opt = view.optimizer
+    rows += [
+        ("random seed", _number(opt.get("seed")), False),
         ("threads", _number(opt.get("threads")), False),
         ("swarm size × iterations", f"{_number(opt.get('swarm_size'))} × {_number(opt.get('iterations'))}", False),
         ("stop rule", _number(opt.get("stop")), False),
     ]
-    shown = {"feasible", "reason", "max_theta_deg", "min_clearance", "workspace_violation", "entrance_violation",
-             "feed_excess", "violation", "evaluations", "time_to_first_feasible_s", "total_time_s", "dense_substeps"}
-    rows += [(key.replace("_", " "), _number(value), False) for key, value in m.items()
-             if key not in shown and isinstance(value, (str, int, float, bool))]
     return rows
+
+
+def constraint_table(rows: list[ConstraintRow], thin_fraction: float) -> str:
+    head = "".join(f"<th>{h}</th>" for h in ("constraint", "value", "limit", "margin", "reached at", "status"))
+    body = []
+    for row in rows:
+        cls = "fail" if row.violated else "thin" if row.thin else ""
+        cells = [html.escape(row.name), html.escape(row.value), html.escape(row.limit), html.escape(row.margin),
+                 html.escape(row.where), html.escape(row.status)]
+        body.append("<tr>" + "".join(f'<td class="num {cls if k in (3, 5) else ""}">{c}</td>'
+                                     for k, c in enumerate(cells)) + "</tr>")
+    note = (f"<p class=\"provenance\">A margin is flagged thin below {thin_fraction:.0%} of the constraint's scale "
+            "(θmax, the link diameter, the feed limit); values from the dense re-check between the steps.</p>")
+    return f'<table class="constraints"><tr>{head}</tr>{"".join(body)}</table>{note}'
+
+
+def provenance(run: RunInfo, source: str) -> str:
+    parts = [("snakeplan", run.version), ("planned", run.created), ("scenario", source or run.scenario_source),
+             ("command", run.command)]
+    return "<p class=\"provenance\">" + " · ".join(
+        f"{label} <code>{html.escape(value)}</code>" for label, value in parts if value) + "</p>"
 
 
 def _point(point) -> str:
@@ -120,9 +138,20 @@ def scenario_rows(view: PlanView) -> list[tuple[str, str, bool]]:
     ]
 
 
-def render_page(view: PlanView, images: list[EmbeddedImage]) -> str:
+@dataclass(frozen=True)
+class PageContent:
+    constraints: list[ConstraintRow]
+    thin_fraction: float
+    run: RunInfo
+    source: str = ""
+    interactive: str = ""  # an HTML fragment
+
+
+def render_page(view: PlanView, images: list[EmbeddedImage], content: PageContent) -> str:
     verdict = ('<span class="verdict ok">feasible</span>' if view.feasible
                else '<span class="verdict bad">infeasible</span>')
+    reason = "" if view.feasible else f'<p class="reason">{html.escape(str(view.metrics.get("reason") or "not feasible"))}</p>'
+    interactive = ("<h2>Interactive 3D view</h2>" + content.interactive) if content.interactive else ""
     figures = "".join(
         f"<h2>{html.escape(image.title)}</h2><figure><img alt=\"{html.escape(image.title)}\" "
         f"src=\"{image.data_uri()}\"><figcaption>{html.escape(image.caption)}</figcaption></figure>"
@@ -130,8 +159,11 @@ def render_page(view: PlanView, images: list[EmbeddedImage]) -> str:
     return (
         "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
         f"<title>snakeplan report: {html.escape(view.name)}</title><style>{CSS}</style></head><body>"
-        f"<h1>snakeplan report: {html.escape(view.name)}</h1><p>{verdict}</p>"
-        "<div class=\"tables\"><div><h2>Result</h2>" + _rows(metrics_rows(view)) + "</div>"
+        f"<h1>snakeplan report: {html.escape(view.name)}</h1><p>{verdict}</p>{reason}"
+        + provenance(content.run, content.source)
+        + "<h2>Constraints</h2>" + constraint_table(content.constraints, content.thin_fraction)
+        + interactive
+        + "<div class=\"tables\"><div><h2>Result</h2>" + _rows(metrics_rows(view)) + "</div>"
         "<div><h2>Scenario</h2>" + _rows(scenario_rows(view)) + "</div></div>"
         f"{figures}</body></html>\n"
     )

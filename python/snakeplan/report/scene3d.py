@@ -122,7 +122,7 @@ def draw_targets(ax, view: PlanView) -> None:
                    edgecolors="k", linewidths=0.5, depthshade=False, zorder=Z_MARK, label="target")
 
 
-def _curve_points(segments: list[np.ndarray]) -> np.ndarray:
+def curve_points(segments: list[np.ndarray]) -> np.ndarray:
     t = np.linspace(0.0, 1.0, 80)
     return np.concatenate([bezier_points(seg, t) for seg in segments])
 
@@ -130,7 +130,7 @@ def _curve_points(segments: list[np.ndarray]) -> np.ndarray:
 def draw_paths(ax, view: PlanView, box: SceneBox, initial: bool = True) -> None:
     """The guide path (rail and curve) and, when asked and present, the initial path."""
     if initial and view.initial_segments:
-        segments = clip_segments(_curve_points(view.initial_segments), box.lower[2])
+        segments = clip_segments(curve_points(view.initial_segments), box.lower[2])
         ax.add_collection3d(Line3DCollection(segments, colors=style.INITIAL_PATH_COLOR, linewidths=1.2,
                                              linestyles="--", label="initial path", zorder=Z_PATH), autolim=False)
     segments = clip_segments(view.path_points, box.lower[2])

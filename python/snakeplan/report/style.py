@@ -4,7 +4,7 @@ from __future__ import annotations
 DPI = 100
 PATH_COLOR = "tab:green"
 INITIAL_PATH_COLOR = "0.45"
-ARM_COLOR = "tab:red"
+ARM_COLOR = "#1a237e"  # deep indigo: never the obstacles' red
 ARM_INSTANT_CMAP = "plasma"
 OBSTACLE_COLOR = "firebrick"
 ENVELOPE_COLOR = "0.35"
@@ -15,3 +15,13 @@ TANK_COLOR = "0.2"
 LIMIT_COLOR = "crimson"
 JOINT_CMAP = "viridis"
 CLOSEST_COLOR = "darkorange"
+
+# the same colours as hex, for the interactive (plotly) view
+PATH_COLOR_HEX = "#2ca02c"
+INITIAL_PATH_COLOR_HEX = "#737373"
+ARM_COLOR_HEX = ARM_COLOR
+OBSTACLE_COLOR_HEX = "#b22222"
+ENVELOPE_COLOR_HEX = "#595959"
+TARGET_COLOR_HEX = "#ff00ff"
+HOLE_COLOR_HEX = "#1f77b4"
+TANK_COLOR_HEX = "#333333"

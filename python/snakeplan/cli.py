@@ -12,16 +12,19 @@ import signal
 import sys
 import tempfile
 from contextlib import contextmanager
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterator, Optional
 
 import click
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from snakeplan import export as export_module
+from snakeplan.cli_progress import planning_progress, report_progress
+from snakeplan.output_files import PLAN_FILES, REPORT_FILES
 from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
+from snakeplan.run_info import current_run
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -56,8 +59,21 @@ def main() -> None:
 # only when complete, so an error leaves no partial output.
 
 
+# Every file a command may write into --out (output_files): after a run, those it did not write
+# this time are removed, so the folder never mixes this run's plan.json with an older report.html.
+
+
+@dataclass
+class StagedOutput:
+    """The staging folder and, once moved into place, the names written this run."""
+    path: Path
+    written: list[str] = field(default_factory=list)
+
+
 @contextmanager
-def _staging(out_dir: Path) -> Iterator[Path]:
+def _staging(out_dir: Path, owned: tuple[str, ...] = ()) -> Iterator[StagedOutput]:
+    """Files in ``owned`` that are in ``out_dir`` but were not written this run are removed
+    once the run's files are in place; other files in ``out_dir`` are left alone."""
     if out_dir.exists() and not out_dir.is_dir():
         raise BadInput(f"--out {out_dir}: exists and is not a directory")
     anchor = out_dir.resolve().parent
@@ -69,8 +85,9 @@ def _staging(out_dir: Path) -> Iterator[Path]:
         staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".partial", dir=anchor))
     except OSError as error:
         raise BadInput(f"--out {out_dir}: cannot write in {anchor}: {error.strerror}") from None
+    output = StagedOutput(staging)
     try:
-        yield staging
+        yield output
         out_dir.mkdir(parents=True, exist_ok=True)
         for item in sorted(staging.rglob("*")):
             target = out_dir / item.relative_to(staging)
@@ -78,14 +95,26 @@ def _staging(out_dir: Path) -> Iterator[Path]:
                 target.mkdir(exist_ok=True)
             else:
                 os.replace(item, target)
+                output.written.append(str(item.relative_to(staging)))
+        for name in owned:
+            if name not in output.written and (out_dir / name).is_file():
+                (out_dir / name).unlink()
     finally:
         shutil.rmtree(staging, ignore_errors=True)
 
 
-def _build_report(plan: dict, out_dir: Path) -> list[Path]:
+def _build_report(plan: dict, out_dir: Path, err: Console, quiet: bool, thin_margin: float) -> list[Path]:
     from snakeplan.report import build_report
+    from snakeplan.report.builder import ReportOptions
 
-    return build_report(plan, out_dir)
+    with report_progress(err, quiet) as progress:
+        return build_report(plan, out_dir, ReportOptions(thin_fraction=thin_margin), progress)
+
+
+def _thin_margin_option(function):
+    return click.option("--thin-margin", type=click.FloatRange(min=0.0, max=1.0), default=0.05, show_default=True,
+                        help="Flag a constraint margin in the report when it is below this fraction of its scale "
+                             "(θmax, the link diameter, the feed limit).")(function)
 
 
 # --------------------------------------------------------------------------------------
@@ -105,10 +134,11 @@ def _build_report(plan: dict, out_dir: Path) -> list[Path]:
 @click.option("--theta-max", "theta_max_deg", type=float, help="Bend limit in degrees (overrides the scenario).")
 @click.option("--links", "num_links", type=click.IntRange(min=1), help="Number of modules (overrides the scenario).")
 @click.option("--no-report", is_flag=True, help="Skip the figures, the animation and report.html.")
-@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bars.")
+@_thin_margin_option
 def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Optional[int], stop: Optional[str],
                  swarm_size: Optional[int], iterations: Optional[int], theta_max_deg: Optional[float],
-                 num_links: Optional[int], no_report: bool, quiet: bool) -> None:
+                 num_links: Optional[int], no_report: bool, quiet: bool, thin_margin: float) -> None:
     """Plan SCENARIO (a built-in name, see `snakeplan scenarios`, or a TOML file) and write the
     results into --out. Exits 1 if no feasible path was found (the best attempt is still
     written), 2 on bad input."""
@@ -134,7 +164,8 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             raise KeyboardInterrupt
         stop_requested["flag"] = True
 
-    with _staging(out_dir) as staging:
+    with _staging(out_dir, PLAN_FILES + REPORT_FILES) as staged:
+        staging = staged.path
         previous = signal.signal(signal.SIGINT, on_interrupt) if _main_thread() else None
         try:
             result = _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
@@ -144,6 +175,7 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
         plan = result.to_dict()
+        plan["run"] = current_run(scenario).run_section()
         if stop_requested["flag"]:
             plan["metrics"]["stopped_by_user"] = True
         report = verify_module.verify_plan(plan)
@@ -151,9 +183,9 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
         write_plan(plan, staging / "plan.json")
         export_module.write_trajectory(export_module.trajectory(plan), staging / "trajectory.csv", "csv")
         if not no_report:
-            _build_report(plan, staging)
+            _build_report(plan, staging, err, quiet, thin_margin)
 
-    _print_summary(out, plan, report, out_dir)
+    _print_summary(out, plan, report, out_dir, staged.written)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
 
@@ -167,9 +199,7 @@ def _main_thread() -> bool:
 def _plan_with_progress(run_plan, scenario, err: Console, quiet: bool, stop_requested: dict):
     if quiet:
         return run_plan(scenario, progress=lambda p: not stop_requested["flag"])
-    columns = (TextColumn("[bold]planning[/]"), BarColumn(bar_width=20), MofNCompleteColumn(), TimeElapsedColumn(),
-               TextColumn("{task.fields[status]}"))
-    with Progress(*columns, console=err, transient=False) as bar:
+    with planning_progress(err) as bar:
         task = bar.add_task("plan", total=None, status="")
 
         def progress(p) -> bool:
@@ -180,7 +210,7 @@ def _plan_with_progress(run_plan, scenario, err: Console, quiet: bool, stop_requ
 
         result = run_plan(scenario, progress=progress)
         m = result.metrics
-        bar.update(task, completed=m["iterations"],
+        bar.update(task, total=m["iterations"], completed=m["iterations"],
                    status=f"J {m['max_theta_deg']:.2f}° (dense re-check), stopped: {m['stop_reason']}")
     return result
 
@@ -189,7 +219,7 @@ def _fmt_time(value) -> str:
     return "never" if value is None else f"{value * 1000:.1f} ms" if value < 1 else f"{value:.2f} s"
 
 
-def _print_summary(out: Console, plan: dict, report, out_dir: Path) -> None:
+def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: list[str]) -> None:
     m = plan["metrics"]
     theta_max = plan["manipulator"]["theta_max_deg"]
     table = Table(title=f"snakeplan: {plan['scenario']['name']}", show_header=False)
@@ -207,8 +237,7 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path) -> None:
     if m.get("stopped_by_user"):
         table.add_row("note", "stopped by the user (Ctrl-C): the best path so far")
     out.print(table)
-    out.print(f"wrote {out_dir}/: plan.json, trajectory.csv" + ("" if not (out_dir / "report.html").exists()
-                                                              else ", figures, motion.gif, report.html"))
+    out.print(f"wrote {out_dir}/: " + ", ".join(written))
 
 
 # --------------------------------------------------------------------------------------
@@ -250,15 +279,18 @@ def _read(plan_file: Path) -> dict:
 @main.command("report")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
 @click.option("--out", "out_dir", required=True, type=click.Path(path_type=Path), help="Directory for the figures and report.html.")
-def report_command(plan_file: Path, out_dir: Path) -> None:
-    """Rebuild the figures, the animation and report.html of a plan."""
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@_thin_margin_option
+def report_command(plan_file: Path, out_dir: Path, quiet: bool, thin_margin: float) -> None:
+    """Rebuild the figures, the animation and report.html of a plan (plan.json and
+    trajectory.csv in --out are left as they are)."""
     plan = _read(plan_file)
-    with _staging(out_dir) as staging:
+    with _staging(out_dir, REPORT_FILES) as staged:
         try:
-            written = _build_report(plan, staging)
+            _build_report(plan, staged.path, _err(), quiet, thin_margin)
         except ValueError as error:
             raise BadInput(f"{plan_file}: {error}") from None
-    click.echo(f"wrote {len(written)} files into {out_dir}/")
+    click.echo(f"wrote {len(staged.written)} files into {out_dir}/: " + ", ".join(staged.written))
 
 
 @main.command("verify")

@@ -17,6 +17,7 @@ from snakeplan.report.plan_view import PlanView
 class CriticalInstant:
     kind: str  # "max-theta" | "min-clearance" | "target"
     label: str  # e.g. "max θ 23.57° (joint 8, t = 30.9 s)"
+    short: str  # e.g. "max θ (t = 30.9 s)", for legends
     time_s: float
     joints: np.ndarray  # (n + 1, 3), base first
     joint: Optional[int] = None  # max θ: the joint; min clearance: the link (1-based, as in the metrics)
@@ -62,7 +63,8 @@ def max_theta_instant(view: PlanView) -> CriticalInstant:
     if value is None or time is None or not isinstance(joint, int):
         step, joint, value = view.worst_bend()
         time = float(view.times[step])
-    return CriticalInstant("max-theta", f"max θ {value:.2f}° (joint {joint}, t = {time:.1f} s)", time,
+    return CriticalInstant("max-theta", f"max θ {value:.2f}° (joint {joint}, t = {time:.1f} s)",
+                           f"max θ (t = {time:.1f} s)", time,
                            arm_at(view, time), int(joint), value)
 
 
@@ -76,7 +78,8 @@ def min_clearance_instant(view: PlanView) -> Optional[CriticalInstant]:
     where = ", ".join(part for part in (f"link {link}" if isinstance(link, int) else "",
                                         f"obstacle #{obstacle}" if isinstance(obstacle, int) else "",
                                         f"t = {time:.1f} s") if part)
-    return CriticalInstant("min-clearance", f"min clearance {format_length(value, view.unit)} ({where})", time,
+    return CriticalInstant("min-clearance", f"min clearance {format_length(value, view.unit)} ({where})",
+                           f"min clearance (t = {time:.1f} s)", time,
                            arm_at(view, time), link if isinstance(link, int) else None, value)
 
 
@@ -87,7 +90,8 @@ def target_instants(view: PlanView) -> list[CriticalInstant]:
     for k, target in enumerate(view.targets):
         step = int(np.argmin(np.linalg.norm(tips - target, axis=1)))
         time = float(view.times[step])
-        out.append(CriticalInstant("target", f"target {k + 1} reached (t = {time:.1f} s)", time, view.joints[step]))
+        label = f"target {k + 1} reached (t = {time:.1f} s)"
+        out.append(CriticalInstant("target", label, label, time, view.joints[step]))
     return out
 
 

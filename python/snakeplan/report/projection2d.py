@@ -12,7 +12,7 @@ from snakeplan import bezier_points
 from snakeplan.report import style
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.plan_view import PlanView
-from snakeplan.report.scene3d import SceneBox, clip_segments
+from snakeplan.report.scene3d import SceneBox, clip_polyline, clip_segments
 
 
 @dataclass(frozen=True)
@@ -84,38 +84,41 @@ def _draw_closest(ax, view: PlanView, i: int, j: int) -> None:
                                      zorder=4), autolim=False)
 
 
-def _draw_paths_and_arms(ax, view: PlanView, i: int, j: int, z_min: float, steps: np.ndarray, colors) -> None:
+def _draw_paths_and_arms(ax, view: PlanView, i: int, j: int, z_min: float, arms) -> None:
+    """The paths and the arm poses ``arms`` ((joints, colour) pairs, drawn in reverse order so
+    the first stays on top); the guide path thin over the arms, so it stays visible."""
     if view.initial_segments:
         t = np.linspace(0.0, 1.0, 80)
-        initial = np.concatenate([bezier_points(seg, t) for seg in view.initial_segments])
-        ax.add_collection(LineCollection(clip_segments(initial, z_min)[:, :, [i, j]],
-                                         colors=style.INITIAL_PATH_COLOR, linewidths=1.1, linestyles="--"),
-                          autolim=False)
-    ax.add_collection(LineCollection(clip_segments(view.path_points, z_min)[:, :, [i, j]],
-                                     colors=style.PATH_COLOR, linewidths=1.8), autolim=False)
-    for step, color in reversed(list(zip(steps, colors))):  # latest first, as in the 3D views
-        joints = view.joints[step]
+        initial = clip_polyline(np.concatenate([bezier_points(seg, t) for seg in view.initial_segments]), z_min)
+        ax.plot(initial[:, i], initial[:, j], color=style.INITIAL_PATH_COLOR, lw=1.1, ls="--", gid="initial-path")
+    for joints, color in reversed(list(arms)):
         ax.add_collection(LineCollection(clip_segments(joints, z_min)[:, :, [i, j]], colors=[color],
                                          linewidths=3.0, capstyle="round"), autolim=False)
         shown = joints[joints[:, 2] >= z_min]
         ax.plot(shown[:, i], shown[:, j], "o", ms=3.5, color=color, mec="k", mew=0.4)
         if joints[-1, 2] >= z_min:
             ax.plot(joints[-1, i], joints[-1, j], "o", ms=6.5, color=color, mec="k", mew=0.8)
+    path = clip_polyline(view.path_points, z_min)
+    ax.plot(path[:, i], path[:, j], color=style.PATH_COLOR, lw=1.3, zorder=5, gid="guide-path")
 
 
-def draw_projection(ax, view: PlanView, projection: Projection, box: SceneBox, steps: np.ndarray, colors) -> None:
+def draw_projection(ax, view: PlanView, projection: Projection, box: SceneBox, instants) -> None:
     """One orthographic view at equal scale: the tank, obstacles and envelopes, the closest
-    envelope outlined, the paths, the arm at ``steps``, the worst bend and the targets."""
+    envelope outlined, the paths, the arm at the critical ``instants``, the ✕ at the joint of
+    the (dense-checked) largest bend and the targets."""
     i, j = projection.axes
     _draw_tank(ax, view, i, j)
     _draw_obstacles(ax, view, projection)
     _draw_closest(ax, view, i, j)
-    _draw_paths_and_arms(ax, view, i, j, box.lower[2], steps, colors)
-    step, joint, _ = view.worst_bend()
-    worst = view.joints[step, joint]
-    ax.plot(worst[i], worst[j], "X", ms=10, color="k", mec="w", mew=0.8, zorder=6)
+    _draw_paths_and_arms(ax, view, i, j, box.lower[2],
+                         [(instant.joints, style.CRITICAL_COLORS[instant.kind]) for instant in instants])
+    for instant in instants:
+        if instant.kind == "max-theta" and instant.joint is not None:
+            worst = instant.joints[instant.joint]
+            ax.plot(worst[i], worst[j], "X", ms=10, color="k", mec="w", mew=0.8, zorder=6, gid="max-theta-mark")
     if len(view.targets):
-        ax.plot(view.targets[:, i], view.targets[:, j], "*", ms=14, color=style.TARGET_COLOR, mec="k", mew=0.5)
+        ax.plot(view.targets[:, i], view.targets[:, j], "*", ms=14, color=style.TARGET_COLOR, mec="k", mew=0.5,
+                zorder=6)
     ax.set_xlim(box.lower[i], box.upper[i])
     ax.set_ylim(box.lower[j], box.upper[j])
     ax.set_aspect("equal")

@@ -105,7 +105,9 @@ def draw_obstacles(ax, view: PlanView, resolution: int = 12, envelopes: bool = T
         if envelopes:
             shells += world_polygons(obstacle, view.envelope_inflation, resolution)
     if shells:
-        label = f"envelope (+ d/2 + margin = {view.envelope_inflation:g} {view.unit})"
+        meshes = any(o.type == "mesh" for o in view.obstacles)
+        label = f"envelope (+ d/2 + margin = {view.envelope_inflation:g} {view.unit})" + \
+            (", not drawn for meshes" if meshes else "")
         envelope = Poly3DCollection(shells, facecolors=style.ENVELOPE_COLOR, edgecolors="none",
                                     alpha=style.ENVELOPE_ALPHA, label=label, zorder=Z_ENVELOPE)
         ax.add_collection3d(envelope, autolim=False)
@@ -127,16 +129,30 @@ def curve_points(segments: list[np.ndarray]) -> np.ndarray:
     return np.concatenate([bezier_points(seg, t) for seg in segments])
 
 
+def clip_polyline(points: np.ndarray, z_min: float) -> np.ndarray:
+    """The polyline cut at z = z_min as ONE line (NaN rows where it leaves and re-enters), so a
+    dash pattern runs along the whole curve instead of restarting on every short segment."""
+    segments = clip_segments(points, z_min)
+    if not len(segments):
+        return np.zeros((0, 3))
+    rows = [segments[0, 0]]
+    for a, b in segments:
+        if not np.array_equal(a, rows[-1]):
+            rows += [np.full(3, np.nan), a]
+        rows.append(b)
+    return np.asarray(rows)
+
+
 def draw_paths(ax, view: PlanView, box: SceneBox, initial: bool = True) -> None:
-    """The guide path (rail and curve) and, when asked and present, the initial path."""
+    """The guide path (rail and curve), drawn thin over the arm so it stays visible, and, when
+    asked and present, the initial path (one dashed line)."""
     if initial and view.initial_segments:
-        segments = clip_segments(curve_points(view.initial_segments), box.lower[2])
-        ax.add_collection3d(Line3DCollection(segments, colors=style.INITIAL_PATH_COLOR, linewidths=1.2,
-                                             linestyles="--", label="initial path", zorder=Z_PATH), autolim=False)
-    segments = clip_segments(view.path_points, box.lower[2])
-    ax.add_collection3d(Line3DCollection(segments, colors=style.PATH_COLOR, linewidths=1.8, label="guide path",
-                                         zorder=Z_PATH),
-                        autolim=False)
+        line = clip_polyline(curve_points(view.initial_segments), box.lower[2])
+        ax.plot(line[:, 0], line[:, 1], line[:, 2], color=style.INITIAL_PATH_COLOR, lw=1.2, ls="--",
+                label="initial path", zorder=Z_PATH, gid="initial-path")
+    line = clip_polyline(view.path_points, box.lower[2])
+    ax.plot(line[:, 0], line[:, 1], line[:, 2], color=style.PATH_COLOR, lw=1.3, label="guide path",
+            zorder=Z_MARK, gid="guide-path")
 
 
 def arm_artists(ax, color, label: str, linewidth: float = 3.0, joint_color=None):
@@ -161,18 +177,11 @@ def set_arm(artists, joints: np.ndarray, z_min: float) -> None:
     tip.set_data_3d(end[:, 0], end[:, 1], end[:, 2])
 
 
-def instant_steps(view: PlanView, count: int) -> np.ndarray:
-    """``count`` steps spread over the motion, always ending with the last one."""
-    return np.unique(np.linspace(0, view.num_steps - 1, count + 1).round().astype(int)[1:])
-
-
-def worst_bend_label(view: PlanView) -> str:
-    step, joint, value = view.worst_bend()
-    return f"max θ at a step: {value:.1f}° (joint {joint}, step {step})"
-
-
-def draw_worst_bend(ax, view: PlanView) -> None:
-    step, joint, _ = view.worst_bend()
-    point = view.joints[step, joint]
-    ax.scatter([point[0]], [point[1]], [point[2]], marker="X", s=110, color="k", edgecolors="w", linewidths=0.8,
-               depthshade=False, zorder=Z_MARK, label=worst_bend_label(view))
+def draw_critical_marks(ax, instants) -> None:
+    """✕ at the joint of the largest bend, at the dense re-check's instant."""
+    for instant in instants:
+        if instant.kind == "max-theta" and instant.joint is not None:
+            point = instant.joints[instant.joint]
+            ax.scatter([point[0]], [point[1]], [point[2]], marker="X", s=110, color="k", edgecolors="w",
+                       linewidths=0.8, depthshade=False, zorder=Z_MARK, label=f"{instant.label}",
+                       gid="max-theta-mark")

@@ -5,7 +5,8 @@ DPI = 100
 PATH_COLOR = "tab:green"
 INITIAL_PATH_COLOR = "0.45"
 ARM_COLOR = "#1a237e"  # deep indigo: never the obstacles' red
-ARM_INSTANT_CMAP = "plasma"
+# the arm at its critical instants: none of them is the obstacles' red
+CRITICAL_COLORS = {"max-theta": "#5e35b1", "min-clearance": "#ef6c00", "target": "#00838f"}
 OBSTACLE_COLOR = "firebrick"
 ENVELOPE_COLOR = "0.35"
 ENVELOPE_ALPHA = 0.13
@@ -14,7 +15,7 @@ HOLE_COLOR = "tab:blue"
 TANK_COLOR = "0.2"
 LIMIT_COLOR = "crimson"
 JOINT_CMAP = "viridis"
-CLOSEST_COLOR = "darkorange"
+CLOSEST_COLOR = "#ef6c00"  # the same orange as the arm at the smallest clearance
 
 # the same colours as hex, for the interactive (plotly) view
 PATH_COLOR_HEX = "#2ca02c"

@@ -161,7 +161,7 @@ def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
                           edgecolor=HOLE_COLOR, linewidth=1.5))
     mappable = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
     colourbar = figure.colorbar(mappable, ax=axes, shrink=0.8)
-    colourbar.set_label("max bending angle of the plan (deg)")
+    colourbar.set_label("max bending angle of the plan [deg]")
     total = document["summary"]["total"]
     design = document["manipulator"]
     axes.set_title(f"{document.get('scenario', {}).get('name', '')}: {design['num_links']} x "
@@ -183,8 +183,9 @@ def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
                       rotation=90 if name in ("wall_xmin", "wall_xmax") else 0,
                       bbox=dict(facecolor="white", alpha=0.75, edgecolor="none", pad=1.5))
     unfolded = any(name in surfaces for name in shown if name != "floor")
-    axes.set_xlabel("x; the walls unfolded outwards from the floor's edges" if unfolded else "x")
-    axes.set_ylabel("y")
+    unit = document.get("units") or "length units"
+    axes.set_xlabel(f"x [{unit}]; the walls unfolded outwards from the floor's edges" if unfolded else f"x [{unit}]")
+    axes.set_ylabel(f"y [{unit}]")
     handles = [Polygon(square, facecolor=UNREACHED_COLOR, label="not reached"),
                Polygon(square, facecolor="white", edgecolor="0.6", hatch="////", label="inside an obstacle envelope"),
                Polygon(square, facecolor=OBSTACLE_COLOR, alpha=0.55, label="obstacle (footprint)"),

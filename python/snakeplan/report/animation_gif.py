@@ -52,7 +52,7 @@ def frame_steps(view: PlanView, frames: int) -> np.ndarray:
     return np.unique(np.linspace(0, view.num_steps - 1, min(frames, view.num_steps)).round().astype(int))
 
 
-def write_animation(view: PlanView, path: Path, frames: int = 60, fps: int = 15, dpi: int = 80) -> Path:
+def write_animation(view: PlanView, path: Path, frames: int = 60, fps: int = 15, dpi: int = 110) -> Path:
     """The moving arm is drawn over the static scene (always in front of obstacles)."""
     figure = new_figure(6.4, 6.4)
     figure.set_dpi(dpi)

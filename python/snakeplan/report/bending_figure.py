@@ -2,51 +2,49 @@
 the initial and the optimised path side by side when the initial one is in the plan."""
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
 from matplotlib.figure import Figure
 
 from snakeplan.report import style
+from snakeplan.report.critical_instants import CriticalInstant, max_theta_instant
 from snakeplan.report.figure_output import new_figure
 from snakeplan.report.joint_series import add_joint_colorbar, plot_joint_series
 from snakeplan.report.plan_view import PlanView
 
 
-def _panel(ax, times: np.ndarray, theta_deg: np.ndarray, theta_max: float, title: str, prefix: str) -> None:
+def _panel(ax, times: np.ndarray, theta_deg: np.ndarray, theta_max: float, title: str, prefix: str,
+           peak: Optional[CriticalInstant]) -> None:
+    """``peak``: the plan's dense-checked largest bend, marked with a ✕; without it (the
+    initial path has no dense re-check) the largest value at the steps is circled."""
     plot_joint_series(ax, times, theta_deg, prefix)
     ax.axhline(theta_max, color=style.LIMIT_COLOR, ls="--", lw=1.4, label=f"θmax = {theta_max:g}°")
-    step, joint = np.unravel_index(np.argmax(theta_deg), theta_deg.shape)
-    peak = theta_deg[step, joint]
-    ax.plot(times[step], peak, "o", mfc="none", mec="k", ms=8,
-            label=f"max {peak:.1f}° (joint {joint}, t = {times[step]:g} s)")
+    if peak is not None:
+        (mark,) = ax.plot(peak.time_s, peak.value, "X", ms=10, color="k", mec="w", mew=0.8, zorder=5,
+                          label=f"{peak.label}, dense re-check")
+        mark.set_gid("max-theta-mark")
+    else:
+        step, joint = np.unravel_index(np.argmax(theta_deg), theta_deg.shape)
+        value = theta_deg[step, joint]
+        ax.plot(times[step], value, "o", mfc="none", mec="k", ms=8,
+                label=f"max at the steps {value:.2f}° (joint {joint}, t = {times[step]:g} s)")
     ax.set_title(title, fontsize=11)
     ax.set_xlabel("time [s]")
     ax.grid(True, lw=0.4, alpha=0.6)
     ax.legend(loc="upper left", fontsize=8.5, framealpha=0.9)
 
 
-def _dense_check_note(ax, view: PlanView) -> None:
-    """The plan's own max θ comes from the dense re-check (intermediate tip positions), so
-    it can exceed the largest value at the stops drawn here; say so instead of leaving a gap."""
-    reported = view.metrics.get("max_theta_deg")
-    if not isinstance(reported, (int, float)) or abs(reported - float(np.max(view.theta_deg))) < 0.05:
-        return
-    time, joint = view.metrics.get("max_theta_time_s"), view.metrics.get("max_theta_joint")
-    where = f" (joint {joint}, t = {time:g} s)" if isinstance(time, (int, float)) and joint is not None else ""
-    ax.plot([], [], " ", label=f"dense re-check max {reported:.2f}°{where}")
-    ax.legend(loc="upper left", fontsize=8.5, framealpha=0.9)
-
-
 def make_bending_figure(view: PlanView) -> Figure:
-    panels = [("optimised path", view.theta_deg, "theta")]
+    panels = [("optimised path", view.theta_deg, "theta", max_theta_instant(view))]
     if view.initial_theta_deg is not None:
-        panels.insert(0, ("initial path", view.initial_theta_deg, "initial-theta"))
+        panels.insert(0, ("initial path", view.initial_theta_deg, "initial-theta", None))
     figure = new_figure(6.0 * len(panels) + 1.0, 4.6, layout="constrained")
     axes = figure.subplots(1, len(panels), sharey=True, squeeze=False)[0]
-    top = max(view.theta_max_deg, *(float(np.nanmax(p[1])) for p in panels))
-    for ax, (title, theta, prefix) in zip(axes, panels):
+    top = max(view.theta_max_deg, *(float(np.nanmax(p[1])) for p in panels), panels[-1][3].value)
+    for ax, (title, theta, prefix, peak) in zip(axes, panels):
         times = np.arange(theta.shape[0]) * view.period
-        _panel(ax, times, theta, view.theta_max_deg, title, prefix)
-    _dense_check_note(axes[-1], view)
+        _panel(ax, times, theta, view.theta_max_deg, title, prefix, peak)
     axes[0].set_ylim(0, top * 1.25 + 1)
     for ax in axes:
         ax.axhspan(view.theta_max_deg, top * 1.25 + 1, color=style.LIMIT_COLOR, alpha=0.06, lw=0)

@@ -47,7 +47,8 @@ def make_convergence_figure(view: PlanView) -> Figure:
         else:
             bottom.plot([], [], " ", label="never feasible")
         bottom.legend(loc="upper right", fontsize=9)
-    bottom.set_ylabel("violation (log)" if bottom.get_yscale() == "log" else "violation")
+    unit = f"[{view.unit}]"  # θ excess × link length plus depths: a length
+    bottom.set_ylabel(f"violation {unit} (log)" if bottom.get_yscale() == "log" else f"violation {unit}")
     bottom.set_xlabel("iteration")
     for ax in (top, bottom):
         ax.grid(True, lw=0.4, alpha=0.6, which="both")

@@ -6,22 +6,25 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 from matplotlib.cm import ScalarMappable
-from matplotlib.colors import BoundaryNorm
+from matplotlib.colors import BoundaryNorm, ListedColormap
 
 from snakeplan.report import style
+
+
+JOINT_CMAP_END = 0.8  # viridis beyond this is a pale yellow that fades on white
 
 
 def plot_joint_series(ax, times: np.ndarray, values: np.ndarray, prefix: str = "joint") -> None:
     """``values`` is (T, n); column i is joint i (0 = the module at the rail)."""
     count = values.shape[1]
-    colors = colormaps[style.JOINT_CMAP](np.linspace(0.0, 0.92, count))
+    colors = colormaps[style.JOINT_CMAP](np.linspace(0.0, JOINT_CMAP_END, count))
     for i in range(count):
         (line,) = ax.plot(times, values[:, i], color=colors[i], lw=1.3)
         line.set_gid(f"{prefix}-{i}")
 
 
 def add_joint_colorbar(figure, axes, count: int) -> None:
-    cmap = colormaps[style.JOINT_CMAP].resampled(256)
+    cmap = ListedColormap(colormaps[style.JOINT_CMAP](np.linspace(0.0, JOINT_CMAP_END, 256)))
     norm = BoundaryNorm(np.arange(count + 1) - 0.5, 256)
     mappable = ScalarMappable(norm=norm, cmap=cmap.with_extremes())
     colorbar = figure.colorbar(mappable, ax=axes, pad=0.015, fraction=0.03, aspect=30)

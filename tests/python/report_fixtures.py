@@ -160,3 +160,27 @@ def two_target_mixed_plan() -> dict:
 def infeasible_plan() -> dict:
     return make_plan(theta_max_deg=20.0, reason="theta_limit: max theta 28.1 deg exceeds theta_max 20 deg",
                      name="too-stiff")
+
+
+def with_dense_metrics(plan: dict, substeps: int = 10) -> dict:
+    """The plan with its max θ and min clearance metrics as a dense re-check finds them: the
+    arm replayed at ``substeps`` tip positions per step (independently of the report code), θ
+    from the joints, the clearance to the spheres by brute force; the times are pose / substeps
+    × period, as the engine numbers its dense poses."""
+    from snakeplan import replay
+
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    stops = np.asarray(plan["path"]["stops"], dtype=int)
+    arm = plan["manipulator"]
+    tips = replay.tip_arcs(replay.cumulative_arc(points), stops, substeps)
+    dense, _ = replay.replay(points, tips, arm["num_links"], arm["link_length"])
+    theta = np.degrees(replay.joint_angles(dense)[0])
+    pose, joint = np.unravel_index(int(np.argmax(theta)), theta.shape)
+    inflation = arm["diameter"] / 2 + plan["safety_margin"]
+    clearance, c_pose, link, obstacle = sphere_clearance(dense, plan["obstacles"], inflation)
+    period = plan["motion"]["period"]
+    plan["metrics"].update(max_theta_deg=float(theta[pose, joint]), max_theta_pose=int(pose),
+                           max_theta_time_s=pose / substeps * period, max_theta_joint=int(joint),
+                           min_clearance=clearance, clearance_pose=c_pose, clearance_time_s=c_pose / substeps * period,
+                           clearance_link=link, clearance_obstacle_id=obstacle, dense_substeps=substeps)
+    return plan

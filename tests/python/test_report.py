@@ -88,8 +88,15 @@ def test_html_embeds_every_figure_and_references_nothing_outside(paper_report):
         encoded = base64.b64encode((out / name).read_bytes()).decode("ascii")
         assert f'src="data:{mime};base64,{encoded}"' in page, name
     outside = re.sub(r"data:image/(png|gif);base64,[A-Za-z0-9+/=]+", "", page)
+    # the interactive view: the figure as JSON, plotly.js packed, one inline loader (the
+    # headless-browser test checks that the page then fetches nothing)
+    scripts = re.findall(r"<script([^>]*)>", outside)
+    assert scripts == [' type="application/json" id="scene3d-figure"',
+                       ' type="application/octet-stream" id="plotly-js-gz"', ""]
+    outside = re.sub(r'<script type="application/octet-stream" id="plotly-js-gz">[A-Za-z0-9+/=]+</script>', "",
+                     outside)
     assert "http" not in outside.lower()
-    assert "<script" not in outside.lower() and "<link" not in outside.lower() and "url(" not in outside.lower()
+    assert "<link" not in outside.lower() and "url(" not in outside.lower()
     assert re.findall(r'src="(?!data:)', page) == []
 
 
@@ -97,9 +104,10 @@ def test_html_shows_the_metrics_and_scenario(paper_report):
     plan, out, _ = paper_report
     page = (out / "report.html").read_text(encoding="utf-8")
     m = plan["metrics"]
-    for text in ("feasible", f"{m['max_theta_deg']:.4g}° / 30°", f"{m['min_clearance']:.3g} cm", "42 (42 spheres)",
-                 "12 links × 9 cm", "120 × 80 × 30 cm", "(50, 30, 0) cm", "seed", "threads",
-                 "time to first feasible", "total time", "evaluations"):
+    for text in ("feasible", f"{m['max_theta_deg']:.2f}°", f"{30 - m['max_theta_deg']:.2f}°",
+                 f"{m['min_clearance']:.3g} cm", "42 (42 spheres)",
+                 "12 links × 9 cm", "120 × 80 × 30 cm", "(50, 30, 0) cm", "random seed", "threads",
+                 "time to the first feasible path", "total planning time", "path evaluations"):
         assert html.escape(text) in page, text
 
 
@@ -189,7 +197,7 @@ def test_scene_axes_contain_the_whole_tank_at_equal_scale():
 def test_scene_draws_the_arm_poses_with_every_joint_above_the_cut():
     plan = paper_51_plan()
     view = read_plan(plan)
-    figure = make_scene_figure(view, instants=4)
+    figure = make_scene_figure(view)
     top = next(ax for ax in figure.axes if ax.get_title().startswith("top view"))
     joints = np.asarray(plan["motion"]["joints"])
     last = joints[-1][joints[-1][:, 2] >= -6.0]  # the scene shows 6 cm of rail below the floor
@@ -230,7 +238,8 @@ def test_infeasible_plan_renders_with_its_reason(tmp_path):
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     reason = plan["metrics"]["reason"]
     assert "infeasible" in page and html.escape(reason) in page
-    assert re.search(r"<th>max θ / θmax</th><td class=\"num fail\">28\.1\d°", page)
+    assert re.search(r"<td class=\"num \">bending angle θ ≤ θmax</td><td class=\"num \">28\.1\d°</td>"
+                     r"<td class=\"num \">20°</td><td class=\"num fail\">-8\.1\d°</td>", page)
     figure = make_scene_figure(read_plan(plan))
     assert "INFEASIBLE" in figure.get_suptitle()
     shown = [t.get_text() for t in figure.texts if t.get_gid() == "infeasible-reason"]
@@ -321,17 +330,3 @@ def test_atomic_write_keeps_the_old_file_when_writing_fails(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["figure.png"]
     write_bytes_atomic(target, b"new")
     assert target.read_bytes() == b"new"
-
-
-def test_bending_figure_notes_a_dense_recheck_maximum_only_when_it_differs():
-    plan = paper_51_plan()
-
-    def legend_texts(p):
-        figure = make_bending_figure(read_plan(p))
-        return [t.get_text() for ax in figure.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
-
-    assert not any("dense re-check" in t for t in legend_texts(plan))
-    plan["metrics"].update(max_theta_deg=plan["metrics"]["max_theta_deg"] + 0.7, max_theta_time_s=12.5,
-                           max_theta_joint=3)
-    notes = [t for t in legend_texts(plan) if "dense re-check" in t]
-    assert notes == [f"dense re-check max {plan['metrics']['max_theta_deg']:.2f}° (joint 3, t = 12.5 s)"]

@@ -32,7 +32,7 @@ td.num { font-variant-numeric: tabular-nums; }
 .reason { color: #c62828; font-weight: 600; }
 .provenance { color: #555; font-size: 0.9em; }
 .provenance code { background: #f4f4f4; padding: 0.1em 0.3em; }
-.scene3d { width: 100%; min-height: 680px; border: 1px solid #ddd; }
+.scene3d { width: 100%; min-height: 720px; border: 1px solid #ddd; }
 figure { margin: 1em 0 2em 0; }
 figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
 figcaption { color: #555; font-size: 0.92em; margin-top: 0.3em; }

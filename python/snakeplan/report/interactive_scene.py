@@ -176,7 +176,7 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
     lo, hi = view.tank_min, view.tank_max
     size = np.maximum(hi - lo, 1e-9)
     layout = {
-        "margin": {"l": 0, "r": 0, "t": 30, "b": 0}, "height": 680,
+        "margin": {"l": 0, "r": 0, "t": 30, "b": 0}, "height": 720,
         "title": {"text": f"{view.name}: drag to rotate, scroll to zoom, ★ on the slider = a critical instant",
                   "font": {"size": 13}},
         "legend": {"x": 0.0, "y": 1.0, "bgcolor": "rgba(255,255,255,0.8)"},
@@ -186,7 +186,7 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
                   "yaxis": {"title": {"text": f"y [{view.unit}]"}, "range": [float(lo[1]), float(hi[1])]},
                   "zaxis": {"title": {"text": f"z [{view.unit}]"},
                             "range": [float(lo[2] - 0.2 * size[2]), float(hi[2])]},
-                  "camera": {"eye": {"x": -0.75, "y": -1.0, "z": 0.6}}},
+                  "camera": {"eye": {"x": -0.8, "y": -1.1, "z": 0.65}, "center": {"x": 0, "y": 0, "z": -0.08}}},
         "updatemenus": [{"type": "buttons", "showactive": False, "direction": "left", "x": 0.0, "y": 0.0,
                          "xanchor": "left", "yanchor": "top", "pad": {"t": 40, "r": 10}, "buttons": [
                              {"label": "▶ play", "method": "animate",

@@ -10,6 +10,8 @@ extras="report"
 
 debian_packages=(g++ cmake ninja-build pkg-config python3-dev python3-venv
                  libeigen3-dev libfcl-dev libgtest-dev libgmock-dev valgrind)
+# --test: headless Chromium renders report.html in tests/python/test_report_browser.py
+[[ "${1:-}" == "--test" ]] && debian_packages+=(chromium)
 missing=()
 for package in "${debian_packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

@@ -3,15 +3,16 @@
     from snakeplan.report import build_report
     paths = build_report(plan_dict, Path("out"))
 
-Needs matplotlib and Pillow (``pip install snakeplan[report]``).
+Needs matplotlib, Pillow and plotly (``pip install snakeplan[report]``).
 """
 from __future__ import annotations
 
 try:
     import matplotlib  # noqa: F401
     import PIL  # noqa: F401
+    import plotly  # noqa: F401
 except ImportError as error:  # pragma: no cover - depends on the environment
-    raise ImportError(f"snakeplan.report needs matplotlib and Pillow ({error}); "
+    raise ImportError(f"snakeplan.report needs matplotlib, Pillow and plotly ({error}); "
                       "install them with: pip install 'snakeplan[report]'") from error
 
 from snakeplan.report.builder import FIGURES, build_report

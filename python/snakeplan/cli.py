@@ -175,7 +175,7 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
         plan = result.to_dict()
-        plan["run"] = current_run(scenario).run_section()
+        plan["run"] = current_run(scenario, _command_words(click.get_current_context())).run_section()
         if stop_requested["flag"]:
             plan["metrics"]["stopped_by_user"] = True
         report = verify_module.verify_plan(plan)
@@ -188,6 +188,27 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     _print_summary(out, plan, report, out_dir, staged.written)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
+
+
+def _command_words(ctx: click.Context) -> list[str]:
+    """The command as given on the command line (arguments, then the options set there, in
+    their declared order), the same under a test runner as in a shell."""
+    from click.core import ParameterSource
+
+    arguments, options = [], []
+    for param in ctx.command.params:
+        if ctx.get_parameter_source(param.name) != ParameterSource.COMMANDLINE:
+            continue
+        value = ctx.params[param.name]
+        if isinstance(param, click.Argument):
+            arguments.append(str(value))
+            continue
+        flag = max(param.opts, key=len)
+        if getattr(param, "is_flag", False):
+            options += [flag] if value else []
+        else:
+            options += [flag, str(value)]
+    return ["snakeplan", ctx.info_name or ctx.command.name or "", *arguments, *options]
 
 
 def _main_thread() -> bool:

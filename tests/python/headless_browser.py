@@ -3,7 +3,8 @@ package needed): opens a page in headless Chromium, records every network reques
 console error or uncaught exception, evaluates JavaScript and takes screenshots.
 
 Also a command: ``python tests/python/headless_browser.py REPORT.html OUT.png`` writes a
-screenshot of the report's interactive 3D view (docs/report-interactive.png is made so).
+screenshot of the report from its summary down through the interactive 3D view
+(docs/report-interactive.png is made so).
 """
 from __future__ import annotations
 
@@ -144,6 +145,16 @@ class Browser:
                 raise TimeoutError(f"waited {timeout_s or self.timeout_s} s for {expression}")
             time.sleep(0.2)
 
+    def screenshot_through(self, selector: str) -> bytes:
+        """The page from its top down to the bottom of ``selector`` (the summary and the view)."""
+        bottom = self.evaluate(f"(() => {{ const r = document.querySelector({json.dumps(selector)})"
+                               ".getBoundingClientRect(); return r.bottom + window.scrollY + 8; })()")
+        width = self.evaluate("document.documentElement.scrollWidth")
+        clip = {"x": 0, "y": 0, "width": width, "height": bottom, "scale": 1}
+        return base64.b64decode(self.call("Page.captureScreenshot", {"format": "png", "clip": clip,
+                                                                     "captureBeyondViewport": True},
+                                          session=True)["data"])
+
     def screenshot(self, selector: Optional[str] = None) -> bytes:
         params: dict[str, Any] = {"format": "png"}
         if selector:
@@ -167,7 +178,7 @@ def main(argv: list[str]) -> int:
         browser.open(Path(argv[1]))
         browser.wait_for("document.getElementById('scene3d').dataset.ready === '1'")
         time.sleep(1.0)  # let WebGL finish its first frame
-        Path(argv[2]).write_bytes(browser.screenshot("#scene3d"))
+        Path(argv[2]).write_bytes(browser.screenshot_through("#scene3d"))
     print(f"wrote {argv[2]}; requests: {browser.log.requests}; errors: {browser.log.errors}")
     return 0
 

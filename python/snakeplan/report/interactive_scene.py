@@ -158,6 +158,12 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
     labels = {round(i.time_s, 9): i.label for i in instants}
     times = frame_times(view, instants, options.max_frames)
     traces = static_traces(view, options)
+    bend = instants[0]
+    if bend.joint is not None:
+        point = bend.joints[bend.joint]
+        traces.append({"type": "scatter3d", "mode": "markers", "name": f"joint at the {bend.label}",
+                       "x": _round(point[:1]), "y": _round(point[1:2]), "z": _round(point[2:]),
+                       "marker": {"symbol": "x", "size": 6, "color": "#000000"}, "hoverinfo": "name"})
     arm_index = len(traces)
     states = _arm_states(view, np.stack([arm_at(view, float(t)) for t in times]), raw_obstacles)
     # the view opens at the largest bend, the first critical instant

@@ -247,7 +247,8 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: lis
     table.add_column("metric", style="bold")
     table.add_column("value")
     table.add_row("feasible", "[green]yes[/]" if m["feasible"] else f"[red]no[/] ({m.get('reason') or 'see metrics'})")
-    table.add_row("max theta vs theta_max", f"{m['max_theta_deg']:.3f} deg / {theta_max:g} deg")
+    table.add_row("max theta vs theta_max", f"{m['max_theta_deg']:.3f} deg / {theta_max:g} deg "
+                  f"(margin {theta_max - m['max_theta_deg']:.2f} deg)")
     clearance = m.get("min_clearance")
     table.add_row("min clearance", "no obstacles" if clearance is None else f"{clearance:.4f} {plan['scenario'].get('units', '')}")
     table.add_row("evaluations", f"{m.get('evaluations', 0)} (+{m.get('dense_evaluations', 0)} dense)")

@@ -20,8 +20,9 @@ class CriticalInstant:
     short: str  # e.g. "max θ (t = 30.9 s)", for legends
     time_s: float
     joints: np.ndarray  # (n + 1, 3), base first
-    joint: Optional[int] = None  # max θ: the joint; min clearance: the link (1-based, as in the metrics)
+    joint: Optional[int] = None  # max θ: the joint; min clearance: the link (0-based, as in the metrics)
     value: Optional[float] = None
+    target: int = 0  # "target": which one (0-based)
 
 
 def _number(value) -> Optional[float]:
@@ -91,7 +92,7 @@ def target_instants(view: PlanView) -> list[CriticalInstant]:
         step = int(np.argmin(np.linalg.norm(tips - target, axis=1)))
         time = float(view.times[step])
         label = f"target {k + 1} reached (t = {time:.1f} s)"
-        out.append(CriticalInstant("target", label, label, time, view.joints[step]))
+        out.append(CriticalInstant("target", label, label, time, view.joints[step], target=k))
     return out
 
 

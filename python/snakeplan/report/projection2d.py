@@ -12,7 +12,7 @@ from snakeplan import bezier_points
 from snakeplan.report import style
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.plan_view import PlanView
-from snakeplan.report.scene3d import SceneBox, clip_polyline, clip_segments
+from snakeplan.report.scene3d import SceneBox, clip_polyline, clip_segments, instant_color
 
 
 @dataclass(frozen=True)
@@ -111,7 +111,7 @@ def draw_projection(ax, view: PlanView, projection: Projection, box: SceneBox, i
     _draw_obstacles(ax, view, projection)
     _draw_closest(ax, view, i, j)
     _draw_paths_and_arms(ax, view, i, j, box.lower[2],
-                         [(instant.joints, style.CRITICAL_COLORS[instant.kind]) for instant in instants])
+                         [(instant.joints, instant_color(instant)) for instant in instants])
     for instant in instants:
         if instant.kind == "max-theta" and instant.joint is not None:
             worst = instant.joints[instant.joint]

@@ -177,6 +177,13 @@ def set_arm(artists, joints: np.ndarray, z_min: float) -> None:
     tip.set_data_3d(end[:, 0], end[:, 1], end[:, 2])
 
 
+def instant_color(instant) -> str:
+    """The arm's colour at a critical instant; targets take turns in a small palette."""
+    if instant.kind == "target":
+        return style.TARGET_ARM_COLORS[instant.target % len(style.TARGET_ARM_COLORS)]
+    return style.CRITICAL_COLORS[instant.kind]
+
+
 def draw_critical_marks(ax, instants) -> None:
     """✕ at the joint of the largest bend, at the dense re-check's instant."""
     for instant in instants:

@@ -38,7 +38,7 @@ def draw_scene(ax, view: PlanView, perspective: Perspective, instants: list[Crit
     # the poses overlap along the path (follow-the-leader): the first instant is drawn last,
     # so it stays on top
     for instant in reversed(instants):
-        artists = scene3d.arm_artists(ax, style.CRITICAL_COLORS[instant.kind], f"arm at {instant.short}")
+        artists = scene3d.arm_artists(ax, scene3d.instant_color(instant), f"arm at {instant.short}")
         scene3d.set_arm(artists, instant.joints, box.lower[2])
     scene3d.draw_paths(ax, view, box)
     scene3d.draw_targets(ax, view)

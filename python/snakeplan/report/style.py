@@ -7,6 +7,7 @@ INITIAL_PATH_COLOR = "0.45"
 ARM_COLOR = "#1a237e"  # deep indigo: never the obstacles' red
 # the arm at its critical instants: none of them is the obstacles' red
 CRITICAL_COLORS = {"max-theta": "#5e35b1", "min-clearance": "#ef6c00", "target": "#00838f"}
+TARGET_ARM_COLORS = ("#00838f", "#0277bd", "#6d4c41", "#37474f")  # target 1, 2, ... (cycled)
 OBSTACLE_COLOR = "firebrick"
 ENVELOPE_COLOR = "0.35"
 ENVELOPE_ALPHA = 0.13

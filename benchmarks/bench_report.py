@@ -1,6 +1,7 @@
-"""Report rendering time: each figure, the GIF and the whole build_report for one plan, and the
-blitted GIF writer against the straightforward one (FuncAnimation + PillowWriter: a full
-redraw and a median-cut palette per frame) on the same frames, as a ratio.
+"""Report rendering time: each figure, the GIF, the interactive view and the whole build_report
+for one plan, and the blitted GIF writer against the straightforward one (FuncAnimation +
+PillowWriter: a full redraw and a median-cut palette per frame) on the same frames and size,
+as a ratio.
 
     python benchmarks/bench_report.py [plan.json] [--repeat N]
 
@@ -21,6 +22,7 @@ from snakeplan.report import FIGURES, build_report, read_plan
 from snakeplan.report import scene3d, style
 from snakeplan.report.animation_gif import frame_steps, write_animation
 from snakeplan.report.figure_output import new_figure, png_bytes
+from snakeplan.report.interactive_scene import scene_html
 
 
 def best_of(repeat: int, work) -> float:
@@ -32,7 +34,7 @@ def best_of(repeat: int, work) -> float:
     return min(times)
 
 
-def straightforward_gif(view, path: Path, frames: int = 60, fps: int = 15, dpi: int = 80) -> None:
+def straightforward_gif(view, path: Path, frames: int = 60, fps: int = 15, dpi: int = 110) -> None:
     """The reference: the same scene redrawn in full for every frame by FuncAnimation."""
     figure = new_figure(6.4, 6.4)
     figure.set_dpi(dpi)
@@ -77,6 +79,9 @@ def main() -> None:
         reference = best_of(args.repeat, lambda: straightforward_gif(view, out / "reference.gif"))
         print(f"  {'motion.gif':<20} {blitted:6.2f} s   (straightforward FuncAnimation: {reference:.2f} s, "
               f"ratio {reference / blitted:.1f}x)")
+        interactive = best_of(args.repeat, lambda: scene_html(view, plan["obstacles"]))
+        print(f"  {'interactive view':<20} {interactive:6.2f} s   ({len(scene_html(view, plan['obstacles'])) / 1e6:.2f} MB "
+              "of report.html)")
         total = best_of(args.repeat, lambda: build_report(plan, out / "report"))
         print(f"  build_report total   {total:6.2f} s")
 

@@ -163,3 +163,17 @@ def test_interactive_view_data_frames_slider_and_hover(dense_plan):
 
 def test_output_file_names_match_what_the_report_writes():
     assert output_files.REPORT_FILES == tuple(s.filename for s in FIGURES) + (ANIMATION[0], REPORT_NAME)
+
+
+def test_interactive_view_of_a_dense_obstacle_field_stays_small(dense_plan):
+    from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT
+
+    plan = json.loads(json.dumps(dense_plan))
+    base = plan["obstacles"][0]
+    rng = np.random.default_rng(5)
+    plan["obstacles"] = [dict(base, id=k, center=[float(rng.uniform(-55, 55)), float(rng.uniform(-35, 35)), 28.0])
+                         for k in range(SOLID_OBSTACLE_LIMIT + 1)]
+    figure = scene_figure_dict(read_plan(plan), plan["obstacles"], SceneOptions(max_frames=10))
+    names = [t["name"] for t in figure["data"]]
+    assert f"obstacle centres ({SOLID_OBSTACLE_LIMIT + 1})" in names and "obstacle (real size)" not in names
+    assert len(json.dumps(figure)) < 2_000_000

@@ -4,9 +4,10 @@ time slider and a play button. Hovering a joint shows its index, its bending ang
 clearance of the link that starts there.
 
 The page stays offline: plotly.js is embedded gzip-compressed (base64) and unpacked by the
-browser's DecompressionStream, so the page needs no network and weighs about 1.9 MB less
-than with the plain script. Frames are decimated to at most ``max_frames`` evenly spread steps
-(the last step always included), plus the critical instants."""
+browser's DecompressionStream, so the page needs no network and carries 2.0 MB instead of the
+plain script's 4.8 MB (plotly 7.2). Frames are decimated to at most ``max_frames`` evenly
+spread steps (the last step always included), plus the critical instants; obstacle facets
+follow the static views' budget (centre dots past SOLID_OBSTACLE_LIMIT obstacles)."""
 from __future__ import annotations
 
 import base64
@@ -21,6 +22,7 @@ from snakeplan.report import style
 from snakeplan.report.critical_instants import CriticalInstant, arm_at, critical_instants
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.plan_view import PlanView
+from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT, curve_points, mesh_resolution
 
 DIV_ID = "scene3d"
 
@@ -83,20 +85,21 @@ def _hole(view: PlanView) -> np.ndarray:
                             np.full_like(angle, view.entrance[2])])
 
 
-def _curve(segments: list[np.ndarray]) -> np.ndarray:
-    from snakeplan.report.scene3d import curve_points
-
-    return curve_points(segments)
-
-
 def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
     traces = [_line_trace(_tank_edges(view), "tank", style.TANK_COLOR_HEX, 3),
               _line_trace(_hole(view), f"entrance hole (⌀ {view.entrance_diameter:g} {view.unit})",
                           style.HOLE_COLOR_HEX, 5)]
+    if len(view.obstacles) > SOLID_OBSTACLE_LIMIT:  # a dense field: centres only, as in the static views
+        centres = np.array([o.center for o in view.obstacles])
+        traces.append({"type": "scatter3d", "mode": "markers", "name": f"obstacle centres ({len(centres)})",
+                       "x": _round(centres[:, 0]), "y": _round(centres[:, 1]), "z": _round(centres[:, 2]),
+                       "marker": {"size": 2, "color": style.OBSTACLE_COLOR_HEX}, "hoverinfo": "name"})
+        return traces + _path_traces(view)
+    resolution = min(options.resolution, mesh_resolution(len(view.obstacles)))
     bodies, shells, meshes = [], [], 0
     for obstacle in view.obstacles:
-        bodies += world_polygons(obstacle, 0.0, options.resolution)
-        shells += world_polygons(obstacle, view.envelope_inflation, options.resolution)
+        bodies += world_polygons(obstacle, 0.0, resolution)
+        shells += world_polygons(obstacle, view.envelope_inflation, resolution)
         meshes += obstacle.type == "mesh"
     if bodies:
         traces.append(_mesh_trace(bodies, "obstacle (real size)", style.OBSTACLE_COLOR_HEX, 1.0))
@@ -104,8 +107,13 @@ def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
         note = " (not drawn for meshes)" if meshes else ""
         traces.append(_mesh_trace(shells, f"envelope (+ {view.envelope_inflation:g} {view.unit}){note}",
                                   style.ENVELOPE_COLOR_HEX, 0.15))
+    return traces + _path_traces(view)
+
+
+def _path_traces(view: PlanView) -> list[dict]:
+    traces = []
     if view.initial_segments:
-        traces.append(_line_trace(_curve(view.initial_segments), "initial path", style.INITIAL_PATH_COLOR_HEX, 3,
+        traces.append(_line_trace(curve_points(view.initial_segments), "initial path", style.INITIAL_PATH_COLOR_HEX, 3,
                                   "dash"))
     traces.append(_line_trace(view.path_points, "guide path", style.PATH_COLOR_HEX, 4))
     if len(view.targets):

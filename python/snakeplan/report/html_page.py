@@ -59,7 +59,7 @@ def _number(value: Any, unit: str = "", digits: int = 3) -> str:
         if isinstance(value, float) and not math.isfinite(value):
             return str(value)
         text = f"{value:.{digits}g}" if isinstance(value, float) else str(value)
-        return f"{text} {unit}".strip()
+        return f"{text}{unit}" if unit == "°" else f"{text} {unit}".strip()
     return html.escape(str(value))
 
 

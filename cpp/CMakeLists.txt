@@ -14,6 +14,7 @@ add_library(snakeplan
   src/collision_world.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp
+  src/infeasibility_reason.cpp
   src/pso_options.cpp
   src/pso.cpp
   src/affine_map.cpp
@@ -27,7 +28,7 @@ target_compile_features(snakeplan PUBLIC cxx_std_17)
 target_include_directories(snakeplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(snakeplan PUBLIC Eigen3::Eigen fcl PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(snakeplan PUBLIC Eigen3::Eigen PRIVATE fcl OpenMP::OpenMP_CXX)
 target_compile_options(snakeplan PRIVATE -Wall -Wextra -Wpedantic)
 
 # Install rules: headers, the library and a CMake package (find_package(snakeplan) ->

@@ -66,8 +66,9 @@ int chain_order(const BezierChain& chain) { return chain.segments.empty() ? 0 : 
 Array doubles(const std::vector<double>& values) { return from_vector(values, {static_cast<py::ssize_t>(values.size())}); }
 
 AffineMap make_map(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std::vector<double>& lower,
-                   const std::vector<double>& upper, int num_segments, int order) {
-  AffineMap map{num_segments, order, A, b, lower, upper};
+                   const std::vector<double>& upper, int num_segments, int order,
+                   const std::vector<std::string>& variable_names) {
+  AffineMap map{num_segments, order, A, b, lower, upper, variable_names};
   raise_if_error(validate(map));
   return map;
 }
@@ -207,7 +208,7 @@ void bind_plan(py::module_& m) {
                         "Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A "
                         "are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).")
       .def(py::init(&make_map), py::arg("A"), py::arg("b"), py::arg("lower"), py::arg("upper"),
-           py::arg("num_segments") = 1, py::arg("order") = 4)
+           py::arg("num_segments") = 1, py::arg("order") = 4, py::arg("variable_names") = std::vector<std::string>{})
       .def_readonly("A", &AffineMap::A)
       .def_readonly("b", &AffineMap::b)
       .def_property_readonly("lower", [](const AffineMap& a) { return doubles(a.lower); })
@@ -215,6 +216,11 @@ void bind_plan(py::module_& m) {
       .def_readonly("num_segments", &AffineMap::num_segments)
       .def_readonly("order", &AffineMap::order)
       .def_property_readonly("dimension", &AffineMap::dimension)
+      .def_property_readonly("variable_names", [](const AffineMap& a) {
+            py::tuple names(a.variable_names.size());
+            for (size_t j = 0; j < a.variable_names.size(); ++j) names[j] = a.variable_names[j];
+            return names;
+          }, "Names of the decision variables, e.g. 'P2,3.x' ('P1,1.h': tangent-entry height); empty if unnamed.")
       .def("segments", [](const AffineMap& a, const Array& x) {
             const std::vector<double> v = to_vector(x, "x");
             if (static_cast<int>(v.size()) != a.dimension())
@@ -226,13 +232,46 @@ void bind_plan(py::module_& m) {
       .def("fit", [](const AffineMap& a, const py::object& segments) { return doubles(fit_decision_vector(a, to_chain(segments))); },
            py::arg("segments"), "The x in the bounds whose chain best matches `segments` (least squares).");
 
+  py::class_<ChainSpec>(m, "ChainSpec",
+                        "A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one "
+                        "segment of `order` per target; free control points in the box [lower, upper].")
+      .def(py::init([](const Array& entrance, const Array& targets, int order, const Array& lower, const Array& upper,
+                       bool tangent_entry, const Array& rail) {
+             ChainSpec spec;
+             spec.entrance = to_vec3(entrance, "entrance");
+             spec.targets = to_points(targets, "targets");
+             spec.order = order;
+             spec.lower = to_vec3(lower, "lower");
+             spec.upper = to_vec3(upper, "upper");
+             spec.tangent_entry = tangent_entry;
+             spec.rail_direction = to_vec3(rail, "rail_direction");
+             return spec;
+           }),
+           py::arg("entrance"), py::arg("targets"), py::arg("order") = ChainSpec{}.order,
+           py::arg("lower") = from_vec3(ChainSpec{}.lower), py::arg("upper") = from_vec3(ChainSpec{}.upper),
+           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+      .def_property_readonly("entrance", [](const ChainSpec& s) { return from_vec3(s.entrance); })
+      .def_property_readonly("targets", [](const ChainSpec& s) { return from_points(s.targets); })
+      .def_readonly("order", &ChainSpec::order)
+      .def_property_readonly("lower", [](const ChainSpec& s) { return from_vec3(s.lower); })
+      .def_property_readonly("upper", [](const ChainSpec& s) { return from_vec3(s.upper); })
+      .def_readonly("tangent_entry", &ChainSpec::tangent_entry)
+      .def_property_readonly("rail_direction", [](const ChainSpec& s) { return from_vec3(s.rail_direction); });
+
+  m.def("chain_map", [](const ChainSpec& spec) {
+        AffineMap map;
+        raise_if_error(chain_map(spec, &map));
+        return map;
+      }, py::arg("spec"),
+      "The affine map of the C1 chain: P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} at each junction (Eq. 18); free "
+      "P_{1,1..m-1} and P_{k,2..m-1} (k >= 2), or h for P_{1,1} = entrance + h * rail with tangent_entry.");
+
   m.def("single_target_map", [](const Array& target, const Tank& tank, int order, bool tangent_entry, const Array& rail) {
         raise_if_error(validate(tank));
-        const Vec3 shrink(tank.wall_clearance, tank.wall_clearance, 0.0);  // the floor is exempt
+        const AxisBox interior = tank.interior();
         AffineMap map;
-        raise_if_error(single_target_map(tank.entrance, to_vec3(target, "target"), tank.min_corner + shrink,
-                                         tank.max_corner - Vec3::Constant(tank.wall_clearance), order, tangent_entry,
-                                         to_vec3(rail, "rail_direction"), &map));
+        raise_if_error(single_target_map(tank.entrance, to_vec3(target, "target"), interior.min_corner,
+                                         interior.max_corner, order, tangent_entry, to_vec3(rail, "rail_direction"), &map));
         return map;
       }, py::arg("target"), py::arg("tank") = Tank{}, py::arg("order") = 4, py::arg("tangent_entry") = false,
       py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),

@@ -104,7 +104,12 @@ void bind_world(py::module_& m) {
       .def_property_readonly("max_corner", [](const Tank& t) { return from_vec3(t.max_corner); })
       .def_property_readonly("entrance", [](const Tank& t) { return from_vec3(t.entrance); })
       .def_readonly("entrance_diameter", &Tank::entrance_diameter)
-      .def_readonly("wall_clearance", &Tank::wall_clearance);
+      .def_readonly("wall_clearance", &Tank::wall_clearance)
+      .def("interior", [](const Tank& t) {
+            const AxisBox box = t.interior();
+            return py::make_tuple(from_vec3(box.min_corner), from_vec3(box.max_corner));
+          }, "(min_corner, max_corner) of the region the link axes may occupy above the floor: the box shrunk "
+             "by wall_clearance at the sides and ceiling, the floor exempt.");
 
   py::class_<Obstacle>(m, "Obstacle", "An obstacle shape with an id; build it with the static constructors.")
       .def_static("sphere", [](int id, const Array& center, double radius) {
@@ -202,6 +207,8 @@ void bind_world(py::module_& m) {
       .def_readonly("num_poses", &PathEvaluation::num_poses)
       .def_readonly("clearance_checks", &PathEvaluation::clearance_checks)
       .def("to_dict", &to_dict)
+      .def("reason", &infeasibility_reason, py::arg("manipulator"), py::arg("substeps") = 1,
+           "Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.")
       .def("__repr__", [](const PathEvaluation& e) {
         return "PathEvaluation(feasible=" + std::string(e.feasible ? "True" : "False") +
                ", max_theta_deg=" + std::to_string(rad_to_deg(e.max_theta)) +

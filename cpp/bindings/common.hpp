@@ -1,8 +1,9 @@
 #pragma once
-// Conversions shared by the bind_*.cpp files: numpy <-> engine types, Outcome -> ValueError.
+// Conversions shared by the bind_*.cpp files: numpy <-> engine types, Outcome -> SnakeplanError.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,15 @@ namespace snakeplan::py_bind {
 namespace py = pybind11;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+/// A failed Outcome on its way to Python, where module.cpp turns it into
+/// snakeplan._core.SnakeplanError (a ValueError with .status and .code).
+struct OutcomeError : std::runtime_error {
+  explicit OutcomeError(const Outcome& o) : std::runtime_error(o.message), status(o.status) {}
+  Status status;
+};
+
 inline void raise_if_error(const Outcome& outcome) {
-  if (!outcome.ok()) throw py::value_error(outcome.message);
+  if (!outcome.ok()) throw OutcomeError(outcome);
 }
 
 /// (k, 3) array -> points; `what` names the argument in the error message.

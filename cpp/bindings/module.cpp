@@ -1,5 +1,8 @@
 // The pybind11 module snakeplan._core: each topic registers itself from its bind_*.cpp.
+#include <pybind11/gil_safe_call_once.h>
 #include <pybind11/pybind11.h>
+
+#include "common.hpp"
 
 namespace py = pybind11;
 
@@ -13,6 +16,29 @@ void bind_planner(py::module_& m);
 PYBIND11_MODULE(_core, m) {
   m.doc() = "snakeplan C++ engine (private; use the snakeplan package)";
   m.attr("__version__") = SNAKEPLAN_VERSION;
+  // Every failed engine Outcome raises SnakeplanError(ValueError) carrying the engine's status.
+  PYBIND11_CONSTINIT static py::gil_safe_call_once_and_store<py::object> error_type;
+  error_type.call_once_and_store_result([&]() {
+    py::object type = py::reinterpret_steal<py::object>(
+        PyErr_NewExceptionWithDoc("snakeplan._core.SnakeplanError",
+                                  "An engine call failed: .status names the engine's Status, .code is its number "
+                                  "(see status.hpp); the message names the field and the problem.",
+                                  PyExc_ValueError, nullptr));
+    if (!type) throw py::error_already_set();
+    return type;
+  });
+  m.attr("SnakeplanError") = error_type.get_stored();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const snakeplan::py_bind::OutcomeError& e) {
+      const py::object& type = error_type.get_stored();
+      py::object error = type(e.what());
+      error.attr("status") = snakeplan::status_name(e.status);
+      error.attr("code") = static_cast<int>(e.status);
+      PyErr_SetObject(type.ptr(), error.ptr());
+    }
+  });
   snakeplan::py_bind::bind_geometry(m);
   snakeplan::py_bind::bind_world(m);
   snakeplan::py_bind::bind_tracker(m);

@@ -31,6 +31,9 @@ Outcome validate(const AffineMap& map) {
                     str(map.lower.size()) + " and " + str(map.upper.size()));
   if (!map.A.allFinite()) return Outcome::error(Status::ErrorNonFinite, "map.A has a non-finite entry");
   if (!map.b.allFinite()) return Outcome::error(Status::ErrorNonFinite, "map.b has a non-finite entry");
+  if (!map.variable_names.empty() && map.variable_names.size() != dim)
+    return mismatch("map.variable_names must be empty or have " + str(dim) + " entries, got " +
+                    str(map.variable_names.size()));
   for (size_t j = 0; j < dim; ++j) {
     if (!std::isfinite(map.lower[j])) return Outcome::error(Status::ErrorNonFinite, "map.lower[" + str(j) + "] is not finite");
     if (!std::isfinite(map.upper[j])) return Outcome::error(Status::ErrorNonFinite, "map.upper[" + str(j) + "] is not finite");
@@ -83,55 +86,81 @@ std::vector<double> fit_decision_vector(const AffineMap& map, const BezierChain&
   return out;
 }
 
-Outcome single_target_map(const Vec3& entrance, const Vec3& target, const Vec3& box_min, const Vec3& box_max,
-                          int order, bool tangent_entry, const Vec3& rail_direction, AffineMap* out) {
+Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
   using detail::str;
-  if (!detail::finite(entrance)) return Outcome::error(Status::ErrorNonFinite, "entrance is not finite");
-  if (!detail::finite(target)) return Outcome::error(Status::ErrorNonFinite, "target is not finite");
-  if (!detail::finite(box_min) || !detail::finite(box_max))
+  if (out == nullptr) return Outcome::error(Status::ErrorInvalidParameter, "out must not be null");
+  if (spec.targets.empty()) return Outcome::error(Status::ErrorInvalidParameter, "targets: at least one target is needed");
+  if (!detail::finite(spec.entrance)) return Outcome::error(Status::ErrorNonFinite, "entrance is not finite");
+  for (size_t k = 0; k < spec.targets.size(); ++k)
+    if (!detail::finite(spec.targets[k]))
+      return Outcome::error(Status::ErrorNonFinite, "targets[" + str(k) + "] is not finite");
+  if (!detail::finite(spec.lower) || !detail::finite(spec.upper))
     return Outcome::error(Status::ErrorNonFinite, "box corners are not finite");
   for (int a = 0; a < 3; ++a)
-    if (!(box_min[a] < box_max[a]))
+    if (!(spec.lower[a] < spec.upper[a]))
       return Outcome::error(Status::ErrorInvalidWorkspace, "box is empty or inverted on axis " + str(a) + ": min " +
-                                                               str(box_min[a]) + " must be < max " + str(box_max[a]));
-  if (order < 2 || order > kMaxBezierOrder)
+                                                               str(spec.lower[a]) + " must be < max " + str(spec.upper[a]));
+  const int m = spec.order;
+  if (m < 2 || m > kMaxBezierOrder)
     return Outcome::error(Status::ErrorInvalidParameter, "order must be in [2, " + str(kMaxBezierOrder) +
-                                                             "] (an interior control point is needed; got " + str(order) + ")");
-  if (tangent_entry && (!detail::finite(rail_direction) || rail_direction.norm() < 1e-12))
+                                                             "] (an interior control point is needed; got " + str(m) + ")");
+  if (spec.tangent_entry && (!detail::finite(spec.rail_direction) || spec.rail_direction.norm() < 1e-12))
     return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
 
-  const int free_points = order - 1;
-  const int dim = tangent_entry ? 1 + 3 * (free_points - 1) : 3 * free_points;
+  const int segments = static_cast<int>(spec.targets.size());
+  const int dim = (spec.tangent_entry ? 1 : 3) + 3 * (m - 2) * segments;
   AffineMap map;
-  map.num_segments = 1;
-  map.order = order;
-  map.A = Eigen::MatrixXd::Zero((order + 1) * 3, dim);
-  map.b = Eigen::VectorXd::Zero((order + 1) * 3);
-  map.b.segment(0, 3) = entrance;
-  map.b.segment(order * 3, 3) = target;
+  map.num_segments = segments;
+  map.order = m;
+  map.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(segments) * (m + 1) * 3, dim);
+  map.b = Eigen::VectorXd::Zero(map.A.rows());
+  auto row = [m](int k, int i) { return static_cast<Eigen::Index>((k * (m + 1) + i) * 3); };
   int column = 0;
-  int first_free = 1;
-  if (tangent_entry) {
-    const Vec3 rail = rail_direction.normalized();
-    double reach = 0.0;  // the farthest the box extends from the entrance along the rail
-    for (int a = 0; a < 3; ++a) reach += std::max((box_max[a] - entrance[a]) * rail[a], (box_min[a] - entrance[a]) * rail[a]);
-    if (!(reach > 0.0))
-      return Outcome::error(Status::ErrorInvalidWorkspace, "the box does not extend from the entrance along rail_direction");
-    map.A.block(3, 0, 3, 1) = rail;
-    map.b.segment(3, 3) = entrance;
-    map.lower.push_back(0.0);
-    map.upper.push_back(reach);
-    column = 1;
-    first_free = 2;
-  }
-  for (int i = first_free; i < order; ++i)
+  auto free_point = [&](int k, int i) {
+    map.A.block(row(k, i), column, 3, 3).setIdentity();
     for (int a = 0; a < 3; ++a) {
-      map.A(i * 3 + a, column++) = 1.0;
-      map.lower.push_back(box_min[a]);
-      map.upper.push_back(box_max[a]);
+      map.variable_names.push_back("P" + str(k + 1) + "," + str(i) + "." + "xyz"[a]);
+      map.lower.push_back(spec.lower[a]);
+      map.upper.push_back(spec.upper[a]);
     }
+    column += 3;
+  };
+  for (int k = 0; k < segments; ++k) {
+    map.b.segment(row(k, 0), 3) = k == 0 ? spec.entrance : spec.targets[k - 1];
+    if (k > 0) {  // C1 at the junction (Eq. 18)
+      map.A.middleRows(row(k, 1), 3) = 2.0 * map.A.middleRows(row(k - 1, m), 3) - map.A.middleRows(row(k - 1, m - 1), 3);
+      map.b.segment(row(k, 1), 3) = 2.0 * map.b.segment(row(k - 1, m), 3) - map.b.segment(row(k - 1, m - 1), 3);
+    } else if (spec.tangent_entry) {
+      const Vec3 rail = spec.rail_direction.normalized();
+      const double reach = ((spec.upper - spec.entrance).cwiseProduct(rail.cwiseAbs())).maxCoeff();
+      if (!(reach > 0.0))
+        return Outcome::error(Status::ErrorInvalidWorkspace, "the box does not extend from the entrance along rail_direction");
+      map.A.block(row(0, 1), column++, 3, 1) = rail;
+      map.b.segment(row(0, 1), 3) = spec.entrance;
+      map.variable_names.push_back("P1,1.h");
+      map.lower.push_back(0.0);
+      map.upper.push_back(reach);
+    } else {
+      free_point(0, 1);
+    }
+    for (int i = 2; i < m; ++i) free_point(k, i);
+    map.b.segment(row(k, m), 3) = spec.targets[k];
+  }
   *out = std::move(map);
   return Outcome::success();
+}
+
+Outcome single_target_map(const Vec3& entrance, const Vec3& target, const Vec3& box_min, const Vec3& box_max,
+                          int order, bool tangent_entry, const Vec3& rail_direction, AffineMap* out) {
+  ChainSpec spec;
+  spec.entrance = entrance;
+  spec.targets = {target};
+  spec.order = order;
+  spec.lower = box_min;
+  spec.upper = box_max;
+  spec.tangent_entry = tangent_entry;
+  spec.rail_direction = rail_direction;
+  return chain_map(spec, out);
 }
 
 }  // namespace snakeplan

@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "snakeplan/distance.hpp"
-#include "snakeplan/world.hpp"
+#include "snakeplan/collision_world.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {

@@ -111,8 +111,9 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   // |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and free of cancellation
   // near 0; the exact angle is taken once, for the worst joint.
   const Tank& tank = world_->tank();
-  const Vec3 lo(tank.min_corner.x() + tank.wall_clearance, tank.min_corner.y() + tank.wall_clearance, tank.min_corner.z());
-  const Vec3 hi = tank.max_corner - Vec3::Constant(tank.wall_clearance);
+  const AxisBox interior = tank.interior();
+  const Vec3& lo = interior.min_corner;
+  const Vec3& hi = interior.max_corner;
   const double floor = tank.min_corner.z();
   const double allowed = tank.entrance_radius() - world_->link_radius();
   const double allowed2 = allowed * allowed;

@@ -1,7 +1,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "snakeplan/world.hpp"
+#include "snakeplan/obstacle.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {

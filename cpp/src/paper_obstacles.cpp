@@ -1,4 +1,4 @@
-#include "snakeplan/world.hpp"
+#include "snakeplan/obstacle.hpp"
 
 namespace snakeplan {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "snakeplan/planner.hpp"
+#include "snakeplan/planner_seeds.hpp"
 
 namespace snakeplan {
 namespace {

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "snakeplan/world.hpp"
+#include "snakeplan/tank.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {
@@ -56,9 +56,10 @@ Outcome validate(const Tank& tank) {
 
 ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, const Vec3& rail_direction,
                                           const Vec3& a, const Vec3& b) noexcept {
-  const double floor = tank.min_corner.z(), c = tank.wall_clearance;
-  const Vec3 lo(tank.min_corner.x() + c, tank.min_corner.y() + c, floor);
-  const Vec3 hi(tank.max_corner.x() - c, tank.max_corner.y() - c, tank.max_corner.z() - c);
+  const double floor = tank.min_corner.z();
+  const AxisBox interior = tank.interior();
+  const Vec3& lo = interior.min_corner;
+  const Vec3& hi = interior.max_corner;
   const double allowed = tank.entrance_radius() - link_radius;
   ContainmentExcess out;
   const bool a_below = a.z() < floor, b_below = b.z() < floor;

@@ -109,11 +109,15 @@ def _planner_dict(s: Scenario) -> dict[str, Any]:
 def scenario_map(s: Scenario) -> ChainMap:
     """The scenario's chain as an affine map; free points bounded by the tank box (shrunk by
     the wall clearance at the sides and ceiling)."""
-    shrink = s.tank.wall_clearance
-    low = np.asarray(s.tank.min) + np.array([shrink, shrink, 0.0])
-    high = np.asarray(s.tank.max) - shrink
+    low, high = _core_tank(s).interior()
     return chain_map(s.tank.entrance, s.targets.points, s.planner.bezier_order, low, high,
                      tangent_entry=s.planner.tangent_entry)
+
+
+def _core_tank(s: Scenario) -> "_core.Tank":
+    return _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
+                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
+                      wall_clearance=s.tank.wall_clearance)
 
 
 def core_problem(s: Scenario) -> "_core.PlanProblem":
@@ -121,11 +125,8 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
     arm = s.manipulator
     manipulator = _core.Manipulator(num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
                                     theta_max=math.radians(arm.theta_max_deg), feed_limit=arm.feed_limit)
-    tank = _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
-                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
-                      wall_clearance=s.tank.wall_clearance)
     obstacles = [core_obstacle(o) for o in s.obstacles.items]
-    return _core.PlanProblem(manipulator=manipulator, tank=tank, obstacles=obstacles,
+    return _core.PlanProblem(manipulator=manipulator, tank=_core_tank(s), obstacles=obstacles,
                              safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
                              portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
 
@@ -214,7 +215,7 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     motion = _core.compute_motion(path, arm, s.manipulator.sample_period)
     e = _core.evaluate_path(segments, arm, world, s.planner.portions_per_segment, s.planner.dense_substeps,
                             s.planner.sampling, 0.0)
-    reason = "" if e.feasible else _reason(e, s)
+    reason = e.reason(arm, s.planner.dense_substeps)
     metrics = _metrics(s, e)
     metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,
                    time_to_first_feasible_s=0.0 if e.feasible else None, stop_reason="given path")
@@ -225,23 +226,6 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
         phi_azimuth_deg=np.degrees(motion.phi_azimuth), base_s=motion.base_s, base_speed=motion.base_speed,
         metrics=metrics, optimizer={"stop": "given path", "seed": None, "threads": 1},
         history_objective_deg=np.array([math.degrees(e.max_theta)]), history_violation=np.array([e.violation]))
-
-
-def _reason(e, s: Scenario) -> str:
-    parts = []
-    if e.status != "ok" and e.message:
-        parts.append(e.message)
-    if math.degrees(e.max_theta) >= s.manipulator.theta_max_deg:
-        parts.append(f"bending angle {math.degrees(e.max_theta):.3f} deg reaches theta_max {s.manipulator.theta_max_deg:g} deg")
-    if e.min_clearance <= 0:
-        parts.append(f"a link enters the envelope of obstacle {e.clearance_obstacle_id} by {-e.min_clearance:.4g}")
-    if e.workspace_violation > 0:
-        parts.append(f"a link leaves the tank by {e.workspace_violation:.4g}")
-    if e.entrance_violation > 0:
-        parts.append(f"a link misses the entrance hole by {e.entrance_violation:.4g}")
-    if e.feed_excess > 0:
-        parts.append(f"the base would rise {e.feed_excess:.4g} beyond the feed limit")
-    return "; ".join(parts) or "not feasible"
 
 
 def _metrics(s: Scenario, e) -> dict[str, Any]:

@@ -73,6 +73,105 @@ TEST(AffineMap, TwoSegmentC1ChainIsContinuousAndSmooth) {
   EXPECT_LT((d_end - d_start).norm(), 1e-12);
 }
 
+TEST(AffineMap, ChainMapOfTwoTargetsEqualsTheHandBuiltMap) {
+  const Vec3 t1(20, 15, 15), t2(50, 40, 0);
+  ChainSpec spec;
+  spec.targets = {t1, t2};
+  spec.lower = kBoxMin;
+  spec.upper = kBoxMax;
+  AffineMap map;
+  ASSERT_TRUE(chain_map(spec, &map).ok());
+  const AffineMap expected = two_segment_c1(t1, t2);
+  EXPECT_EQ(map.num_segments, 2);
+  EXPECT_EQ(map.order, 4);
+  EXPECT_EQ(map.A, expected.A);
+  EXPECT_EQ(map.b, expected.b);
+  EXPECT_EQ(map.lower, expected.lower);
+  EXPECT_EQ(map.upper, expected.upper);
+  const std::vector<std::string> names = {"P1,1.x", "P1,1.y", "P1,1.z", "P1,2.x", "P1,2.y", "P1,2.z", "P1,3.x", "P1,3.y",
+                                          "P1,3.z", "P2,2.x", "P2,2.y", "P2,2.z", "P2,3.x", "P2,3.y", "P2,3.z"};
+  EXPECT_EQ(map.variable_names, names);
+  EXPECT_TRUE(validate(map).ok());
+}
+
+TEST(AffineMap, ChainMapTangentEntryLayoutAndBounds) {
+  // Three 3rd-order segments with a tangent entry: h, then P1,2, P2,2, P3,2 (1 + 3 * 3 numbers).
+  ChainSpec spec;
+  spec.entrance = Vec3(3, -2, 0);
+  spec.targets = {Vec3(10, 0, 5), Vec3(20, 5, 10), Vec3(50, 30, 0)};
+  spec.order = 3;
+  spec.tangent_entry = true;
+  spec.rail_direction = Vec3(0, 0, 2);  // normalised by chain_map
+  AffineMap map;
+  ASSERT_TRUE(chain_map(spec, &map).ok());
+  ASSERT_EQ(map.dimension(), 10);
+  const std::vector<std::string> names = {"P1,1.h", "P1,2.x", "P1,2.y", "P1,2.z", "P2,2.x",
+                                          "P2,2.y", "P2,2.z", "P3,2.x", "P3,2.y", "P3,2.z"};
+  EXPECT_EQ(map.variable_names, names);
+  EXPECT_EQ(map.lower.front(), 0.0);
+  EXPECT_EQ(map.upper.front(), 30.0);  // the box height above the entrance
+  for (int j = 1; j < 10; ++j) {
+    EXPECT_EQ(map.lower[j], kBoxMin[(j - 1) % 3]);
+    EXPECT_EQ(map.upper[j], kBoxMax[(j - 1) % 3]);
+  }
+  // P1,1 = entrance + h e_z: column 0 holds the rail, b the entrance.
+  EXPECT_EQ(map.A.block(3, 0, 3, 1), Vec3(0, 0, 1));
+  EXPECT_EQ(map.b.segment(3, 3), spec.entrance);
+  // P2,1 = 2 t1 - P1,2 (Eq. 18): -I on P1,2's columns, b = 2 t1.
+  EXPECT_EQ(map.A.block(4 * 3 + 3, 1, 3, 3), -Eigen::Matrix3d::Identity());
+  EXPECT_EQ(map.b.segment(4 * 3 + 3, 3), 2.0 * spec.targets[0]);
+  // P3,1 = 2 t2 - P2,2.
+  EXPECT_EQ(map.A.block(8 * 3 + 3, 4, 3, 3), -Eigen::Matrix3d::Identity());
+  EXPECT_EQ(map.b.segment(8 * 3 + 3, 3), 2.0 * spec.targets[1]);
+  EXPECT_TRUE(validate(map).ok());
+}
+
+TEST(AffineMap, ChainMapsPassEveryTargetAndAreC1ForAnyCount) {
+  for (int segments = 1; segments <= 6; ++segments)
+    for (int order = 2; order <= 7; ++order)
+      for (bool tangent : {false, true}) {
+        ChainSpec spec;
+        spec.order = order;
+        spec.tangent_entry = tangent;
+        for (int k = 0; k < segments; ++k) spec.targets.emplace_back(10.0 * k - 20.0, 3.0 * k, 5.0 + k);
+        AffineMap map;
+        ASSERT_TRUE(chain_map(spec, &map).ok());
+        ASSERT_TRUE(validate(map).ok());
+        const int expected = (tangent ? 1 : 3) + 3 * (order - 2) + 3 * (order - 2) * (segments - 1);
+        ASSERT_EQ(map.dimension(), expected) << segments << " " << order;
+        EXPECT_EQ(map.variable_names.size(), static_cast<size_t>(expected));
+        std::vector<double> x(expected);
+        for (int j = 0; j < expected; ++j) x[j] = map.lower[j] + (0.1 + 0.8 * ((j * 7) % 11) / 10.0) * (map.upper[j] - map.lower[j]);
+        BezierChain chain;
+        apply(map, x.data(), &chain);
+        ASSERT_TRUE(validate(chain).ok());
+        EXPECT_EQ(chain.segments[0].control_points.front(), spec.entrance);
+        for (int k = 0; k < segments; ++k) {
+          EXPECT_LT((bezier_point(chain.segments[k], 1.0) - spec.targets[k]).norm(), 1e-9);
+          if (k + 1 < segments) {
+            const Vec3 out = bezier_derivative(chain.segments[k], 1.0), in = bezier_derivative(chain.segments[k + 1], 0.0);
+            EXPECT_LT((out - in).norm(), 1e-9 * (1.0 + out.norm()));
+          }
+        }
+        if (tangent) EXPECT_LT((chain.segments[0].control_points[1] - spec.entrance).head<2>().norm(), 1e-12);
+        // x round-trips through the control points.
+        const std::vector<double> back = fit_decision_vector(map, chain);
+        for (int j = 0; j < expected; ++j) EXPECT_NEAR(back[j], x[j], 1e-8 * (1.0 + std::abs(x[j])));
+      }
+}
+
+TEST(AffineMap, ChainMapRejectsBadSpecs) {
+  ChainSpec spec;
+  AffineMap out;
+  EXPECT_EQ(chain_map(spec, &out).status, Status::ErrorInvalidParameter);  // no target
+  spec.targets = {Vec3(50, 30, 0), Vec3(1, 2, std::nan(""))};
+  EXPECT_EQ(chain_map(spec, &out).status, Status::ErrorNonFinite);
+  spec.targets.pop_back();
+  spec.order = 1;
+  EXPECT_EQ(chain_map(spec, &out).status, Status::ErrorInvalidParameter);
+  EXPECT_EQ(out.A.size(), 0);  // untouched on error
+}
+
 TEST(AffineMap, BadMapsNameTheProblem) {
   AffineMap good;
   ASSERT_TRUE(single_target_map(Vec3::Zero(), Vec3(50, 30, 0), kBoxMin, kBoxMax, 4, false, Vec3::UnitZ(), &good).ok());

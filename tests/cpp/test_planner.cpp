@@ -2,8 +2,6 @@
 // returned motion (tests/cpp/plan_check.hpp), not by the planner's own flag.
 #include <gtest/gtest.h>
 
-#include "chain_maps.hpp"
-
 #include <cstring>
 
 #include "plan_check.hpp"
@@ -20,11 +18,6 @@ PlanProblem paper_problem(const Vec3& target, bool tangent_entry = false) {
                                 Vec3::UnitZ(), &p.map)
                   .ok());
   return p;
-}
-
-// Two 4th-order segments through t1 to t2, C1 at t1 (Eq. 16): P2,1 = 2 t1 - P1,3.
-AffineMap two_segment_c1(const Tank& tank, const Vec3& t1, const Vec3& t2) {
-  return test_support::two_segment_c1(tank.entrance, t1, t2, tank.min_corner, tank.max_corner);
 }
 
 testing::BruteForceVerdict independent_check(const PlanProblem& problem, const PlanResult& r, int substeps = 10) {
@@ -98,8 +91,15 @@ TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
 }
 
 TEST(Planner, PaperCase52WithATwoSegmentC1Chain) {
-  PlanProblem problem = paper_problem(Vec3(50, 40, 0));
-  problem.map = two_segment_c1(problem.tank, Vec3(20, 15, 15), Vec3(50, 40, 0));
+  // Built from C++ alone: the chain map of the two targets in the tank's interior.
+  PlanProblem problem;
+  problem.obstacles = paper_obstacles();
+  ChainSpec spec;
+  spec.entrance = problem.tank.entrance;
+  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
+  spec.lower = problem.tank.interior().min_corner;
+  spec.upper = problem.tank.interior().max_corner;
+  ASSERT_TRUE(chain_map(spec, &problem.map).ok());
   PlannerOptions options;
   options.pso.seed = 5;
   PlanResult r;

@@ -3,6 +3,7 @@
 // Bezier segments with any linear continuity constraints (fixed ends, C1 junctions, a
 // tangent entry) is an affine map, so the optimiser never needs to know the chain's structure.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "snakeplan/bezier.hpp"
@@ -19,6 +20,9 @@ struct AffineMap {
   Eigen::VectorXd b;      ///< num_segments * (order + 1) * 3
   std::vector<double> lower;  ///< Bounds of each decision variable.
   std::vector<double> upper;
+  /// Optional names of the decision variables (empty, or one per column), e.g. "P2,3.x" for
+  /// the x coordinate of control point 3 of segment 2, "P1,1.h" for a tangent-entry height.
+  std::vector<std::string> variable_names;
 
   int dimension() const { return static_cast<int>(A.cols()); }
   int num_points() const { return num_segments * (order + 1); }
@@ -36,11 +40,32 @@ void apply(const AffineMap& map, const double* x, BezierChain* chain);
 /// chain satisfies the map's constraints and lies in the bounds). Used to seed the swarm.
 std::vector<double> fit_decision_vector(const AffineMap& map, const BezierChain& segments);
 
-/// The default single-target map (Sec. 4.2): one Bezier segment of `order` from `entrance`
-/// (fixed) to `target` (fixed), the order - 1 interior points free within the box
-/// [box_min, box_max]. With `tangent_entry`, P1 = entrance + h * rail_direction, h in
-/// [0, box height along the rail]: one free number instead of three, and a path that leaves the
-/// hole tangent to the rail (C1 with it).
+/// A C1 chain of Bezier segments through targets (Sec. 5.2, Eq. 14-18), one segment of `order`
+/// per target: segment k starts where segment k-1 ends (the first at `entrance`) and ends at
+/// target k. C1 at each junction gives P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} (Eq. 18). Free: P_{1,1..m-1}
+/// and P_{k,2..m-1} for k >= 2, each coordinate in [lower, upper] of its axis: 3 (m - 1) +
+/// 3 (m - 2) (S - 1) numbers (two 4th-order segments: 15, as in the paper). With
+/// `tangent_entry`, P_{1,1} = entrance + h * rail_direction (unit), one number h in
+/// [0, max_a (upper_a - entrance_a) |rail_a|]: the path leaves the hole tangent to the rail.
+/// Plain values, so later fields (via points, per-target approach directions) default to "none".
+struct ChainSpec {
+  Vec3 entrance = Vec3::Zero();
+  Points targets;               ///< At least one; one segment per target, in order.
+  int order = 4;                ///< Order of every segment, in [2, kMaxBezierOrder].
+  Vec3 lower{-60, -40, 0};      ///< Box of the free control points (usually Tank::interior()).
+  Vec3 upper{60, 40, 30};
+  bool tangent_entry = false;
+  Vec3 rail_direction = Vec3::UnitZ();  ///< Non-zero; normalised here. Used with tangent_entry.
+};
+
+/// Builds the chain's map with named variables (layout: columns in the order the free points
+/// are met, segment by segment). `out` is untouched on error.
+Outcome chain_map(const ChainSpec& spec, AffineMap* out);
+
+/// The default single-target map (Sec. 4.2), chain_map with one target: one Bezier segment of
+/// `order` from `entrance` (fixed) to `target` (fixed), the order - 1 interior points free
+/// within the box [box_min, box_max]. With `tangent_entry`, P1 = entrance + h * rail_direction: one free number
+/// instead of three, and a path that leaves the hole tangent to the rail (C1 with it).
 Outcome single_target_map(const Vec3& entrance, const Vec3& target, const Vec3& box_min,
                           const Vec3& box_max, int order, bool tangent_entry,
                           const Vec3& rail_direction, AffineMap* out);

@@ -7,7 +7,7 @@
 
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
-#include "snakeplan/world.hpp"
+#include "snakeplan/collision_world.hpp"
 
 namespace snakeplan {
 
@@ -51,6 +51,10 @@ struct PathEvaluation {
 
 /// Violation charged for a constraint met exactly with equality (theta == theta_max, clearance 0).
 constexpr double kBoundaryViolation = 1e-12;
+
+/// A human-readable reason why an evaluation is not feasible (empty if it is); `substeps` is the
+/// evaluation's, to turn pose indices into time steps.
+std::string infeasibility_reason(const PathEvaluation& evaluation, const Manipulator& arm, int substeps = 1);
 
 /// Evaluates paths for one arm in one world. Holds scratch buffers: not thread-safe itself; use
 /// one evaluator per thread (copies share the const world, which must outlive them). After the

@@ -10,8 +10,9 @@
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/motion.hpp"
+#include "snakeplan/planner_seeds.hpp"
 #include "snakeplan/pso.hpp"
-#include "snakeplan/world.hpp"
+#include "snakeplan/collision_world.hpp"
 
 namespace snakeplan {
 
@@ -94,16 +95,5 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
 /// Builds the world (link radius = diameter / 2) and plans.
 Outcome plan(const PlanProblem& problem, const PlannerOptions& options, const PsoProgressCallback& progress,
              PlanResult* out);
-
-/// Arch-shaped initial guesses in decision space: for each segment, paths that rise from its
-/// start, run over at a range of heights and lateral offsets, and come down to its end, fitted
-/// to the map by least squares and clamped to the bounds. Up to `count` (at most 15) distinct
-/// guesses, deterministic.
-std::vector<std::vector<double>> arch_guesses(const AffineMap& map, const Tank& tank, const Vec3& rail_direction,
-                                              int count);
-
-/// A human-readable reason why an evaluation is not feasible (empty if it is); `substeps` is the
-/// evaluation's, to turn pose indices into time steps.
-std::string infeasibility_reason(const PathEvaluation& evaluation, const Manipulator& arm, int substeps = 1);
 
 }  // namespace snakeplan

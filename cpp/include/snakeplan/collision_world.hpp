@@ -1,0 +1,64 @@
+#pragma once
+// The collision world: tank + obstacles with their envelopes. Clearances are measured on the link
+// AXIS: a link is clear of an obstacle when every point of its axis is farther than
+// link_radius + safety_margin from the obstacle's surface. FCL stays behind the pimpl.
+#include <memory>
+#include <vector>
+
+#include "snakeplan/obstacle.hpp"
+#include "snakeplan/status.hpp"
+#include "snakeplan/tank.hpp"
+#include "snakeplan/types.hpp"
+
+namespace snakeplan {
+
+/// Tank + obstacles with their envelopes. Static obstacles live in an FCL DynamicAABBTree
+/// broadphase; all const member functions are thread-safe. Movable (a moved-from world may only
+/// be assigned to or destroyed), not copyable.
+class CollisionWorld {
+ public:
+  /// Validates everything (tank, each obstacle, unique ids, link_radius > 0, margin >= 0, the
+  /// link fits through the entrance) and builds the broadphase. `out` is untouched on error.
+  static Outcome build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
+                       double safety_margin, CollisionWorld* out);
+
+  CollisionWorld();
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const Tank& tank() const noexcept;
+  const std::vector<Obstacle>& obstacles() const noexcept;
+  int num_obstacles() const noexcept;
+  double link_radius() const noexcept;
+  double safety_margin() const noexcept;
+  /// link_radius + safety_margin: how far the link axis must stay from an obstacle surface.
+  double inflation() const noexcept;
+  const BoundingSphere& bound(int index) const noexcept;
+  /// Index (into obstacles()) of the obstacle with this id, or -1.
+  int index_of_id(int id) const noexcept;
+
+  /// Signed clearance of the link axis a-b from obstacle `index`'s envelope: distance from the
+  /// axis to the obstacle minus inflation() (negative = penetration depth of the axis into the
+  /// envelope). Closed forms for spheres and capsules, exact convex minimisation for boxes and
+  /// cylinders, FCL for meshes (unsigned distance when apart; EPA depth when overlapping).
+  double link_clearance(const Vec3& a, const Vec3& b, int index) const;
+  /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
+  /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
+  /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.
+  double link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const;
+
+  /// Appends the indices of obstacles whose bounding box overlaps [lo, hi] (broadphase).
+  void query_box(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const;
+
+  /// Containment of a link axis in this world's tank (see link_containment_excess).
+  ContainmentExcess containment_excess(const Vec3& a, const Vec3& b, const Vec3& rail_direction) const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snakeplan

@@ -15,6 +15,9 @@ stage() { printf '\n==== %s (%s)\n' "$*" "$(date -u +%H:%M:%S)"; }
 stage "setup"
 bash scripts/setup.sh --test
 
+stage "Python: generated _core.pyi is up to date"
+PYTHON="$root/.venv/bin/python" bash scripts/check_stubs.sh
+
 stage "C++: build and ctest"
 cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSNAKEPLAN_BUILD_PYTHON=OFF >/dev/null
 cmake --build build/ctest -j2

@@ -14,38 +14,6 @@
 namespace snakeplan::py_bind {
 namespace {
 
-template <class E>
-struct Names {
-  E value;
-  const char* name;
-};
-
-constexpr Names<PsoVariant> kVariants[] = {{PsoVariant::ConstantInertia, "constant_inertia"},
-                                           {PsoVariant::LinearInertia, "linear_inertia"},
-                                           {PsoVariant::Constriction, "constriction"}};
-constexpr Names<BoundHandling> kBounds[] = {
-    {BoundHandling::Reflect, "reflect"}, {BoundHandling::RandomReinit, "random"}, {BoundHandling::Absorb, "absorb"}};
-constexpr Names<StopRule> kStops[] = {{StopRule::Converged, "converged"}, {StopRule::FirstFeasible, "first_feasible"}};
-constexpr Names<Initializer> kInits[] = {{Initializer::Arches, "arches"}, {Initializer::Uniform, "uniform"}};
-
-template <class E, size_t N>
-E from_name(const Names<E> (&table)[N], std::string name, const char* field) {
-  std::replace(name.begin(), name.end(), '-', '_');
-  std::string known;
-  for (const auto& entry : table) {
-    if (name == entry.name) return entry.value;
-    known += (known.empty() ? "'" : ", '") + std::string(entry.name) + "'";
-  }
-  throw py::value_error(std::string(field) + " must be one of " + known + " (got '" + name + "')");
-}
-
-template <class E, size_t N>
-std::string to_name(const Names<E> (&table)[N], E value) {
-  for (const auto& entry : table)
-    if (entry.value == value) return entry.name;
-  return "unknown";
-}
-
 // 0 threads means every core the machine has.
 int resolve_threads(int threads) {
   if (threads != 0) return threads;
@@ -144,19 +112,19 @@ void bind_pso(py::module_& m) {
       .def_readwrite("swarm_size", &PsoOptions::swarm_size)
       .def_readwrite("max_iterations", &PsoOptions::max_iterations, "Iteration budget over all restarts.")
       .def_readwrite("max_evaluations", &PsoOptions::max_evaluations, "Evaluation budget; 0 = none.")
-      .def_property("variant", [](const PsoOptions& o) { return to_name(kVariants, o.variant); },
-                    [](PsoOptions& o, const std::string& v) { o.variant = from_name(kVariants, v, "variant"); },
+      .def_property("variant", [](const PsoOptions& o) { return name_of(kPsoVariantNames, o.variant); },
+                    [](PsoOptions& o, const std::string& v) { o.variant = from_name(kPsoVariantNames, v, "variant"); },
                     "'constant_inertia' (paper), 'linear_inertia' (inertia -> inertia_final) or 'constriction'.")
       .def_readwrite("inertia", &PsoOptions::inertia)
       .def_readwrite("inertia_final", &PsoOptions::inertia_final)
       .def_readwrite("c1", &PsoOptions::c1)
       .def_readwrite("c2", &PsoOptions::c2)
       .def_readwrite("velocity_clamp", &PsoOptions::velocity_clamp, "|v_j| <= clamp * bound width; 0 = none.")
-      .def_property("bound_handling", [](const PsoOptions& o) { return to_name(kBounds, o.bound_handling); },
-                    [](PsoOptions& o, const std::string& v) { o.bound_handling = from_name(kBounds, v, "bound_handling"); },
+      .def_property("bound_handling", [](const PsoOptions& o) { return name_of(kBoundHandlingNames, o.bound_handling); },
+                    [](PsoOptions& o, const std::string& v) { o.bound_handling = from_name(kBoundHandlingNames, v, "bound_handling"); },
                     "'reflect', 'random' (re-draw inside) or 'absorb' (clamp; piles particles on walls).")
-      .def_property("stop_rule", [](const PsoOptions& o) { return to_name(kStops, o.stop_rule); },
-                    [](PsoOptions& o, const std::string& v) { o.stop_rule = from_name(kStops, v, "stop_rule"); },
+      .def_property("stop_rule", [](const PsoOptions& o) { return name_of(kStopRuleNames, o.stop_rule); },
+                    [](PsoOptions& o, const std::string& v) { o.stop_rule = from_name(kStopRuleNames, v, "stop_rule"); },
                     "'converged' (stagnation or budget) or 'first_feasible' (the paper's Steps 2 and 6).")
       .def_readwrite("stagnation_iterations", &PsoOptions::stagnation_iterations)
       .def_readwrite("stagnation_tolerance", &PsoOptions::stagnation_tolerance)
@@ -167,7 +135,7 @@ void bind_pso(py::module_& m) {
       .def("validate", [](const PsoOptions& o) { raise_if_error(validate(o)); }, "Raises ValueError naming a bad field.")
       .def("__repr__", [](const PsoOptions& o) {
         return "PsoOptions(swarm_size=" + std::to_string(o.swarm_size) + ", max_iterations=" +
-               std::to_string(o.max_iterations) + ", variant='" + to_name(kVariants, o.variant) + "', seed=" +
+               std::to_string(o.max_iterations) + ", variant='" + name_of(kPsoVariantNames, o.variant) + "', seed=" +
                std::to_string(o.seed) + ", threads=" + std::to_string(o.threads) + ")";
       });
 
@@ -197,7 +165,8 @@ void bind_pso(py::module_& m) {
         return doubles(v);
       });
 
-  m.def("minimize_test_function", &run_test_function, py::arg("function"), py::arg("lower"), py::arg("upper"),
+  py::module_ testing = m.def_submodule("_testing", "Test objectives for the generic swarm (not part of the API).");
+  testing.def("minimize_test_function", &run_test_function, py::arg("function"), py::arg("lower"), py::arg("upper"),
         py::arg("options") = PsoOptions{},
         "Runs the C++ swarm on a built-in test function ('sphere', optimum 0 at the origin, or "
         "'rosenbrock', optimum 0 at (1, ..., 1)) within [lower, upper] (GIL released).");
@@ -318,8 +287,8 @@ void bind_plan(py::module_& m) {
                              "threads, stop), the initialiser and the dense re-check.")
       .def(py::init<>())
       .def_readwrite("pso", &PlannerOptions::pso)
-      .def_property("initializer", [](const PlannerOptions& o) { return to_name(kInits, o.initializer); },
-                    [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInits, v, "initializer"); },
+      .def_property("initializer", [](const PlannerOptions& o) { return name_of(kInitializerNames, o.initializer); },
+                    [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInitializerNames, v, "initializer"); },
                     "'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).")
       .def_readwrite("seeded_fraction", &PlannerOptions::seeded_fraction)
       .def_readwrite("dense_substeps", &PlannerOptions::dense_substeps, "Poses per portion of the feasibility re-check.")
@@ -337,8 +306,8 @@ void bind_plan(py::module_& m) {
                     [](PlannerOptions& o, std::uint64_t v) { o.pso.seed = v; })
       .def_property("threads", [](const PlannerOptions& o) { return o.pso.threads; },
                     [](PlannerOptions& o, int v) { o.pso.threads = resolve_threads(v); }, "0 = all cores.")
-      .def_property("stop", [](const PlannerOptions& o) { return to_name(kStops, o.pso.stop_rule); },
-                    [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStops, v, "stop"); },
+      .def_property("stop", [](const PlannerOptions& o) { return name_of(kStopRuleNames, o.pso.stop_rule); },
+                    [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStopRuleNames, v, "stop"); },
                     "'converged' or 'first_feasible' ('first-feasible' accepted).")
       .def("validate", [](const PlannerOptions& o) { raise_if_error(validate(o)); });
 

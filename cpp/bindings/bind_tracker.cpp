@@ -33,10 +33,7 @@ class PyTracker {
   }
 
   std::string update(double feed, const std::string& unit) {
-    FeedUnit feed_unit = FeedUnit::PerTick;
-    if (unit == "per_second") feed_unit = FeedUnit::PerSecond;
-    else if (unit != "per_tick") throw py::value_error("unit must be 'per_tick' or 'per_second' (got '" + unit + "')");
-    return check(tracker_.update({feed, feed_unit}, &output_));
+    return check(tracker_.update({feed, from_name(kFeedUnitNames, unit, "unit")}, &output_));
   }
 
   std::string reset() { return check(tracker_.reset(&output_)); }

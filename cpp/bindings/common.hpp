@@ -91,10 +91,14 @@ inline BezierChain to_chain(const py::object& segments) {
   return chain;
 }
 
-inline Sampling to_sampling(const std::string& name) {
-  if (name == "uniform_t") return Sampling::UniformT;
-  if (name == "arc_length") return Sampling::UniformArcLength;
-  throw py::value_error("sampling must be 'uniform_t' or 'arc_length' (got '" + name + "')");
+/// Name -> enum value through the engine's table (raises SnakeplanError naming `field`).
+template <class E, std::size_t N>
+E from_name(const std::array<EnumName<E>, N>& table, const std::string& name, const char* field) {
+  E value = table.front().value;
+  raise_if_error(parse_name(table, name, field, &value));
+  return value;
 }
+
+inline Sampling to_sampling(const std::string& name) { return from_name(kSamplingNames, name, "sampling"); }
 
 }  // namespace snakeplan::py_bind

@@ -26,16 +26,6 @@ bool better(const Fitness& a, const Fitness& b) {
   return a.objective < b.objective;
 }
 
-const char* stop_reason_name(PsoStopReason reason) noexcept {
-  switch (reason) {
-    case PsoStopReason::FirstFeasible: return "first_feasible";
-    case PsoStopReason::Stagnated: return "stagnated";
-    case PsoStopReason::Budget: return "budget";
-    case PsoStopReason::Requested: return "requested";
-  }
-  return "unknown";
-}
-
 Outcome validate(const PsoOptions& o) {
   using detail::str;
   if (o.swarm_size < 1) return bad("pso.swarm_size must be >= 1 (got " + str(o.swarm_size) + ")");

@@ -7,7 +7,7 @@ import os
 # needs on a shared or loaded machine (measured 3-6x slower at 2 threads); a user's own setting wins.
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-from snakeplan._core import __version__  # noqa: E402
+from snakeplan._core import SnakeplanError, __version__  # noqa: E402
 from snakeplan.geometry import (
     GuidePath,
     Motion,

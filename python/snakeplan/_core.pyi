@@ -1,283 +1,912 @@
-"""Type stubs for the private C++ module snakeplan._core (see cpp/bindings/)."""
-from typing import Callable, Sequence
-
-import numpy as np
-from numpy.typing import NDArray
-
-__version__: str
-
-# --- geometry (bind_geometry.cpp) -------------------------------------------------------
+"""
+snakeplan C++ engine (private; use the snakeplan package)
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map']
+class SnakeplanError(ValueError):
+    """
+    An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
+    """
 class Manipulator:
-    num_links: int
-    link_length: float
-    diameter: float
-    theta_max: float
-    feed_limit: float
-    arm_length: float
-    def __init__(self, num_links: int = 12, link_length: float = 9.0, diameter: float = 4.0,
-                 theta_max: float = ..., feed_limit: float = 0.0) -> None: ...
-
+    """
+    The arm: n links of length l, diameter d, bend limit (rad).
+    """
+    def __init__(self, num_links: typing.SupportsInt | typing.SupportsIndex = 12, link_length: typing.SupportsFloat | typing.SupportsIndex = 9.0, diameter: typing.SupportsFloat | typing.SupportsIndex = 4.0, theta_max: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, feed_limit: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def arm_length(self) -> float:
+        ...
+    @property
+    def diameter(self) -> float:
+        ...
+    @property
+    def feed_limit(self) -> float:
+        ...
+    @property
+    def link_length(self) -> float:
+        ...
+    @property
+    def num_links(self) -> int:
+        ...
+    @property
+    def theta_max(self) -> float:
+        ...
 class GuidePath:
-    points: NDArray[np.float64]  # (P, 3)
-    arc: NDArray[np.float64]  # (P,)
-    stops: list[int]  # (T,)
-    entrance_index: int
-    rest_base_arc: float
-    rail_direction: NDArray[np.float64]
-    num_steps: int
-    max_curve_spacing: float
-
+    """
+    The polyline the arm follows: rail, entrance, sampled curve.
+    """
+    @property
+    def arc(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def entrance_index(self) -> int:
+        ...
+    @property
+    def max_curve_spacing(self) -> float:
+        ...
+    @property
+    def num_steps(self) -> int:
+        ...
+    @property
+    def points(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def rail_direction(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def rest_base_arc(self) -> float:
+        ...
+    @property
+    def stops(self) -> list[int]:
+        ...
 class Motion:
-    num_steps: int
-    num_links: int
-    period: float
-    joints: NDArray[np.float64]  # (T, n+1, 3)
-    joint_arcs: NDArray[np.float64]  # (T, n+1)
-    theta: NDArray[np.float64]  # (T, n) rad
-    phi_relative: NDArray[np.float64]  # (T, n) rad
-    phi_azimuth: NDArray[np.float64]  # (T, n) rad
-    base_s: NDArray[np.float64]  # (T,)
-    base_speed: NDArray[np.float64]  # (T,)
-
-def bezier_points(control_points: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.float64]: ...
-def bezier_derivatives(control_points: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.float64]: ...
-def bezier_arc_length(control_points: NDArray[np.float64], t0: float = 0.0, t1: float = 1.0) -> float: ...
-def sample_curve(control_points: NDArray[np.float64], portions: int = 60, sampling: str = "uniform_t") -> NDArray[np.float64]: ...
-def build_guide_path(segments: NDArray[np.float64] | Sequence[NDArray[np.float64]], manipulator: Manipulator,
-                     portions_per_segment: int = 60, sampling: str = "uniform_t", max_spacing: float = 0.0) -> GuidePath: ...
-def guide_path_from_polyline(points: NDArray[np.float64]) -> GuidePath: ...
-def compute_motion(path: GuidePath, manipulator: Manipulator, period: float = 1.0) -> Motion: ...
-def place_arm(path: GuidePath, tip_arc: float, num_links: int, link_length: float) -> NDArray[np.float64]: ...
-def joint_angles(joints: NDArray[np.float64], rail_direction: NDArray[np.float64] = ...) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
-def forward_kinematics(base_s: float, theta: NDArray[np.float64], phi_relative: NDArray[np.float64], link_length: float,
-                       base_rest: NDArray[np.float64], rail_direction: NDArray[np.float64] = ...) -> NDArray[np.float64]: ...
-
-# --- tracker (bind_tracker.cpp) ---------------------------------------------------------
-class Tracker:
-    joints: NDArray[np.float64]  # (n+1, 3)
-    theta: NDArray[np.float64]  # (n,) rad
-    phi_relative: NDArray[np.float64]  # (n,) rad
-    phi_azimuth: NDArray[np.float64]  # (n,) rad
-    base_s: float
-    base_speed: float
-    travelled: float
-    remaining: float
-    tick: int
-    total_travel: float
-    num_steps: int
-    period: float
-    def __init__(self, segments: NDArray[np.float64] | Sequence[NDArray[np.float64]], manipulator: Manipulator,
-                 period: float, portions_per_segment: int = 60, sampling: str = "uniform_t",
-                 max_spacing: float = 0.0, max_links: int = 256, max_path_points: int = 65536) -> None: ...
-    def update(self, feed: float, unit: str = "per_tick") -> str: ...
-    def reset(self) -> str: ...
-    def stop_travel(self, step: int) -> float: ...
-
-# --- world and evaluation (bind_world.cpp) ------------------------------------------------
+    """
+    Follow-the-leader motion: T steps, n links.
+    """
+    @property
+    def base_s(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def base_speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def joint_arcs(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def joints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint positions (T, n+1, 3), base first.
+        """
+    @property
+    def num_links(self) -> int:
+        ...
+    @property
+    def num_steps(self) -> int:
+        ...
+    @property
+    def period(self) -> float:
+        ...
+    @property
+    def phi_azimuth(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Inertial azimuth, Eq. 7 (T, n), rad.
+        """
+    @property
+    def phi_relative(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Relative roll (T, n), rad.
+        """
+    @property
+    def theta(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Bending angles (T, n), rad.
+        """
 class Tank:
-    min_corner: NDArray[np.float64]
-    max_corner: NDArray[np.float64]
-    entrance: NDArray[np.float64]
-    entrance_diameter: float
-    wall_clearance: float
-    def __init__(self, min_corner: NDArray[np.float64] = ..., max_corner: NDArray[np.float64] = ...,
-                 entrance: NDArray[np.float64] = ..., entrance_diameter: float = 10.0,
-                 wall_clearance: float = 0.0) -> None: ...
-
+    """
+    Tank box with the entrance hole in its floor (z = min_corner.z).
+    """
+    def __init__(self, min_corner: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., max_corner: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., entrance_diameter: typing.SupportsFloat | typing.SupportsIndex = 10.0, wall_clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def interior(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        """
+        (min_corner, max_corner) of the region the link axes may occupy above the floor: the box shrunk by wall_clearance at the sides and ceiling, the floor exempt.
+        """
+    @property
+    def entrance(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def entrance_diameter(self) -> float:
+        ...
+    @property
+    def max_corner(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def min_corner(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def wall_clearance(self) -> float:
+        ...
 class Obstacle:
-    id: int
-    type: str
-    center: NDArray[np.float64]
-    rotation: NDArray[np.float64]
-    radius: float
-    half_extents: NDArray[np.float64]
-    length: float
-    vertices: NDArray[np.float64]
-    triangles: list[tuple[int, int, int]]
+    """
+    An obstacle shape with an id; build it with the static constructors.
+    """
     @staticmethod
-    def sphere(id: int, center: NDArray[np.float64], radius: float) -> Obstacle: ...
+    def box(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], half_extents: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
+        ...
     @staticmethod
-    def box(id: int, center: NDArray[np.float64], half_extents: NDArray[np.float64],
-            rotation: NDArray[np.float64] = ...) -> Obstacle: ...
+    def capsule(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], radius: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
+        """
+        Straight length `length` along the local z axis.
+        """
     @staticmethod
-    def cylinder(id: int, center: NDArray[np.float64], radius: float, length: float,
-                 rotation: NDArray[np.float64] = ...) -> Obstacle: ...
+    def cylinder(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], radius: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
+        """
+        Full height `length` along the local z axis.
+        """
     @staticmethod
-    def capsule(id: int, center: NDArray[np.float64], radius: float, length: float,
-                rotation: NDArray[np.float64] = ...) -> Obstacle: ...
+    def mesh(id: typing.SupportsInt | typing.SupportsIndex, vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], triangles: collections.abc.Sequence[typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(3)"]], center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
+        """
+        Triangles over vertices given in the local frame.
+        """
     @staticmethod
-    def mesh(id: int, vertices: NDArray[np.float64], triangles: Sequence[tuple[int, int, int]],
-             center: NDArray[np.float64] = ..., rotation: NDArray[np.float64] = ...) -> Obstacle: ...
-
-def paper_obstacles() -> list[Obstacle]: ...
-
+    def sphere(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], radius: typing.SupportsFloat | typing.SupportsIndex) -> Obstacle:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def center(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def half_extents(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def id(self) -> int:
+        ...
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def radius(self) -> float:
+        ...
+    @property
+    def rotation(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def triangles(self) -> list[typing.Annotated[list[int], "FixedSize(3)"]]:
+        ...
+    @property
+    def type(self) -> str:
+        ...
+    @property
+    def vertices(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
 class CollisionWorld:
-    tank: Tank
-    obstacles: list[Obstacle]
-    num_obstacles: int
-    link_radius: float
-    safety_margin: float
-    inflation: float
-    def __init__(self, tank: Tank, obstacles: Sequence[Obstacle], link_radius: float, safety_margin: float = 0.0) -> None: ...
-    def index_of_id(self, id: int) -> int: ...
-    def link_clearance(self, a: NDArray[np.float64], b: NDArray[np.float64], index: int) -> float: ...
-    def link_clearance_fcl(self, a: NDArray[np.float64], b: NDArray[np.float64], index: int) -> float: ...
-    def containment_excess(self, a: NDArray[np.float64], b: NDArray[np.float64],
-                           rail_direction: NDArray[np.float64] = ...) -> tuple[float, float]: ...
-    def query_box(self, lo: NDArray[np.float64], hi: NDArray[np.float64]) -> list[int]: ...
-
+    """
+    Tank + obstacles in an FCL broadphase; thread-safe queries.
+    """
+    def __init__(self, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], link_radius: typing.SupportsFloat | typing.SupportsIndex, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def containment_excess(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> tuple[float, float]:
+        """
+        (workspace excess, entrance excess) of the link axis a-b, both >= 0.
+        """
+    def index_of_id(self, id: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def link_clearance(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], index: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        Signed clearance of the link axis a-b from obstacle `index`'s envelope.
+        """
+    def link_clearance_fcl(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], index: typing.SupportsInt | typing.SupportsIndex) -> float:
+        ...
+    def query_box(self, lo: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], hi: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> list[int]:
+        """
+        Indices of obstacles whose bounding box meets [lo, hi].
+        """
+    @property
+    def inflation(self) -> float:
+        ...
+    @property
+    def link_radius(self) -> float:
+        ...
+    @property
+    def num_obstacles(self) -> int:
+        ...
+    @property
+    def obstacles(self) -> list[Obstacle]:
+        ...
+    @property
+    def safety_margin(self) -> float:
+        ...
+    @property
+    def tank(self) -> Tank:
+        ...
 class PathEvaluation:
-    status: str
-    message: str
-    feasible: bool
-    max_theta: float
-    max_theta_deg: float
-    max_theta_step: int
-    max_theta_joint: int
-    min_clearance: float
-    clearance_step: int
-    clearance_link: int
-    clearance_obstacle_id: int
-    workspace_violation: float
-    workspace_step: int
-    workspace_link: int
-    entrance_violation: float
-    entrance_step: int
-    entrance_link: int
-    max_base_s: float
-    feed_excess: float
-    violation: float
-    num_poses: int
-    clearance_checks: int
-    def to_dict(self) -> dict[str, object]: ...
-
+    """
+    Objective and constraints of one path (Eq. 12).
+    """
+    def __repr__(self) -> str:
+        ...
+    def reason(self, manipulator: Manipulator, substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
+        """
+        Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.
+        """
+    def to_dict(self) -> dict:
+        ...
+    @property
+    def clearance_checks(self) -> int:
+        ...
+    @property
+    def clearance_link(self) -> int:
+        ...
+    @property
+    def clearance_obstacle_id(self) -> int:
+        ...
+    @property
+    def clearance_step(self) -> int:
+        ...
+    @property
+    def entrance_link(self) -> int:
+        ...
+    @property
+    def entrance_step(self) -> int:
+        ...
+    @property
+    def entrance_violation(self) -> float:
+        ...
+    @property
+    def feasible(self) -> bool:
+        ...
+    @property
+    def feed_excess(self) -> float:
+        ...
+    @property
+    def max_base_s(self) -> float:
+        ...
+    @property
+    def max_theta(self) -> float:
+        """
+        J (rad)
+        """
+    @property
+    def max_theta_deg(self) -> float:
+        ...
+    @property
+    def max_theta_joint(self) -> int:
+        ...
+    @property
+    def max_theta_step(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def min_clearance(self) -> float:
+        ...
+    @property
+    def num_poses(self) -> int:
+        ...
+    @property
+    def status(self) -> str:
+        ...
+    @property
+    def violation(self) -> float:
+        ...
+    @property
+    def workspace_link(self) -> int:
+        ...
+    @property
+    def workspace_step(self) -> int:
+        ...
+    @property
+    def workspace_violation(self) -> float:
+        ...
 class PathEvaluator:
-    last_joints: NDArray[np.float64]
-    def __init__(self, manipulator: Manipulator, world: CollisionWorld, portions_per_segment: int = 60,
-                 substeps: int = 1, sampling: str = "uniform_t", max_spacing: float = 0.0) -> None: ...
-    def evaluate(self, segments: NDArray[np.float64] | Sequence[NDArray[np.float64]]) -> PathEvaluation: ...
-    def evaluate_brute_force(self, segments: NDArray[np.float64] | Sequence[NDArray[np.float64]]) -> PathEvaluation: ...
-
-def evaluate_path(segments: NDArray[np.float64] | Sequence[NDArray[np.float64]], manipulator: Manipulator,
-                  world: CollisionWorld, portions_per_segment: int = 60, substeps: int = 1,
-                  sampling: str = "uniform_t", max_spacing: float = 0.0) -> PathEvaluation: ...
-
-# --- particle swarm and planner (bind_planner.cpp) --------------------------------------
+    """
+    Reusable evaluator (scratch buffers); one per thread.
+    """
+    def __init__(self, manipulator: Manipulator, world: typing.Any, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, substeps: typing.SupportsInt | typing.SupportsIndex = 1, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def evaluate(self, segments: typing.Any) -> PathEvaluation:
+        """
+        Evaluates one segment (m+1, 3) or a chain; ValueError on invalid input.
+        """
+    def evaluate_brute_force(self, segments: typing.Any) -> PathEvaluation:
+        """
+        The same evaluation without pruning (every link against every obstacle).
+        """
+    @property
+    def last_joints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joints of the last evaluated motion (poses, n+1, 3).
+        """
+class Tracker:
+    """
+    Real-time follow-the-leader tracker: each update() advances the tip by the feed.
+    """
+    def __init__(self, segments: typing.Any, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_links: typing.SupportsInt | typing.SupportsIndex = 256, max_path_points: typing.SupportsInt | typing.SupportsIndex = 65536) -> None:
+        ...
+    def reset(self) -> str:
+        """
+        Tip back at the entrance; returns 'ok'.
+        """
+    def stop_travel(self, step: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        Arc length from the entrance to the tip's stop at plan step k.
+        """
+    def update(self, feed: typing.SupportsFloat | typing.SupportsIndex, unit: str = 'per_tick') -> str:
+        """
+        Advances the tip by feed (arc length per tick, or a speed with unit='per_second'); returns 'ok' or 'finished', raises ValueError on an error status (the pose is held).
+        """
+    @property
+    def base_s(self) -> float:
+        ...
+    @property
+    def base_speed(self) -> float:
+        ...
+    @property
+    def joints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint positions (n+1, 3), base first.
+        """
+    @property
+    def num_steps(self) -> int:
+        ...
+    @property
+    def period(self) -> float:
+        ...
+    @property
+    def phi_azimuth(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Inertial azimuth, Eq. 7 (n,), rad.
+        """
+    @property
+    def phi_relative(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Relative roll (n,), rad.
+        """
+    @property
+    def remaining(self) -> float:
+        ...
+    @property
+    def theta(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Bending angles (n,), rad.
+        """
+    @property
+    def tick(self) -> int:
+        ...
+    @property
+    def total_travel(self) -> float:
+        ...
+    @property
+    def travelled(self) -> float:
+        ...
 class PsoOptions:
-    swarm_size: int
-    max_iterations: int  # over all restarts
-    max_evaluations: int  # 0 = no limit
-    variant: str  # "constant_inertia" (paper) | "linear_inertia" | "constriction"
-    inertia: float
-    inertia_final: float
-    c1: float
-    c2: float
-    velocity_clamp: float  # fraction of each bound's width; 0 = none
-    bound_handling: str  # "reflect" | "random" | "absorb"
-    stop_rule: str  # "converged" | "first_feasible"
-    stagnation_iterations: int
-    stagnation_tolerance: float
-    restarts: int
-    seed: int
-    threads: int  # setting 0 means all cores
-    def __init__(self) -> None: ...
-    def validate(self) -> None: ...
-
+    """
+    Particle swarm settings (Eq. 13; paper: inertia 0.8, c1 = c2 = 2).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming a bad field.
+        """
+    @property
+    def bound_handling(self) -> str:
+        """
+        'reflect', 'random' (re-draw inside) or 'absorb' (clamp; piles particles on walls).
+        """
+    @bound_handling.setter
+    def bound_handling(self, arg1: str) -> None:
+        ...
+    @property
+    def c1(self) -> float:
+        ...
+    @c1.setter
+    def c1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def c2(self) -> float:
+        ...
+    @c2.setter
+    def c2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        ...
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inertia_final(self) -> float:
+        ...
+    @inertia_final.setter
+    def inertia_final(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_evaluations(self) -> int:
+        """
+        Evaluation budget; 0 = none.
+        """
+    @max_evaluations.setter
+    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        """
+        Iteration budget over all restarts.
+        """
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def restarts(self) -> int:
+        """
+        Re-seeds of a swarm that stagnates while infeasible.
+        """
+    @restarts.setter
+    def restarts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stagnation_iterations(self) -> int:
+        ...
+    @stagnation_iterations.setter
+    def stagnation_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stagnation_tolerance(self) -> float:
+        ...
+    @stagnation_tolerance.setter
+    def stagnation_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_rule(self) -> str:
+        """
+        'converged' (stagnation or budget) or 'first_feasible' (the paper's Steps 2 and 6).
+        """
+    @stop_rule.setter
+    def stop_rule(self, arg1: str) -> None:
+        ...
+    @property
+    def swarm_size(self) -> int:
+        ...
+    @swarm_size.setter
+    def swarm_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threads(self) -> int:
+        """
+        OpenMP threads; 0 = all cores.
+        """
+    @threads.setter
+    def threads(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def variant(self) -> str:
+        """
+        'constant_inertia' (paper), 'linear_inertia' (inertia -> inertia_final) or 'constriction'.
+        """
+    @variant.setter
+    def variant(self, arg1: str) -> None:
+        ...
+    @property
+    def velocity_clamp(self) -> float:
+        """
+        |v_j| <= clamp * bound width; 0 = none.
+        """
+    @velocity_clamp.setter
+    def velocity_clamp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class PsoProgress:
-    iteration: int
-    restart: int
-    evaluations: int
-    best_objective: float  # rad
-    best_violation: float
-    found_feasible: bool
-    elapsed_s: float
-
+    """
+    Passed to the progress callback after the initial swarm and each iteration.
+    """
+    @property
+    def best_objective(self) -> float:
+        """
+        Best J (rad).
+        """
+    @property
+    def best_violation(self) -> float:
+        ...
+    @property
+    def elapsed_s(self) -> float:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def found_feasible(self) -> bool:
+        ...
+    @property
+    def iteration(self) -> int:
+        ...
+    @property
+    def restart(self) -> int:
+        ...
 class PsoResult:
-    best_position: NDArray[np.float64]
-    best_objective: float
-    best_violation: float
-    stop_reason: str
-    iterations: int
-    restarts: int
-    evaluations: int
-    found_feasible: bool
-    time_to_first_feasible_s: float
-    total_time_s: float
-    history_objective: NDArray[np.float64]
-
-def minimize_test_function(function: str, lower: Sequence[float], upper: Sequence[float],
-                           options: PsoOptions = ...) -> PsoResult: ...
-
+    """
+    Result of the generic swarm.
+    """
+    @property
+    def best_objective(self) -> float:
+        ...
+    @property
+    def best_position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def best_violation(self) -> float:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def found_feasible(self) -> bool:
+        ...
+    @property
+    def history_objective(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def restarts(self) -> int:
+        ...
+    @property
+    def stop_reason(self) -> str:
+        ...
+    @property
+    def time_to_first_feasible_s(self) -> float:
+        ...
+    @property
+    def total_time_s(self) -> float:
+        ...
 class AffineMap:
-    A: NDArray[np.float64]  # (S * (m + 1) * 3, D)
-    b: NDArray[np.float64]  # (S * (m + 1) * 3,)
-    lower: NDArray[np.float64]  # (D,)
-    upper: NDArray[np.float64]  # (D,)
-    num_segments: int
-    order: int
-    dimension: int
-    def __init__(self, A: NDArray[np.float64], b: NDArray[np.float64], lower: Sequence[float],
-                 upper: Sequence[float], num_segments: int = 1, order: int = 4) -> None: ...
-    def segments(self, x: NDArray[np.float64]) -> NDArray[np.float64]: ...  # (S, m + 1, 3)
-    def fit(self, segments: NDArray[np.float64] | Sequence[NDArray[np.float64]]) -> NDArray[np.float64]: ...
-
-def single_target_map(target: NDArray[np.float64], tank: Tank = ..., order: int = 4, tangent_entry: bool = False,
-                      rail_direction: NDArray[np.float64] = ...) -> AffineMap: ...
-def arch_guesses(map: AffineMap, tank: Tank = ..., count: int = 15,
-                 rail_direction: NDArray[np.float64] = ...) -> NDArray[np.float64]: ...
-
+    """
+    Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).
+    """
+    def __init__(self, A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], lower: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], upper: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], num_segments: typing.SupportsInt | typing.SupportsIndex = 1, order: typing.SupportsInt | typing.SupportsIndex = 4, variable_names: collections.abc.Sequence[str] = []) -> None:
+        ...
+    def fit(self, segments: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The x in the bounds whose chain best matches `segments` (least squares).
+        """
+    def segments(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Control points (S, order + 1, 3) for decision vector x.
+        """
+    @property
+    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def dimension(self) -> int:
+        ...
+    @property
+    def lower(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def num_segments(self) -> int:
+        ...
+    @property
+    def order(self) -> int:
+        ...
+    @property
+    def upper(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def variable_names(self) -> tuple:
+        """
+        Names of the decision variables, e.g. 'P2,3.x' ('P1,1.h': tangent-entry height); empty if unnamed.
+        """
+class ChainSpec:
+    """
+    A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one segment of `order` per target; free control points in the box [lower, upper].
+    """
+    def __init__(self, entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: typing.SupportsInt | typing.SupportsIndex = 4, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
+        ...
+    @property
+    def entrance(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def lower(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def order(self) -> int:
+        ...
+    @property
+    def rail_direction(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def tangent_entry(self) -> bool:
+        ...
+    @property
+    def targets(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def upper(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
 class PlanProblem:
-    manipulator: Manipulator
-    tank: Tank
-    obstacles: list[Obstacle]
-    safety_margin: float
-    map: AffineMap
-    portions_per_segment: int
-    def __init__(self, manipulator: Manipulator, tank: Tank, obstacles: Sequence[Obstacle], map: AffineMap,
-                 safety_margin: float = 1.0, portions_per_segment: int = 60, sampling: str = "uniform_t",
-                 max_spacing: float = 0.0, rail_direction: NDArray[np.float64] = ...) -> None: ...
-
+    """
+    One planning task: arm, tank, obstacles, margin, affine map, guide sampling.
+    """
+    def __init__(self, manipulator: Manipulator, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], map: AffineMap, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
+        ...
+    @property
+    def manipulator(self) -> Manipulator:
+        ...
+    @property
+    def map(self) -> AffineMap:
+        ...
+    @property
+    def obstacles(self) -> list[Obstacle]:
+        ...
+    @property
+    def portions_per_segment(self) -> int:
+        ...
+    @property
+    def safety_margin(self) -> float:
+        ...
+    @property
+    def tank(self) -> Tank:
+        ...
 class PlannerOptions:
+    """
+    Planner settings: the swarm (`pso`, or the shortcuts swarm_size, max_iterations, seed, threads, stop), the initialiser and the dense re-check.
+    """
     pso: PsoOptions
-    initializer: str  # "arches" | "uniform"
-    seeded_fraction: float
-    dense_substeps: int
-    search_margin: float
-    refine_min_improvement: float  # rad
-    max_dense_per_iteration: int
-    period: float
-    # shortcuts into pso
-    swarm_size: int
-    max_iterations: int
-    seed: int
-    threads: int  # setting 0 means all cores
-    stop: str  # "converged" | "first_feasible" ("first-feasible" accepted)
-    def __init__(self) -> None: ...
-    def validate(self) -> None: ...
-
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def dense_substeps(self) -> int:
+        """
+        Poses per portion of the feasibility re-check.
+        """
+    @dense_substeps.setter
+    def dense_substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def initializer(self) -> str:
+        """
+        'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).
+        """
+    @initializer.setter
+    def initializer(self, arg1: str) -> None:
+        ...
+    @property
+    def max_dense_per_iteration(self) -> int:
+        """
+        Dense re-checks per iteration at most (0 = no limit).
+        """
+    @max_dense_per_iteration.setter
+    def max_dense_per_iteration(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """
+        Sample period tau of the motion.
+        """
+    @period.setter
+    def period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_min_improvement(self) -> float:
+        """
+        Gains in J (rad) below this are not re-checked densely.
+        """
+    @refine_min_improvement.setter
+    def refine_min_improvement(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def search_margin(self) -> float:
+        """
+        Extra clearance demanded during the search.
+        """
+    @search_margin.setter
+    def search_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seeded_fraction(self) -> float:
+        ...
+    @seeded_fraction.setter
+    def seeded_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop(self) -> str:
+        """
+        'converged' or 'first_feasible' ('first-feasible' accepted).
+        """
+    @stop.setter
+    def stop(self, arg1: str) -> None:
+        ...
+    @property
+    def swarm_size(self) -> int:
+        ...
+    @swarm_size.setter
+    def swarm_size(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threads(self) -> int:
+        """
+        0 = all cores.
+        """
+    @threads.setter
+    def threads(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class PlanResult:
-    feasible: bool  # from the dense re-check
-    reason: str
-    decision: NDArray[np.float64]
-    chain: NDArray[np.float64]  # (S, m + 1, 3)
-    path: GuidePath
-    motion: Motion
-    evaluation: PathEvaluation  # dense
-    initial_chain: NDArray[np.float64]  # (S, m + 1, 3)
-    initial_evaluation: PathEvaluation
-    initial_motion: Motion
-    history_objective: NDArray[np.float64]  # rad
-    history_violation: NDArray[np.float64]
-    evaluations: int
-    dense_evaluations: int
-    evaluations_to_first_feasible: int
-    iterations: int
-    restarts: int
-    time_to_first_feasible_s: float  # -1 if never
-    total_time_s: float
-    seed: int
-    threads: int
-    stop_reason: str  # "first_feasible" | "stagnated" | "budget" | "requested"
-
-def plan(problem: PlanProblem, options: PlannerOptions = ...,
-         progress: Callable[[PsoProgress], bool | None] | None = None) -> PlanResult: ...
+    """
+    A plan: best path, motion, dense metrics, history. Angles in radians.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def chain(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Best control points (S, m + 1, 3).
+        """
+    @property
+    def decision(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def dense_evaluations(self) -> int:
+        ...
+    @property
+    def evaluation(self) -> PathEvaluation:
+        """
+        Dense evaluation of the best path.
+        """
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def evaluations_to_first_feasible(self) -> int:
+        ...
+    @property
+    def feasible(self) -> bool:
+        """
+        From the dense re-check.
+        """
+    @property
+    def history_objective(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Best J (rad) after the initial swarm and each iteration.
+        """
+    @property
+    def history_violation(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def initial_chain(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The first arch guess (S, m + 1, 3), the 'before optimisation' path.
+        """
+    @property
+    def initial_evaluation(self) -> PathEvaluation:
+        ...
+    @property
+    def initial_motion(self) -> Motion:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def motion(self) -> Motion:
+        ...
+    @property
+    def path(self) -> GuidePath:
+        ...
+    @property
+    def reason(self) -> str:
+        """
+        Why not feasible ('' when feasible).
+        """
+    @property
+    def restarts(self) -> int:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @property
+    def stop_reason(self) -> str:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
+    @property
+    def time_to_first_feasible_s(self) -> float:
+        """
+        -1 if never feasible.
+        """
+    @property
+    def total_time_s(self) -> float:
+        ...
+def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.
+    """
+def bezier_arc_length(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, t1: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> float:
+    ...
+def bezier_derivatives(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    B'(t) (Eq. 14) -> (k, 3).
+    """
+def bezier_points(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    B(t) for control points (m+1, 3) at parameters t (k,) -> (k, 3).
+    """
+def build_guide_path(segments: typing.Any, manipulator: Manipulator, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> GuidePath:
+    """
+    Guide path for one segment (m+1, 3) or a chain (S, m+1, 3) / list of segments.
+    """
+def chain_map(spec: ChainSpec) -> AffineMap:
+    """
+    The affine map of the C1 chain: P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} at each junction (Eq. 18); free P_{1,1..m-1} and P_{k,2..m-1} (k >= 2), or h for P_{1,1} = entrance + h * rail with tangent_entry.
+    """
+def compute_motion(path: GuidePath, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Motion:
+    ...
+def evaluate_path(segments: typing.Any, manipulator: Manipulator, world: CollisionWorld, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, substeps: typing.SupportsInt | typing.SupportsIndex = 1, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PathEvaluation:
+    """
+    Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).
+    """
+def forward_kinematics(base_s: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], phi_relative: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Joint positions (n+1, 3) from (s, theta, phi).
+    """
+def guide_path_from_polyline(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> GuidePath:
+    """
+    A guide path from a raw polyline (k, 3); no rail is added.
+    """
+def joint_angles(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    (theta, phi_relative, phi_azimuth), each (n,), from joint positions (n+1, 3).
+    """
+def paper_obstacles() -> list[Obstacle]:
+    """
+    The 42 spheres of Sec. 5 (6 rows x 7, r = 1), ids 0..41.
+    """
+def place_arm(path: GuidePath, tip_arc: typing.SupportsFloat | typing.SupportsIndex, num_links: typing.SupportsInt | typing.SupportsIndex, link_length: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Joint positions (n+1, 3) with the tip at arc position tip_arc.
+    """
+def plan(problem: PlanProblem, options: PlannerOptions = ..., progress: typing.Any = None) -> PlanResult:
+    """
+    Plans with the C++ swarm, GIL released. progress(PsoProgress) runs on the calling thread between iterations; returning False stops the search (the best so far is returned). Ctrl-C stops it and raises KeyboardInterrupt. An unreachable target returns feasible=False with a reason; bad input raises ValueError.
+    """
+def sample_curve(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], portions: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t') -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Samples (portions + 1, 3), uniform in t or in arc length.
+    """
+def single_target_map(target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tank: Tank = ..., order: typing.SupportsInt | typing.SupportsIndex = 4, tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> AffineMap:
+    """
+    The default map: one segment from tank.entrance (fixed) to target (fixed), interior points free in the tank box (shrunk by wall_clearance). tangent_entry: P1 = entrance + h * rail (one number).
+    """
+__version__: str = '0.1.0'

@@ -201,9 +201,9 @@ def test_generic_swarm_on_test_functions():
     options.c1 = options.c2 = 2.05
     options.max_iterations = 2000
     options.stagnation_iterations = 300
-    sphere = _core.minimize_test_function("sphere", [-5.0] * 4, [5.0] * 4, options)
+    sphere = _core._testing.minimize_test_function("sphere", [-5.0] * 4, [5.0] * 4, options)
     assert sphere.best_objective < 1e-8
-    rosen = _core.minimize_test_function("rosenbrock", [-2.0] * 3, [2.0] * 3, options)
+    rosen = _core._testing.minimize_test_function("rosenbrock", [-2.0] * 3, [2.0] * 3, options)
     assert np.allclose(rosen.best_position, 1.0, atol=0.02)
     with pytest.raises(ValueError, match="function"):
-        _core.minimize_test_function("ackley", [-1.0], [1.0])
+        _core._testing.minimize_test_function("ackley", [-1.0], [1.0])

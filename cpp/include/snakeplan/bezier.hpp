@@ -1,4 +1,5 @@
 #pragma once
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/status.hpp"
 #include "snakeplan/types.hpp"
 
@@ -32,6 +33,8 @@ enum class Sampling : int {
   UniformT = 0,          ///< t_k = k / portions (the paper)
   UniformArcLength = 1,  ///< equal arc length between consecutive samples
 };
+inline constexpr std::array<EnumName<Sampling>, 2> kSamplingNames = {
+    {{Sampling::UniformT, "uniform_t"}, {Sampling::UniformArcLength, "arc_length"}}};
 
 /// Parameters t_0 = 0 < ... < t_portions = 1 of the samples of one curve.
 std::vector<double> sample_parameters(const BezierCurve& curve, int portions, Sampling sampling);

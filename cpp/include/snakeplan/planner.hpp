@@ -31,6 +31,8 @@ enum class Initializer : int {
   Arches = 1,   ///< A share of the swarm seeded with arch-shaped paths up, over and down to each
                 ///< segment's end; the rest uniform.
 };
+inline constexpr std::array<EnumName<Initializer>, 2> kInitializerNames = {
+    {{Initializer::Arches, "arches"}, {Initializer::Uniform, "uniform"}}};
 
 /// The swarm settings the planner uses unless told otherwise (chosen by benchmarks/bench_planner.py).
 PsoOptions default_planner_pso();

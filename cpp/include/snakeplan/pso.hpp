@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/status.hpp"
 
 namespace snakeplan {
@@ -29,6 +30,9 @@ enum class PsoVariant : int {
   LinearInertia = 1,      ///< w decreases linearly from `inertia` to `inertia_final` over the budget.
   Constriction = 2,       ///< Clerc-Kennedy: v = chi (v + ...), chi from phi = c1 + c2 > 4; ignores w.
 };
+inline constexpr std::array<EnumName<PsoVariant>, 3> kPsoVariantNames = {{{PsoVariant::ConstantInertia, "constant_inertia"},
+                                                                           {PsoVariant::LinearInertia, "linear_inertia"},
+                                                                           {PsoVariant::Constriction, "constriction"}}};
 
 /// What happens to a coordinate that leaves [lower, upper].
 enum class BoundHandling : int {
@@ -36,11 +40,15 @@ enum class BoundHandling : int {
   RandomReinit = 1, ///< Re-draw that coordinate uniformly inside and zero its velocity component.
   Absorb = 2,       ///< Clamp onto the wall and zero the velocity (piles particles on walls; for comparison).
 };
+inline constexpr std::array<EnumName<BoundHandling>, 3> kBoundHandlingNames = {
+    {{BoundHandling::Reflect, "reflect"}, {BoundHandling::RandomReinit, "random"}, {BoundHandling::Absorb, "absorb"}}};
 
 enum class StopRule : int {
   FirstFeasible = 0,  ///< Stop as soon as the global best is feasible (the paper's Steps 2 and 6).
   Converged = 1,      ///< Run until the best stagnates (after feasibility) or the budget is spent.
 };
+inline constexpr std::array<EnumName<StopRule>, 2> kStopRuleNames = {
+    {{StopRule::Converged, "converged"}, {StopRule::FirstFeasible, "first_feasible"}}};
 
 enum class PsoStopReason : int {
   FirstFeasible = 0,  ///< StopRule::FirstFeasible and a feasible best was found.
@@ -48,8 +56,11 @@ enum class PsoStopReason : int {
   Budget = 2,         ///< max_iterations or max_evaluations reached.
   Requested = 3,      ///< The progress callback asked to stop.
 };
+inline constexpr std::array<EnumName<PsoStopReason>, 4> kPsoStopReasonNames = {
+    {{PsoStopReason::FirstFeasible, "first_feasible"}, {PsoStopReason::Stagnated, "stagnated"},
+     {PsoStopReason::Budget, "budget"}, {PsoStopReason::Requested, "requested"}}};
 
-const char* stop_reason_name(PsoStopReason reason) noexcept;
+inline const char* stop_reason_name(PsoStopReason reason) noexcept { return name_of(kPsoStopReasonNames, reason); }
 
 struct PsoOptions {
   int swarm_size = 40;           ///< N particles.

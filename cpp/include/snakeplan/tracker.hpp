@@ -8,6 +8,7 @@
 // allocates, never throws and writes its results into memory the caller owns (TrackerOutput).
 // update() returns a Status: Ok (working), Finished (the tip has reached the end of the plan)
 // or a negative error code, in which case the outputs keep the last valid pose.
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/bezier.hpp"
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
@@ -26,6 +27,8 @@ enum class FeedUnit : int {
   PerTick = 0,    ///< Arc length the tip advances during this tick.
   PerSecond = 1,  ///< Tip speed along the path; the advance is feed * period.
 };
+inline constexpr std::array<EnumName<FeedUnit>, 2> kFeedUnitNames = {
+    {{FeedUnit::PerTick, "per_tick"}, {FeedUnit::PerSecond, "per_second"}}};
 
 /// The command for one tick. A negative feed retracts the arm along the same path.
 struct TrackerInput {

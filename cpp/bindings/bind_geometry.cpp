@@ -44,6 +44,28 @@ void bind_geometry(py::module_& m) {
         return from_points(out);
       }, py::arg("control_points"), py::arg("t"), "B'(t) (Eq. 14) -> (k, 3).");
 
+  const GuideOptions defaults;
+  py::class_<GuideOptions>(m, "GuideOptions", "How a chain is sampled into the guide path the arm follows.")
+      .def(py::init([](int portions_per_segment, const std::string& sampling, double max_spacing, const Array& rail) {
+             GuideOptions o;
+             o.portions_per_segment = portions_per_segment;
+             o.sampling = to_sampling(sampling);
+             o.max_spacing = max_spacing;
+             o.rail_direction = to_vec3(rail, "rail_direction");
+             return o;
+           }),
+           py::arg("portions_per_segment") = defaults.portions_per_segment,
+           py::arg("sampling") = name_of(kSamplingNames, defaults.sampling), py::arg("max_spacing") = defaults.max_spacing,
+           py::arg("rail_direction") = from_vec3(defaults.rail_direction))
+      .def_readwrite("portions_per_segment", &GuideOptions::portions_per_segment, "Tip stops per Bezier segment (paper: 60).")
+      .def_property("sampling", [](const GuideOptions& o) { return name_of(kSamplingNames, o.sampling); },
+                    [](GuideOptions& o, const std::string& v) { o.sampling = to_sampling(v); },
+                    "'uniform_t' (the paper) or 'arc_length'.")
+      .def_readwrite("max_spacing", &GuideOptions::max_spacing, "If > 0, refine between stops so no chord exceeds it.")
+      .def_property("rail_direction", [](const GuideOptions& o) { return from_vec3(o.rail_direction); },
+                    [](GuideOptions& o, const Array& v) { o.rail_direction = to_vec3(v, "rail_direction"); },
+                    "Direction in which the base feeds the arm (unit).");
+
   m.def("bezier_arc_length", [](const Array& control_points, double t0, double t1) {
         BezierCurve curve{to_points(control_points, "control_points")};
         raise_if_error(validate(curve));
@@ -68,17 +90,11 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("num_steps", &GuidePath::num_steps)
       .def_property_readonly("max_curve_spacing", &max_curve_spacing);
 
-  m.def("build_guide_path", [](const py::object& segments, const Manipulator& arm, int portions_per_segment,
-                               const std::string& sampling, double max_spacing) {
-        GuideOptions options;
-        options.portions_per_segment = portions_per_segment;
-        options.sampling = to_sampling(sampling);
-        options.max_spacing = max_spacing;
+  m.def("build_guide_path", [](const py::object& segments, const Manipulator& arm, const GuideOptions& guide) {
         GuidePath path;
-        raise_if_error(build_guide_path(to_chain(segments), arm, options, &path));
+        raise_if_error(build_guide_path(to_chain(segments), arm, guide, &path));
         return path;
-      }, py::arg("segments"), py::arg("manipulator"), py::arg("portions_per_segment") = 60,
-      py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
+      }, py::arg("segments"), py::arg("manipulator"), py::arg("guide") = GuideOptions{},
       "Guide path for one segment (m+1, 3) or a chain (S, m+1, 3) / list of segments.");
 
   m.def("guide_path_from_polyline", [](const Array& points) {

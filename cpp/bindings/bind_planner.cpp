@@ -257,29 +257,25 @@ void bind_plan(py::module_& m) {
 
   py::class_<PlanProblem>(m, "PlanProblem", "One planning task: arm, tank, obstacles, margin, affine map, guide sampling.")
       .def(py::init([](const Manipulator& arm, const Tank& tank, std::vector<Obstacle> obstacles, const AffineMap& map,
-                       double safety_margin, int portions_per_segment, const std::string& sampling, double max_spacing,
-                       const Array& rail) {
+                       double safety_margin, const GuideOptions& guide) {
              PlanProblem p;
              p.manipulator = arm;
              p.tank = tank;
              p.obstacles = std::move(obstacles);
              p.safety_margin = safety_margin;
              p.map = map;
-             p.guide.portions_per_segment = portions_per_segment;
-             p.guide.sampling = to_sampling(sampling);
-             p.guide.max_spacing = max_spacing;
-             p.guide.rail_direction = to_vec3(rail, "rail_direction");
+             p.guide = guide;
              raise_if_error(validate(p));
              return p;
            }),
-           py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"), py::arg("safety_margin") = 1.0,
-           py::arg("portions_per_segment") = 60, py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
-           py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+           py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"),
+           py::arg("safety_margin") = PlanProblem{}.safety_margin, py::arg("guide") = GuideOptions{})
       .def_readonly("manipulator", &PlanProblem::manipulator)
       .def_readonly("tank", &PlanProblem::tank)
       .def_readonly("obstacles", &PlanProblem::obstacles)
       .def_readonly("safety_margin", &PlanProblem::safety_margin)
       .def_readonly("map", &PlanProblem::map)
+      .def_readonly("guide", &PlanProblem::guide)
       .def_property_readonly("portions_per_segment", [](const PlanProblem& p) { return p.guide.portions_per_segment; });
 
   py::class_<PlannerOptions>(m, "PlannerOptions",

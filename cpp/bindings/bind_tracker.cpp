@@ -12,13 +12,9 @@ namespace {
 // A tracker with its own output buffers (the C++ API leaves them to the caller).
 class PyTracker {
  public:
-  PyTracker(const py::object& segments, const Manipulator& arm, double period, int portions_per_segment,
-            const std::string& sampling, double max_spacing, int max_links, int max_path_points)
+  PyTracker(const py::object& segments, const Manipulator& arm, double period, const GuideOptions& guide, int max_links,
+            int max_path_points)
       : tracker_(TrackerCapacity{max_links, max_path_points}) {
-    GuideOptions guide;
-    guide.portions_per_segment = portions_per_segment;
-    guide.sampling = to_sampling(sampling);
-    guide.max_spacing = max_spacing;
     raise_if_error(tracker_.load(to_chain(segments), arm, guide, period));
     const size_t n = static_cast<size_t>(tracker_.num_links());  // validated by load()
     joints_.resize(n + 1);
@@ -63,10 +59,9 @@ class PyTracker {
 void bind_tracker(py::module_& m) {
   py::class_<PyTracker>(m, "Tracker",
                         "Real-time follow-the-leader tracker: each update() advances the tip by the feed.")
-      .def(py::init<const py::object&, const Manipulator&, double, int, const std::string&, double, int, int>(),
-           py::arg("segments"), py::arg("manipulator"), py::arg("period"), py::arg("portions_per_segment") = 60,
-           py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0, py::arg("max_links") = 256,
-           py::arg("max_path_points") = 1 << 16)
+      .def(py::init<const py::object&, const Manipulator&, double, const GuideOptions&, int, int>(),
+           py::arg("segments"), py::arg("manipulator"), py::arg("period"), py::arg("guide") = GuideOptions{},
+           py::arg("max_links") = TrackerCapacity{}.max_links, py::arg("max_path_points") = TrackerCapacity{}.max_path_points)
       .def("update", &PyTracker::update, py::arg("feed"), py::arg("unit") = "per_tick",
            "Advances the tip by feed (arc length per tick, or a speed with unit='per_second'); "
            "returns 'ok' or 'finished', raises ValueError on an error status (the pose is held).")

@@ -38,14 +38,6 @@ Obstacle checked(Obstacle o) {
   return o;
 }
 
-GuideOptions guide_options(int portions_per_segment, const std::string& sampling, double max_spacing) {
-  GuideOptions options;
-  options.portions_per_segment = portions_per_segment;
-  options.sampling = to_sampling(sampling);
-  options.max_spacing = max_spacing;
-  return options;
-}
-
 py::dict to_dict(const PathEvaluation& e) {
   py::dict d;
   d["status"] = status_name(e.status);
@@ -216,18 +208,16 @@ void bind_world(py::module_& m) {
       });
 
   py::class_<PyEvaluator>(m, "PathEvaluator", "Reusable evaluator (scratch buffers); one per thread.")
-      .def(py::init([](const Manipulator& arm, py::object world, int portions_per_segment, int substeps,
-                       const std::string& sampling, double max_spacing) {
+      .def(py::init([](const Manipulator& arm, py::object world, const GuideOptions& guide, int substeps) {
              const CollisionWorld& w = world.cast<const CollisionWorld&>();
              EvaluationOptions options;
              options.substeps = substeps;
              std::unique_ptr<PyEvaluator> out(
-                 new PyEvaluator{world, PathEvaluator(arm, w, guide_options(portions_per_segment, sampling, max_spacing), options), {}});
+                 new PyEvaluator{world, PathEvaluator(arm, w, guide, options), {}});
              raise_if_error(out->evaluator.setup());
              return out;
            }),
-           py::arg("manipulator"), py::arg("world"), py::arg("portions_per_segment") = 60, py::arg("substeps") = 1,
-           py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0)
+           py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{}, py::arg("substeps") = 1)
       .def("evaluate", [](PyEvaluator& self, const py::object& segments) {
             const BezierChain chain = to_chain(segments);
             PathEvaluation result;
@@ -260,9 +250,8 @@ void bind_world(py::module_& m) {
           }, "Joints of the last evaluated motion (poses, n+1, 3).");
 
   m.def("evaluate_path", [](const py::object& segments, const Manipulator& arm, const CollisionWorld& world,
-                            int portions_per_segment, int substeps, const std::string& sampling, double max_spacing) {
+                            const GuideOptions& options, int substeps) {
         const BezierChain chain = to_chain(segments);
-        const GuideOptions options = guide_options(portions_per_segment, sampling, max_spacing);
         EvaluationOptions evaluation;
         evaluation.substeps = substeps;
         PathEvaluation result;
@@ -272,8 +261,8 @@ void bind_world(py::module_& m) {
           result = evaluator.evaluate(chain);
         }
         return raise_if_invalid(std::move(result));
-      }, py::arg("segments"), py::arg("manipulator"), py::arg("world"), py::arg("portions_per_segment") = 60,
-      py::arg("substeps") = 1, py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
+      }, py::arg("segments"), py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{},
+      py::arg("substeps") = 1,
       "Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).");
 }
 

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map']
+__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -36,6 +36,44 @@ class Manipulator:
         ...
     @property
     def theta_max(self) -> float:
+        ...
+class GuideOptions:
+    """
+    How a chain is sampled into the guide path the arm follows.
+    """
+    def __init__(self, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
+        ...
+    @property
+    def max_spacing(self) -> float:
+        """
+        If > 0, refine between stops so no chord exceeds it.
+        """
+    @max_spacing.setter
+    def max_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def portions_per_segment(self) -> int:
+        """
+        Tip stops per Bezier segment (paper: 60).
+        """
+    @portions_per_segment.setter
+    def portions_per_segment(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rail_direction(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Direction in which the base feeds the arm (unit).
+        """
+    @rail_direction.setter
+    def rail_direction(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
+        ...
+    @property
+    def sampling(self) -> str:
+        """
+        'uniform_t' (the paper) or 'arc_length'.
+        """
+    @sampling.setter
+    def sampling(self, arg1: str) -> None:
         ...
 class GuidePath:
     """
@@ -310,7 +348,7 @@ class PathEvaluator:
     """
     Reusable evaluator (scratch buffers); one per thread.
     """
-    def __init__(self, manipulator: Manipulator, world: typing.Any, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, substeps: typing.SupportsInt | typing.SupportsIndex = 1, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, manipulator: Manipulator, world: typing.Any, guide: GuideOptions = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
     def evaluate(self, segments: typing.Any) -> PathEvaluation:
         """
@@ -329,7 +367,7 @@ class Tracker:
     """
     Real-time follow-the-leader tracker: each update() advances the tip by the feed.
     """
-    def __init__(self, segments: typing.Any, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_links: typing.SupportsInt | typing.SupportsIndex = 256, max_path_points: typing.SupportsInt | typing.SupportsIndex = 65536) -> None:
+    def __init__(self, segments: typing.Any, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex, guide: GuideOptions = ..., max_links: typing.SupportsInt | typing.SupportsIndex = 256, max_path_points: typing.SupportsInt | typing.SupportsIndex = 65536) -> None:
         ...
     def reset(self) -> str:
         """
@@ -646,7 +684,10 @@ class PlanProblem:
     """
     One planning task: arm, tank, obstacles, margin, affine map, guide sampling.
     """
-    def __init__(self, manipulator: Manipulator, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], map: AffineMap, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
+    def __init__(self, manipulator: Manipulator, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], map: AffineMap, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, guide: GuideOptions = ...) -> None:
+        ...
+    @property
+    def guide(self) -> GuideOptions:
         ...
     @property
     def manipulator(self) -> Manipulator:
@@ -863,7 +904,7 @@ def bezier_points(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy
     """
     B(t) for control points (m+1, 3) at parameters t (k,) -> (k, 3).
     """
-def build_guide_path(segments: typing.Any, manipulator: Manipulator, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> GuidePath:
+def build_guide_path(segments: typing.Any, manipulator: Manipulator, guide: GuideOptions = ...) -> GuidePath:
     """
     Guide path for one segment (m+1, 3) or a chain (S, m+1, 3) / list of segments.
     """
@@ -873,7 +914,7 @@ def chain_map(spec: ChainSpec) -> AffineMap:
     """
 def compute_motion(path: GuidePath, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Motion:
     ...
-def evaluate_path(segments: typing.Any, manipulator: Manipulator, world: CollisionWorld, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, substeps: typing.SupportsInt | typing.SupportsIndex = 1, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PathEvaluation:
+def evaluate_path(segments: typing.Any, manipulator: Manipulator, world: CollisionWorld, guide: GuideOptions = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> PathEvaluation:
     """
     Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).
     """

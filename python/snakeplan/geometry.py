@@ -60,7 +60,8 @@ def build_guide_path(segments: Segments, manipulator: Manipulator, portions_per_
                      sampling: str = "uniform_t", max_spacing: float = 0.0) -> GuidePath:
     """The rail below the entrance followed by the sampled chain; ``stops[k]`` is the tip's
     point index at step k."""
-    return _core.build_guide_path(as_segments(segments), manipulator.to_core(), portions_per_segment, sampling, max_spacing)
+    guide = _core.GuideOptions(portions_per_segment, sampling, max_spacing)
+    return _core.build_guide_path(as_segments(segments), manipulator.to_core(), guide)
 
 
 def guide_path_from_polyline(points: ArrayLike) -> GuidePath:

@@ -54,7 +54,7 @@ def single_target_problem(target: ArrayLike = PAPER_TARGET_51, *,
         obstacles=list(obstacles) if obstacles is not None else _core.paper_obstacles(),
         map=_core.single_target_map(target, tank, order=order, tangent_entry=tangent_entry),
         safety_margin=safety_margin,
-        portions_per_segment=portions_per_segment,
+        guide=_core.GuideOptions(portions_per_segment=portions_per_segment),
     )
 
 

@@ -128,7 +128,11 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
     obstacles = [core_obstacle(o) for o in s.obstacles.items]
     return _core.PlanProblem(manipulator=manipulator, tank=_core_tank(s), obstacles=obstacles,
                              safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
-                             portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
+                             guide=_guide(s))
+
+
+def _guide(s: Scenario) -> "_core.GuideOptions":
+    return _core.GuideOptions(portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
 
 
 def core_obstacle(o) -> "_core.Obstacle":
@@ -211,10 +215,9 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     problem = core_problem(s)
     arm = problem.manipulator
     world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
-    path = _core.build_guide_path(segments, arm, s.planner.portions_per_segment, s.planner.sampling, 0.0)
+    path = _core.build_guide_path(segments, arm, problem.guide)
     motion = _core.compute_motion(path, arm, s.manipulator.sample_period)
-    e = _core.evaluate_path(segments, arm, world, s.planner.portions_per_segment, s.planner.dense_substeps,
-                            s.planner.sampling, 0.0)
+    e = _core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps)
     reason = e.reason(arm, s.planner.dense_substeps)
     metrics = _metrics(s, e)
     metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,

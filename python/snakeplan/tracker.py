@@ -29,8 +29,9 @@ class Tracker:
                  portions_per_segment: int = 60, sampling: str = "uniform_t", max_spacing: float = 0.0,
                  max_links: int = 256, max_path_points: int = 1 << 16) -> None:
         self.manipulator = manipulator
-        self._core = _core.Tracker(as_segments(segments), manipulator.to_core(), float(period),
-                                   portions_per_segment, sampling, float(max_spacing), max_links, max_path_points)
+        guide = _core.GuideOptions(portions_per_segment, sampling, float(max_spacing))
+        self._core = _core.Tracker(as_segments(segments), manipulator.to_core(), float(period), guide, max_links,
+                                   max_path_points)
 
     def update(self, feed: float, unit: str = "per_tick") -> str:
         return self._core.update(float(feed), unit)

@@ -99,7 +99,7 @@ def build_world(tank: Union[Tank, _core.Tank], obstacles: Sequence[Union[Obstacl
 def make_evaluator(manipulator: ArmLike, world: CollisionWorld, portions_per_segment: int = 60,
                    substeps: int = 1, sampling: str = "uniform_t", max_spacing: float = 0.0) -> PathEvaluator:
     """A reusable evaluator (one per thread); ``evaluator.evaluate(segments)``."""
-    return PathEvaluator(_arm(manipulator), world, portions_per_segment, substeps, sampling, max_spacing)
+    return PathEvaluator(_arm(manipulator), world, _core.GuideOptions(portions_per_segment, sampling, max_spacing), substeps)
 
 
 def evaluate_path(segments: Segments, manipulator: ArmLike, world: CollisionWorld,
@@ -107,8 +107,8 @@ def evaluate_path(segments: Segments, manipulator: ArmLike, world: CollisionWorl
                   max_spacing: float = 0.0) -> PathEvaluation:
     """Runs the follow-the-leader motion along the path and measures J (the largest bending
     angle, rad) and every constraint. ``substeps > 1`` re-checks intermediate tip positions."""
-    return _core.evaluate_path(as_segments(segments), _arm(manipulator), world, portions_per_segment, substeps,
-                               sampling, max_spacing)
+    return _core.evaluate_path(as_segments(segments), _arm(manipulator), world,
+                               _core.GuideOptions(portions_per_segment, sampling, max_spacing), substeps)
 
 
 def link_clearance(world: CollisionWorld, a: ArrayLike, b: ArrayLike, index: int) -> float:

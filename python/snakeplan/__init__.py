@@ -25,6 +25,8 @@ from snakeplan.geometry import (
 from snakeplan import coverage  # the subpackage; calling it runs coverage(...)
 from snakeplan.coverage import CoverageResult, Design, SweepResult, sweep
 from snakeplan.manipulator import Manipulator
+from snakeplan.obstacle import Obstacle
+from snakeplan.tank import Tank
 from snakeplan.planning import PlanResult, Progress, plan, plan_from_segments
 from snakeplan.plan_io import read_plan, write_plan
 from snakeplan.scenario import Scenario, ScenarioError, builtin_names, load_scenario
@@ -32,10 +34,8 @@ from snakeplan.verify import verify_plan
 from snakeplan.tracker import Tracker
 from snakeplan.world import (
     CollisionWorld,
-    Obstacle,
     PathEvaluation,
     PathEvaluator,
-    Tank,
     build_world,
     evaluate_path,
     make_evaluator,

@@ -1,23 +1,29 @@
-"""The manipulator description (Table 1 of the paper)."""
+"""The manipulator (Table 1 of the paper): the one Python form of the arm; defaults are the C++
+struct's (``_core.Manipulator()``) and the planner's sample period (``_core.PlannerOptions()``)."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
+from typing import Any, Mapping
 
 from snakeplan import _core
+
+_CORE = _core.Manipulator()
 
 
 @dataclass(frozen=True)
 class Manipulator:
     """n links of length ``link_length`` and diameter ``diameter``; lengths in the scenario's
-    unit (cm in the paper), the bend limit in degrees. ``feed_limit`` <= 0 means the arm length.
+    unit (cm in the paper), the bend limit in degrees. ``feed_limit`` <= 0 means the arm length;
+    ``sample_period`` is the time between two joint commands (s).
     """
 
-    num_links: int = 12
-    link_length: float = 9.0
-    diameter: float = 4.0
-    theta_max_deg: float = 30.0
-    feed_limit: float = 0.0
+    num_links: int = _CORE.num_links
+    link_length: float = _CORE.link_length
+    diameter: float = _CORE.diameter
+    theta_max_deg: float = round(math.degrees(_CORE.theta_max), 9)
+    feed_limit: float = _CORE.feed_limit
+    sample_period: float = field(default=_core.PlannerOptions().period)
 
     def __post_init__(self) -> None:
         self.to_core()  # validates every field, raising ValueError naming the bad one
@@ -41,3 +47,13 @@ class Manipulator:
             theta_max=math.radians(float(self.theta_max_deg)),
             feed_limit=float(self.feed_limit),
         )
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "Manipulator":
+        return cls(**data)
+
+
+ManipulatorSpec = Manipulator  # the scenario's name for it

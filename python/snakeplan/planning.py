@@ -69,20 +69,19 @@ class PlanResult:
     def to_dict(self) -> dict[str, Any]:
         """The plan.json dict (see the README's table of fields)."""
         s = self.scenario
-        arm, tank = s.manipulator, s.tank
+        arm = s.manipulator
         return {
             "format": FORMAT,
             "version": VERSION,
             "snakeplan_version": _core.__version__,
             "scenario": {"name": s.name, "description": s.description, "source": s.source, "units": s.units,
-                         "planner": _planner_dict(s)},
+                         "planner": s.planner.to_dict()},
             "manipulator": {"num_links": arm.num_links, "link_length": arm.link_length, "diameter": arm.diameter,
                             "theta_max_deg": arm.theta_max_deg, "feed_limit": arm.feed_limit or arm.arm_length,
                             "sample_period": arm.sample_period},
-            "tank": {"min": list(tank.min), "max": list(tank.max), "entrance": list(tank.entrance),
-                     "entrance_diameter": tank.entrance_diameter, "wall_clearance": tank.wall_clearance},
+            "tank": s.tank.to_dict(),
             "safety_margin": s.obstacles.safety_margin,
-            "obstacles": [o.as_dict() for o in s.obstacles.items],
+            "obstacles": [o.to_dict() for o in s.obstacles.items],
             "targets": [list(t) for t in s.targets.points],
             "segments": self.segments,
             "initial_segments": self.initial_segments,
@@ -102,10 +101,6 @@ class PlanResult:
         return write_plan(self.to_dict(), path)
 
 
-def _planner_dict(s: Scenario) -> dict[str, Any]:
-    return {name: getattr(s.planner, name) for name in s.planner.__dataclass_fields__}
-
-
 def scenario_map(s: Scenario) -> ChainMap:
     """The scenario's chain as an affine map; free points bounded by the tank box (shrunk by
     the wall clearance at the sides and ceiling)."""
@@ -118,31 +113,9 @@ def scenario_map(s: Scenario) -> ChainMap:
 
 def core_problem(s: Scenario) -> "_core.PlanProblem":
     """The C++ PlanProblem of a scenario."""
-    arm = s.manipulator
-    manipulator = _core.Manipulator(num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
-                                    theta_max=math.radians(arm.theta_max_deg), feed_limit=arm.feed_limit)
-    tank = _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
-                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
-                      wall_clearance=s.tank.wall_clearance)
-    obstacles = [core_obstacle(o) for o in s.obstacles.items]
-    return _core.PlanProblem(manipulator=manipulator, tank=tank, obstacles=obstacles,
+    return _core.PlanProblem(manipulator=s.manipulator.to_core(), tank=s.tank.to_core(), obstacles=s.obstacles.to_core(),
                              safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
                              portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
-
-
-def core_obstacle(o) -> "_core.Obstacle":
-    rotation = np.asarray(o.rotation, dtype=float)
-    center = np.asarray(o.center, dtype=float)
-    if o.type == "sphere":
-        return _core.Obstacle.sphere(o.id, center, o.radius)
-    if o.type == "box":
-        return _core.Obstacle.box(o.id, center, np.asarray(o.half_extents), rotation)
-    if o.type == "cylinder":
-        return _core.Obstacle.cylinder(o.id, center, o.radius, o.length, rotation)
-    if o.type == "capsule":
-        return _core.Obstacle.capsule(o.id, center, o.radius, o.length, rotation)
-    triangles = [tuple(int(v) for v in t) for t in np.asarray(o.triangles)]
-    return _core.Obstacle.mesh(o.id, np.asarray(o.vertices, dtype=float), triangles, center, rotation)
 
 
 def core_options(s: Scenario) -> "_core.PlannerOptions":

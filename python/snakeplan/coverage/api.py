@@ -2,7 +2,6 @@
 which are reached, with the max bending angle, clearance and time of each plan."""
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -10,9 +9,8 @@ from snakeplan.coverage.grid import target_grid
 from snakeplan.coverage.results import (CoverageResult, coverage_document, coverage_table, surface_summary,
                                        write_coverage)
 from snakeplan.coverage.runner import run_tasks
-from snakeplan.coverage.scenario_dict import scenario_to_dict
 from snakeplan.coverage.tasks import Design, build_tasks
-from snakeplan.scenario import Scenario, TargetsSpec, load_scenario
+from snakeplan.scenario import Scenario, load_scenario
 
 CHECKPOINT_NAME = "coverage_tasks.jsonl"
 
@@ -29,7 +27,7 @@ def prepare_scenario(scenario: Scenario | str | Path, *, swarm_size: int | None 
 def task_scenario(scenario: Scenario) -> dict[str, Any]:
     """The plain dict a task carries: without the scenario's own targets, file path or text,
     so the task keys (and so resuming) depend only on what changes a plan."""
-    plain = scenario_to_dict(replace(scenario, targets=TargetsSpec(())))
+    plain = scenario.with_targets().to_dict()
     plain.update(source="", description="")
     plain["planner"].update(seed=0, threads=1)
     return plain

@@ -3,10 +3,7 @@ single-target plan a task runs through ``snakeplan.plan``."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, replace
 from typing import TYPE_CHECKING, Any
-
-import numpy as np
 
 if TYPE_CHECKING:
     from snakeplan.coverage.tasks import Design
@@ -15,59 +12,23 @@ if TYPE_CHECKING:
 
 def scenario_to_dict(scenario: "Scenario") -> dict[str, Any]:
     """The scenario's fields as lists, numbers and strings (obstacles in the plan.json form)."""
-    tank = scenario.tank
-    return {
-        "name": scenario.name, "description": scenario.description, "units": scenario.units,
-        "source": scenario.source,
-        "manipulator": asdict(scenario.manipulator),
-        "tank": {"min": list(tank.min), "max": list(tank.max), "entrance": list(tank.entrance),
-                 "entrance_diameter": tank.entrance_diameter, "wall_clearance": tank.wall_clearance},
-        "safety_margin": scenario.obstacles.safety_margin,
-        "obstacles": [{**item.as_dict(), "source": item.source} for item in scenario.obstacles.items],
-        "targets": [list(point) for point in scenario.targets.points],
-        "planner": asdict(scenario.planner),
-    }
-
-
-def _triple(values: Sequence[float]) -> tuple[float, float, float]:
-    return tuple(float(v) for v in values)  # type: ignore[return-value]
+    return scenario.to_dict()
 
 
 def scenario_from_dict(data: Mapping[str, Any]) -> "Scenario":
-    from snakeplan.scenario import (ManipulatorSpec, ObstacleSpec, ObstaclesSpec, PlannerSettings, Scenario,
-                                    TankSpec, TargetsSpec)
+    from snakeplan.scenario import Scenario
 
-    tank = data["tank"]
-    obstacles = tuple(
-        ObstacleSpec(id=int(o["id"]), type=str(o["type"]), center=_triple(o["center"]),
-                     rotation=tuple(_triple(row) for row in o["rotation"]), radius=float(o["radius"]),
-                     half_extents=_triple(o["half_extents"]), length=float(o["length"]),
-                     vertices=None if o.get("vertices") is None else np.asarray(o["vertices"], dtype=float),
-                     triangles=None if o.get("triangles") is None else np.asarray(o["triangles"], dtype=np.int64),
-                     source=str(o.get("source", "")))
-        for o in data["obstacles"])
-    return Scenario(
-        name=str(data["name"]), description=str(data.get("description", "")), units=str(data.get("units", "cm")),
-        manipulator=ManipulatorSpec(**data["manipulator"]),
-        tank=TankSpec(min=_triple(tank["min"]), max=_triple(tank["max"]), entrance=_triple(tank["entrance"]),
-                      entrance_diameter=float(tank["entrance_diameter"]),
-                      wall_clearance=float(tank["wall_clearance"])),
-        obstacles=ObstaclesSpec(safety_margin=float(data["safety_margin"]), items=obstacles),
-        targets=TargetsSpec(tuple(_triple(p) for p in data["targets"])),
-        planner=PlannerSettings(**data["planner"]),
-        source=str(data.get("source", "<memory>")))
+    return Scenario.from_dict(data)
 
 
 def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Design | None",
                            seed: int) -> "Scenario":
     """The scenario with ``target`` as its only target, the design's arm, ``seed`` and one thread."""
-    from snakeplan.scenario import TargetsSpec
-
     overrides: dict[str, Any] = {"seed": int(seed), "threads": 1}
     if design is not None:
         overrides.update(design.as_dict())
     scenario = scenario_from_dict(data).with_overrides(**overrides)
-    return replace(scenario, targets=TargetsSpec((_triple(target),)))
+    return scenario.with_targets(target)
 
 
 def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Design | None", seed: int,

@@ -1,0 +1,41 @@
+"""Path shape and optimiser settings of a scenario; the optimiser's defaults are the C++
+``PlannerOptions``' (read once through the bindings)."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any, Mapping, Optional
+
+from snakeplan import _core
+
+_CORE = _core.PlannerOptions()
+PORTIONS_PER_SEGMENT = 60  # the engine's default portions per Bezier segment (PlanProblem, PathEvaluator)
+STOP_RULES = ("converged", "first-feasible")
+SAMPLINGS = ("uniform_t", "arc_length")
+INITIALIZERS = ("arches", "uniform")
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """``threads`` 0 = all cores; ``swarm_size`` / ``iterations`` None = the planner's tuned
+    default; ``initializer`` "arches" or "uniform" (the paper); ``search_margin`` is extra
+    clearance demanded during the search only."""
+
+    bezier_order: int = 4
+    portions_per_segment: int = PORTIONS_PER_SEGMENT
+    sampling: str = SAMPLINGS[0]
+    tangent_entry: bool = False
+    swarm_size: Optional[int] = None
+    iterations: Optional[int] = None
+    stop: str = STOP_RULES[0]
+    seed: int = int(_CORE.seed)
+    threads: int = int(_CORE.threads)
+    dense_substeps: int = int(_CORE.dense_substeps)
+    initializer: str = str(_CORE.initializer)
+    search_margin: float = float(_CORE.search_margin)
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "PlannerSettings":
+        return cls(**data)

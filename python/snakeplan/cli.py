@@ -6,14 +6,10 @@ message naming the file, the field and the problem; nothing is written).
 from __future__ import annotations
 
 import math
-import os
-import shutil
 import signal
 import sys
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Optional
+from typing import Optional
 
 import click
 from rich.console import Console
@@ -21,7 +17,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from snakeplan import export as export_module
-from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
+from snakeplan.atomic_files import OutputError, staged_folder, write_text_atomic
+from snakeplan.plan_io import PlanFileError, read_plan
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -51,41 +48,10 @@ def main() -> None:
     through a hole in its floor."""
 
 
-# --------------------------------------------------------------------------------------
-# Output directories: everything is built in a temporary directory next to DIR and moved in
-# only when complete, so an error leaves no partial output.
-
-
-@contextmanager
-def _staging(out_dir: Path) -> Iterator[Path]:
-    if out_dir.exists() and not out_dir.is_dir():
-        raise BadInput(f"--out {out_dir}: exists and is not a directory")
-    anchor = out_dir.resolve().parent
-    while not anchor.exists():  # missing parents are created only when the output is complete
-        anchor = anchor.parent
-    if not anchor.is_dir():
-        raise BadInput(f"--out {out_dir}: {anchor} is not a directory")
-    try:
-        staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".partial", dir=anchor))
-    except OSError as error:
-        raise BadInput(f"--out {out_dir}: cannot write in {anchor}: {error.strerror}") from None
-    try:
-        yield staging
-        out_dir.mkdir(parents=True, exist_ok=True)
-        for item in sorted(staging.rglob("*")):
-            target = out_dir / item.relative_to(staging)
-            if item.is_dir():
-                target.mkdir(exist_ok=True)
-            else:
-                os.replace(item, target)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
-
-
 def _build_report(plan: dict, out_dir: Path) -> list[Path]:
-    from snakeplan.report import build_report
+    from snakeplan.pipeline import draw_report
 
-    return build_report(plan, out_dir)
+    return draw_report(plan, out_dir)
 
 
 # --------------------------------------------------------------------------------------
@@ -112,7 +78,7 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     """Plan SCENARIO (a built-in name, see `snakeplan scenarios`, or a TOML file) and write the
     results into --out. Exits 1 if no feasible path was found (the best attempt is still
     written), 2 on bad input."""
-    from snakeplan import verify as verify_module
+    from snakeplan.pipeline import plan_verify_write
     from snakeplan.planning import plan as run_plan
 
     overrides = {k: v for k, v in (("seed", seed), ("threads", threads), ("stop", stop), ("swarm_size", swarm_size),
@@ -134,25 +100,22 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             raise KeyboardInterrupt
         stop_requested["flag"] = True
 
-    with _staging(out_dir) as staging:
+    def run():
         previous = signal.signal(signal.SIGINT, on_interrupt) if _main_thread() else None
         try:
-            result = _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
+            return _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
         except (ScenarioError, ValueError) as error:
             raise BadInput(str(error)) from None
         finally:
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
-        plan = result.to_dict()
-        if stop_requested["flag"]:
-            plan["metrics"]["stopped_by_user"] = True
-        report = verify_module.verify_plan(plan)
-        plan["metrics"]["verified"] = report.passed
-        write_plan(plan, staging / "plan.json")
-        export_module.write_trajectory(export_module.trajectory(plan), staging / "trajectory.csv", "csv")
-        if not no_report:
-            _build_report(plan, staging)
 
+    try:
+        draw = None if no_report else (lambda plan, folder: _build_report(plan, folder))
+        outcome = plan_verify_write(run, out_dir, draw=draw, stopped=lambda: stop_requested["flag"])
+    except OutputError as error:
+        raise BadInput(str(error)) from None
+    plan, report = outcome.plan, outcome.verification
     _print_summary(out, plan, report, out_dir)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
@@ -253,11 +216,14 @@ def _read(plan_file: Path) -> dict:
 def report_command(plan_file: Path, out_dir: Path) -> None:
     """Rebuild the figures, the animation and report.html of a plan."""
     plan = _read(plan_file)
-    with _staging(out_dir) as staging:
-        try:
-            written = _build_report(plan, staging)
-        except ValueError as error:
-            raise BadInput(f"{plan_file}: {error}") from None
+    try:
+        with staged_folder(out_dir) as staging:
+            try:
+                written = _build_report(plan, staging)
+            except ValueError as error:
+                raise BadInput(f"{plan_file}: {error}") from None
+    except OutputError as error:
+        raise BadInput(str(error)) from None
     click.echo(f"wrote {len(written)} files into {out_dir}/")
 
 
@@ -311,7 +277,7 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
         raise BadInput(f"--out {out_file}: is a directory")
     if not out_file.resolve().parent.is_dir():
         raise BadInput(f"--out {out_file}: the directory does not exist")
-    atomic_write_text(out_file, text)
+    write_text_atomic(out_file, text)
     click.echo(f"wrote {len(traj.time)} rows at {traj.period:g} s to {out_file}", err=True)
 
 

@@ -20,7 +20,7 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from snakeplan import replay
-from snakeplan.plan_io import atomic_write_text
+from snakeplan.atomic_files import write_text_atomic
 
 FORMATS = ("csv", "json")
 TRAJECTORY_FORMAT = "snakeplan.trajectory"
@@ -96,7 +96,7 @@ def trajectory_text(traj: Trajectory, fmt: str) -> str:
 
 def write_trajectory(traj: Trajectory, path: Union[str, Path], fmt: Optional[str] = None) -> Path:
     fmt = fmt or Path(path).suffix.lstrip(".").lower()
-    return atomic_write_text(path, trajectory_text(traj, fmt))
+    return write_text_atomic(path, trajectory_text(traj, fmt))
 
 
 def read_trajectory(path: Union[str, Path]) -> Trajectory:

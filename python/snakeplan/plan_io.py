@@ -1,18 +1,18 @@
 """plan.json: everything needed to re-check and replay a plan without the scenario file.
 
-Writes are atomic (a temporary file in the same directory, then ``os.replace``), so a reader
-never sees half a file and an interrupted run leaves the previous file intact.
+Writes are atomic (``atomic_files``): a reader never sees half a file and an interrupted run
+leaves the previous file intact.
 """
 from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any, Union
 
 import numpy as np
+
+from snakeplan.atomic_files import write_text_atomic
 
 FORMAT = "snakeplan.plan"
 VERSION = 1
@@ -22,26 +22,6 @@ PathLike = Union[str, Path]
 
 class PlanFileError(ValueError):
     """A plan.json that cannot be read; the message names the file, the field and the problem."""
-
-
-def atomic_write_bytes(path: PathLike, data: bytes) -> Path:
-    path = Path(path)
-    descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(descriptor, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return path
-
-
-def atomic_write_text(path: PathLike, text: str) -> Path:
-    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def _plain(value: Any) -> Any:
@@ -67,7 +47,7 @@ def dumps_plan(plan: dict[str, Any]) -> str:
 
 
 def write_plan(plan: dict[str, Any], path: PathLike) -> Path:
-    return atomic_write_text(path, dumps_plan(plan))
+    return write_text_atomic(path, dumps_plan(plan))
 
 
 def read_plan(path: PathLike) -> dict[str, Any]:

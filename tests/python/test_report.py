@@ -14,7 +14,7 @@ from PIL import Image
 
 from report_fixtures import infeasible_plan, paper_51_plan, two_target_mixed_plan
 from snakeplan.report import FIGURES, build_report, read_plan
-from snakeplan.report.atomic_files import atomic_target, write_bytes_atomic
+from snakeplan.atomic_files import atomic_target, write_bytes_atomic
 from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.base_figure import make_base_figure
 from snakeplan.report.convergence_figure import make_convergence_figure

@@ -123,7 +123,7 @@ def sweep_document(result: SweepResult) -> dict[str, Any]:
 
 def write_sweep(result: SweepResult, out_dir: Path) -> None:
     from snakeplan.coverage.sweep_plots import draw_sweep_map  # matplotlib only when drawing
-    from snakeplan.report.atomic_files import write_text_atomic
+    from snakeplan.atomic_files import write_text_atomic
 
     out_dir.mkdir(parents=True, exist_ok=True)
     document = sweep_document(result)

@@ -17,7 +17,7 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Circle, Polygon
 from scipy.spatial import ConvexHull, QhullError
 
-from snakeplan.report.atomic_files import write_bytes_atomic
+from snakeplan.atomic_files import write_bytes_atomic
 from snakeplan.report.figure_output import new_figure
 from snakeplan.report.style import DPI, ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
 

@@ -150,7 +150,7 @@ def coverage_document(result: CoverageResult) -> dict[str, Any]:
 
 
 def write_coverage(result: CoverageResult, out_dir: Path) -> dict[str, Path]:
-    from snakeplan.report.atomic_files import write_text_atomic
+    from snakeplan.atomic_files import write_text_atomic
 
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = {"json": out_dir / "coverage.json", "csv": out_dir / "coverage.csv"}

@@ -42,9 +42,9 @@ def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Desi
     result = plan(single_target_scenario(data, target, design, seed))
     metrics = {**result.metrics, "feasible": bool(result.feasible), "reason": result.reason, "verified": None}
     if verify and result.feasible:
-        from snakeplan.verify import verify_plan
+        from snakeplan.pipeline import verified_plan
 
-        report = verify_plan(result.to_dict())
+        _, report = verified_plan(result)
         metrics["verified"] = bool(report.passed)
         if not report.passed:
             failed = "; ".join(f"{check.name}: {check.detail}" for check in report.checks if not check.passed)

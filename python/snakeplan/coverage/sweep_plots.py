@@ -11,7 +11,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 
-from snakeplan.report.atomic_files import write_bytes_atomic
+from snakeplan.atomic_files import write_bytes_atomic
 from snakeplan.report.figure_output import new_figure, png_bytes
 
 

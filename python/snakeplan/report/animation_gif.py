@@ -11,7 +11,7 @@ from matplotlib.animation import PillowWriter
 from PIL import Image, ImageChops
 
 from snakeplan.report import scene3d, style
-from snakeplan.report.atomic_files import atomic_target
+from snakeplan.atomic_files import atomic_target
 from snakeplan.report.figure_output import new_figure
 from snakeplan.report.plan_view import PlanView
 

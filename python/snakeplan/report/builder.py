@@ -9,7 +9,7 @@ from typing import Any, Callable, Mapping
 from matplotlib.figure import Figure
 
 from snakeplan.report.animation_gif import write_animation
-from snakeplan.report.atomic_files import write_bytes_atomic, write_text_atomic
+from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
 from snakeplan.report.base_figure import make_base_figure
 from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.convergence_figure import make_convergence_figure

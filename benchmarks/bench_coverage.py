@@ -17,11 +17,11 @@ import time
 
 import numpy as np
 
-from snakeplan.coverage.api import prepare_scenario, task_scenario
-from snakeplan.coverage.grid import target_grid
-from snakeplan.coverage.runner import run_tasks
-from snakeplan.coverage.design_sweep import design_grid
-from snakeplan.coverage.tasks import TIMING_FIELDS, Design, build_tasks
+from snakeplan.reach.api import prepare_scenario, task_scenario
+from snakeplan.reach.grid import target_grid
+from snakeplan.reach.runner import run_tasks
+from snakeplan.reach.design_sweep import design_grid
+from snakeplan.reach.tasks import TIMING_FIELDS, Design, build_tasks
 
 SWEEP = dict(links=range(12, 17), link_lengths=[5.0, 6.0, 7.0, 8.0, 9.0], theta_max_deg=range(30, 61, 5))
 CLUSTER_CORES = 100

@@ -16,7 +16,7 @@ from typing import Callable
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))  # the numpy reference
 import reference_numpy as ref  # noqa: E402
 
 import snakeplan as sp  # noqa: E402

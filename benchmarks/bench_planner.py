@@ -8,7 +8,7 @@
     through (20, 15, 15) to (50, 40, 0)).
   * Peers from the same seeds on 5.1, each stopped at its first feasible evaluation (at the
     stops; ours also passes the dense re-check first): pyswarms' GlobalBestPSO driving the numpy
-    reference evaluation (benchmarks/reference_numpy.py, "what a Python user would write"),
+    reference evaluation (tests/python/reference_numpy.py, "what a Python user would write"),
     scipy's differential_evolution and CMA-ES (`cma`) on the C++ evaluation. Peers minimise
     J + 100 * violation (no feasibility rules available); times are wall clock from the
     optimiser's start.
@@ -35,7 +35,7 @@ from typing import Callable, Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))  # the numpy reference
 import reference_numpy as ref  # noqa: E402
 
 from snakeplan import _core  # noqa: E402

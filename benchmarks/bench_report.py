@@ -18,9 +18,10 @@ from pathlib import Path
 from matplotlib.animation import FuncAnimation, PillowWriter
 
 from snakeplan.report import FIGURES, build_report, read_plan
-from snakeplan.report import scene3d, style
+from snakeplan import figure_style as style
+from snakeplan.report import scene3d
 from snakeplan.report.animation_gif import frame_steps, write_animation
-from snakeplan.report.figure_output import new_figure, png_bytes
+from snakeplan.figure_output import new_figure, png_bytes
 
 
 def best_of(repeat: int, work) -> float:

@@ -7,6 +7,7 @@
 #      run tests/memcheck.sh without arguments for all of them),
 #   5. the installed C++ package with every example (C++ and Python) as a smoke test,
 #   6. the Python suite with pytest.
+# The Python import graph (layers, no cycles, no import of the package face) is checked first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -14,6 +15,10 @@ stage() { printf '\n==== %s (%s)\n' "$*" "$(date -u +%H:%M:%S)"; }
 
 stage "setup"
 bash scripts/setup.sh --test
+
+stage "Python: import layers and cycles (import-linter), no import of the package face"
+.venv/bin/lint-imports
+.venv/bin/python scripts/check_package_face.py
 
 stage "C++: build and ctest"
 cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSNAKEPLAN_BUILD_PYTHON=OFF >/dev/null

@@ -22,8 +22,7 @@ from snakeplan.geometry import (
     place_arm,
     sample_curve,
 )
-from snakeplan import coverage  # the subpackage; calling it runs coverage(...)
-from snakeplan.coverage import CoverageResult, Design, SweepResult, sweep
+from snakeplan.reach import CoverageResult, Design, SweepResult, coverage, sweep
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacle
 from snakeplan.tank import Tank

@@ -16,7 +16,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from snakeplan import export as export_module
+import snakeplan.export as export_module
 from snakeplan.atomic_files import OutputError, staged_folder, write_text_atomic
 from snakeplan.plan_io import PlanFileError, read_plan
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
@@ -282,7 +282,7 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
 
 
 def _register_extensions() -> None:
-    from snakeplan.coverage.cli_commands import register_commands  # snakeplan coverage / sweep
+    from snakeplan.reach.cli_commands import register_commands  # snakeplan coverage / sweep
 
     register_commands(main)
 

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import _thread
 import math
-import sys
 import threading
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,8 +14,7 @@ import pytest
 from snakeplan import _core
 from snakeplan.planner_core import planner_options, plan_single_target, single_target_problem
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
-import reference_numpy as ref  # noqa: E402
+import reference_numpy as ref  # tests/python/reference_numpy.py, on pytest's pythonpath
 
 THETA_MAX = math.radians(30.0)
 

@@ -23,7 +23,7 @@ from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.rotation_figure import make_rotation_figure
 from snakeplan.report.scene3d import clip_segments
 from snakeplan.report.scene_figure import make_scene_figure
-from snakeplan.report.style import DPI
+from snakeplan.figure_style import DPI
 
 EXPECTED_FILES = {spec.filename for spec in FIGURES} | {"motion.gif", "report.html"}
 

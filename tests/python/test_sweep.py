@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from snakeplan.coverage.ranges import parse_range
-from snakeplan.coverage.design_sweep import DESIGN_COLUMNS, design_grid, design_table, smallest_design, sweep
-from snakeplan.coverage.tasks import Design
+from snakeplan.reach.ranges import parse_range
+from snakeplan.reach.design_sweep import DESIGN_COLUMNS, design_grid, design_table, smallest_design, sweep
+from snakeplan.reach.tasks import Design
 
 FAST = {"swarm_size": 24, "iterations": 80, "stop": "first-feasible"}
 
@@ -91,7 +91,7 @@ def test_tiny_real_sweep_finds_the_smallest_design(tmp_path):
     more than 58 cm), theta_max 15 deg is below the 23.6 deg the sphere over the hole forces,
     and the paper's 12 x 9 cm arm at 30 deg reaches it."""
     from snakeplan.planning import plan
-    from snakeplan.coverage.tasks import target_seed
+    from snakeplan.reach.tasks import target_seed
 
     result = sweep("paper-5.1", links=[6, 12], link_lengths=[9.0], theta_max_deg=[15.0, 30.0], workers=2,
                    out=tmp_path, **FAST)
@@ -127,7 +127,7 @@ def test_sweep_cli_prints_the_table_and_the_smallest_design(tmp_path):
 
 
 def test_a_sweep_over_a_grid_plans_what_coverage_plans_for_each_design():
-    from snakeplan.coverage.api import coverage
+    from snakeplan.reach.api import coverage
 
     kwargs = dict(spacing=40.0, surface="floor", seed=5, workers=2, **FAST)
     result = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 45.0], **kwargs)

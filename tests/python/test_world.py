@@ -1,11 +1,9 @@
 """World and path evaluation from Python: validation messages, the paper's obstacles, evaluation
-results, and parity with the independent numpy reference in benchmarks/reference_numpy.py."""
+results, and parity with the independent numpy reference in tests/python/reference_numpy.py."""
 from __future__ import annotations
 
 import math
-import sys
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +11,7 @@ import pytest
 import snakeplan as sp
 from snakeplan import world as sw
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
-import reference_numpy as ref  # noqa: E402
+import reference_numpy as ref  # tests/python/reference_numpy.py, on pytest's pythonpath
 
 ARM = sp.Manipulator()
 VERTICAL = np.array([(0, 0, 0), (0, 0, 10), (0, 0, 20)], float)

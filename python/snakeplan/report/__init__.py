@@ -15,6 +15,8 @@ except ImportError as error:  # pragma: no cover - depends on the environment
                       "install them with: pip install 'snakeplan[report]'") from error
 
 from snakeplan.report.builder import FIGURES, build_report
-from snakeplan.report.plan_view import PlanView, read_plan
+from snakeplan.report.plan_view import PlanView, view_plan
 
-__all__ = ["FIGURES", "PlanView", "build_report", "read_plan"]
+read_plan = view_plan  # the old name (plan_io.read_plan reads plan.json; this views a plan dict)
+
+__all__ = ["FIGURES", "PlanView", "build_report", "read_plan", "view_plan"]

@@ -10,9 +10,10 @@ import numpy as np
 from matplotlib.animation import PillowWriter
 from PIL import Image, ImageChops
 
-from snakeplan.report import scene3d, style
+from snakeplan import figure_style as style
+from snakeplan.report import scene3d
 from snakeplan.atomic_files import atomic_target
-from snakeplan.report.figure_output import new_figure
+from snakeplan.figure_output import new_figure
 from snakeplan.report.plan_view import PlanView
 
 

@@ -13,9 +13,9 @@ from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
 from snakeplan.report.base_figure import make_base_figure
 from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.convergence_figure import make_convergence_figure
-from snakeplan.report.figure_output import png_bytes
+from snakeplan.figure_output import png_bytes
 from snakeplan.report.html_page import EmbeddedImage, render_page
-from snakeplan.report.plan_view import PlanView, read_plan
+from snakeplan.report.plan_view import PlanView, view_plan
 from snakeplan.report.rotation_figure import make_rotation_figure
 from snakeplan.report.scene_figure import make_scene_figure
 
@@ -55,7 +55,7 @@ def build_report(plan: Mapping[str, Any], out_dir: Path) -> list[Path]:
     """Writes the figures (PNG), the animation (GIF) and report.html into ``out_dir``
     (created if missing) and returns the paths written, report.html last. Raises
     ValueError naming the field when the plan lacks something a figure needs."""
-    view = read_plan(plan)
+    view = view_plan(plan)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []

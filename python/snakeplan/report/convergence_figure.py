@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from snakeplan.report import style
-from snakeplan.report.figure_output import new_figure
+from snakeplan import figure_style as style
+from snakeplan.figure_output import new_figure
 from snakeplan.report.plan_view import PlanView
 
 

@@ -8,7 +8,7 @@ from matplotlib import colormaps
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import BoundaryNorm
 
-from snakeplan.report import style
+from snakeplan import figure_style as style
 
 
 def plot_joint_series(ax, times: np.ndarray, values: np.ndarray, prefix: str = "joint") -> None:

@@ -147,7 +147,7 @@ def _segments(raw: Any, name: str) -> list[np.ndarray]:
     return [_array(seg, f"{name}[{k}]", (3,), 2) for k, seg in enumerate(raw)]
 
 
-def read_plan(plan: Mapping[str, Any]) -> PlanView:
+def view_plan(plan: Mapping[str, Any]) -> PlanView:
     """Checks shapes against each other (joints vs num_links, theta vs joints) so a figure
     never silently shows a truncated or misaligned series."""
     num_links = int(_get(plan, "manipulator.num_links"))

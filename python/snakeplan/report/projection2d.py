@@ -8,8 +8,8 @@ import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection, PolyCollection
 from matplotlib.patches import Circle, Rectangle
 
-from snakeplan import bezier_points
-from snakeplan.report import style
+from snakeplan.geometry import bezier_points
+from snakeplan import figure_style as style
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.plan_view import PlanView
 from snakeplan.report.scene3d import SceneBox, clip_segments

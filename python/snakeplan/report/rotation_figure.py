@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from snakeplan.report.figure_output import new_figure
+from snakeplan.figure_output import new_figure
 from snakeplan.report.joint_series import add_joint_colorbar, break_wraps, plot_joint_series
 from snakeplan.report.plan_view import PlanView
 

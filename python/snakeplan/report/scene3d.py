@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-from snakeplan import bezier_points
-from snakeplan.report import style
+from snakeplan.geometry import bezier_points
+from snakeplan import figure_style as style
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.plan_view import PlanView
 

@@ -11,8 +11,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from snakeplan.report import projection2d, scene3d, style
-from snakeplan.report.figure_output import new_figure
+from snakeplan import figure_style as style
+from snakeplan.report import projection2d, scene3d
+from snakeplan.figure_output import new_figure
 from snakeplan.report.plan_view import PlanView
 
 

@@ -5,11 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Sequence
 
-from snakeplan.coverage.grid import target_grid
-from snakeplan.coverage.results import (CoverageResult, coverage_document, coverage_table, surface_summary,
+from snakeplan.reach.grid import target_grid
+from snakeplan.reach.results import (CoverageResult, coverage_document, coverage_table, surface_summary,
                                        write_coverage)
-from snakeplan.coverage.runner import run_tasks
-from snakeplan.coverage.tasks import Design, build_tasks
+from snakeplan.reach.runner import run_tasks
+from snakeplan.reach.design import Design
+from snakeplan.reach.tasks import build_tasks
 from snakeplan.scenario import Scenario, load_scenario
 
 CHECKPOINT_NAME = "coverage_tasks.jsonl"
@@ -68,7 +69,7 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     metadata = {**scenario_metadata(plain), "seed": base_seed, "standoff": float(standoff), "verify": verify}
     result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata)
     if out_dir is not None:
-        from snakeplan.coverage.plots import draw_coverage_map  # matplotlib only when drawing
+        from snakeplan.reach.plots import draw_coverage_map  # matplotlib only when drawing
 
         write_coverage(result, out_dir)
         draw_coverage_map(coverage_document(result), out_dir / "coverage_map.png")

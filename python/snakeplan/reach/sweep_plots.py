@@ -12,7 +12,7 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 
 from snakeplan.atomic_files import write_bytes_atomic
-from snakeplan.report.figure_output import new_figure, png_bytes
+from snakeplan.figure_output import new_figure, png_bytes
 
 
 def draw_sweep_map(document: Mapping[str, Any], path: Path) -> Path:

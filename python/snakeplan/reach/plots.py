@@ -18,8 +18,8 @@ from matplotlib.patches import Circle, Polygon
 from scipy.spatial import ConvexHull, QhullError
 
 from snakeplan.atomic_files import write_bytes_atomic
-from snakeplan.report.figure_output import new_figure
-from snakeplan.report.style import DPI, ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
+from snakeplan.figure_output import new_figure
+from snakeplan.figure_style import DPI, ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
 
 UNREACHED_COLOR = "0.82"
 ERROR_COLOR = "tab:red"

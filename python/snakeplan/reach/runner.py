@@ -18,7 +18,7 @@ from contextlib import closing, nullcontext
 from pathlib import Path
 from typing import Any
 
-from snakeplan.coverage.tasks import PlanTask, run_batch, run_task
+from snakeplan.reach.tasks import PlanTask, run_batch, run_task
 
 TaskFunction = Callable[[PlanTask], dict[str, Any]]
 IN_FLIGHT_PER_SLOT = 4  # batches queued per worker slot, so no worker waits for the next one

@@ -16,26 +16,11 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from snakeplan.coverage.scenario_dict import plan_metrics
+from snakeplan.reach.design import Design
+from snakeplan.reach.scenario_dict import plan_metrics
 
 TIMING_FIELDS = ("time_s", "cpu_s", "plan_time_s")
 STATUS_FEASIBLE, STATUS_INFEASIBLE, STATUS_ERROR = "feasible", "infeasible", "error"
-
-
-@dataclass(frozen=True, order=True)
-class Design:
-    """The design variables of a sweep (Table 1 of the paper); the rest comes from the scenario."""
-
-    num_links: int
-    link_length: float
-    theta_max_deg: float
-
-    @property
-    def arm_length(self) -> float:
-        return self.num_links * self.link_length
-
-    def as_dict(self) -> dict[str, Any]:
-        return {"num_links": self.num_links, "link_length": self.link_length, "theta_max_deg": self.theta_max_deg}
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from snakeplan.coverage.grid import TargetGrid
+from snakeplan.reach.grid import TargetGrid
 
 COVERAGE_FORMAT = "snakeplan.coverage"
 FORMAT_VERSION = 1

@@ -6,7 +6,7 @@ import io
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from snakeplan.report.style import DPI
+from snakeplan.figure_style import DPI
 
 
 def new_figure(width: float, height: float, **kwargs) -> Figure:

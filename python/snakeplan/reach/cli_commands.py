@@ -11,8 +11,8 @@ import click
 from rich.console import Console
 from rich.table import Table
 
-from snakeplan.coverage.grid import SURFACE_GROUPS, SURFACES
-from snakeplan.coverage.ranges import parse_range
+from snakeplan.reach.grid import SURFACE_GROUPS, SURFACES
+from snakeplan.reach.ranges import parse_range
 
 SURFACE_HELP = f"{', '.join(SURFACE_GROUPS)} or surface names ({', '.join(SURFACES[1:5])}), comma-separated"
 
@@ -58,8 +58,8 @@ def coverage_command(scenario, spacing, surface, standoff, num_links, link_lengt
                      scheduler, swarm_size, iterations, stop, verify, progress, out):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
-    from snakeplan.coverage.api import coverage, prepare_scenario
-    from snakeplan.coverage.tasks import Design
+    from snakeplan.reach.api import coverage, prepare_scenario
+    from snakeplan.reach.design import Design
 
     try:
         base = prepare_scenario(scenario)
@@ -103,7 +103,7 @@ def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, 
     """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
     of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
     sweep_plans.csv and sweep_map.png into --out."""
-    from snakeplan.coverage.design_sweep import sweep
+    from snakeplan.reach.design_sweep import sweep
 
     try:
         result = sweep(scenario, links=parse_range(links, int, "--links"),

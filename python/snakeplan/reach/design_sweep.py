@@ -15,11 +15,12 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from snakeplan.coverage.api import prepare_scenario, scenario_metadata, task_scenario
-from snakeplan.coverage.grid import target_grid
-from snakeplan.coverage.results import result_table, table_csv, table_records
-from snakeplan.coverage.runner import run_tasks
-from snakeplan.coverage.tasks import Design, build_tasks
+from snakeplan.reach.api import prepare_scenario, scenario_metadata, task_scenario
+from snakeplan.reach.grid import target_grid
+from snakeplan.reach.results import result_table, table_csv, table_records
+from snakeplan.reach.runner import run_tasks
+from snakeplan.reach.design import Design
+from snakeplan.reach.tasks import build_tasks
 from snakeplan.scenario import Scenario
 
 CHECKPOINT_NAME = "sweep_tasks.jsonl"
@@ -122,7 +123,7 @@ def sweep_document(result: SweepResult) -> dict[str, Any]:
 
 
 def write_sweep(result: SweepResult, out_dir: Path) -> None:
-    from snakeplan.coverage.sweep_plots import draw_sweep_map  # matplotlib only when drawing
+    from snakeplan.reach.sweep_plots import draw_sweep_map  # matplotlib only when drawing
     from snakeplan.atomic_files import write_text_atomic
 
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from snakeplan.coverage.envelope import inside_envelopes
+from snakeplan.reach.envelope import inside_envelopes
 
 SURFACES = ("floor", "wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax", "ceiling")
 WALLS = ("wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax")

@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from snakeplan.coverage.tasks import Design
+    from snakeplan.reach.design import Design
     from snakeplan.scenario import Scenario
 
 

@@ -13,6 +13,7 @@ from typing import Any, Union
 import numpy as np
 
 from snakeplan.atomic_files import write_text_atomic
+from snakeplan.plan_view import view_plan
 
 FORMAT = "snakeplan.plan"
 VERSION = 1
@@ -67,74 +68,16 @@ def read_plan(path: PathLike) -> dict[str, Any]:
     return plan
 
 
-_REQUIRED = {
-    "manipulator": ("num_links", "link_length", "diameter", "theta_max_deg", "feed_limit"),
-    "tank": ("min", "max", "entrance", "entrance_diameter", "wall_clearance"),
-    "path": ("points", "stops", "entrance_index"),
-    "motion": ("period", "joints", "theta_deg", "phi_relative_deg", "phi_azimuth_deg", "base_s", "base_speed"),
-    "metrics": ("feasible", "max_theta_deg", "min_clearance"),
-}
-
-
 def check_plan(plan: Any, name: str = "plan.json") -> None:
-    """Raises PlanFileError unless ``plan`` has the plan.json structure and consistent shapes."""
-    def fail(field: str, problem: str) -> None:
-        raise PlanFileError(f"{name}: {field}: {problem}")
-
+    """Raises PlanFileError unless ``plan`` has the plan.json format, version, structure and
+    consistent shapes (``plan_view.view_plan`` checks the fields)."""
     if not isinstance(plan, dict):
         raise PlanFileError(f"{name}: not a plan (expected a JSON object)")
-    if plan.get("format") != FORMAT:
-        fail("format", f"expected '{FORMAT}', got {plan.get('format')!r}")
-    if plan.get("version") != VERSION:
-        fail("version", f"this snakeplan reads version {VERSION}, got {plan.get('version')!r}")
-    for section, keys in _REQUIRED.items():
-        if not isinstance(plan.get(section), dict):
-            fail(section, "missing")
-        for key in keys:
-            if key not in plan[section]:
-                fail(f"{section}.{key}", "missing")
-    for key in ("safety_margin", "obstacles", "targets", "segments"):
-        if key not in plan:
-            fail(key, "missing")
-    arm = plan["manipulator"]
-    n = arm["num_links"]
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        fail("manipulator.num_links", f"must be an integer >= 1, got {n!r}")
+    for field, expected, problem in (("format", FORMAT, f"expected '{FORMAT}'"),
+                                     ("version", VERSION, f"this snakeplan reads version {VERSION}")):
+        if plan.get(field) != expected:
+            raise PlanFileError(f"{name}: {field}: {problem}, got {plan.get(field)!r}")
     try:
-        joints = np.asarray(plan["motion"]["joints"], dtype=float)
-        theta = np.asarray(plan["motion"]["theta_deg"], dtype=float)
-        points = np.asarray(plan["path"]["points"], dtype=float)
-        segments = [np.asarray(s, dtype=float) for s in plan["segments"]]
-        targets = np.asarray(plan["targets"], dtype=float)
-    except (TypeError, ValueError):
-        fail("motion", "arrays are ragged or not numeric")
-    if joints.ndim != 3 or joints.shape[1:] != (n + 1, 3):
-        fail("motion.joints", f"must have shape (T, {n + 1}, 3), got {joints.shape}")
-    steps = joints.shape[0]
-    for key in ("theta_deg", "phi_relative_deg", "phi_azimuth_deg"):
-        shape = np.shape(plan["motion"][key])
-        if shape != (steps, n):
-            fail(f"motion.{key}", f"must have shape ({steps}, {n}), got {shape}")
-    for key in ("base_s", "base_speed"):
-        if np.shape(plan["motion"][key]) != (steps,):
-            fail(f"motion.{key}", f"must have shape ({steps},), got {np.shape(plan['motion'][key])}")
-    if points.ndim != 2 or points.shape[1] != 3 or len(points) < 2:
-        fail("path.points", f"must have shape (k >= 2, 3), got {points.shape}")
-    if len(plan["path"]["stops"]) != steps:
-        fail("path.stops", f"must have one index per step ({steps}), got {len(plan['path']['stops'])}")
-    stops = plan["path"]["stops"]
-    if any(not isinstance(s, int) or not 0 <= s < len(points) for s in stops):
-        fail("path.stops", f"must be indices into path.points (0..{len(points) - 1})")
-    if targets.ndim != 2 or targets.shape[1] != 3 or len(targets) == 0:
-        fail("targets", f"must have shape (K >= 1, 3), got {targets.shape}")
-    if len(segments) != len(targets) or any(s.ndim != 2 or s.shape[1] != 3 or len(s) < 2 for s in segments):
-        fail("segments", "must hold one (m + 1, 3) control-point array per target")
-    if not isinstance(plan["obstacles"], list):
-        fail("obstacles", "must be a list")
-    for k, obstacle in enumerate(plan["obstacles"]):
-        for key in ("id", "type", "center"):
-            if not isinstance(obstacle, dict) or key not in obstacle:
-                fail(f"obstacles[{k}].{key}", "missing")
-    for array, field in ((joints, "motion.joints"), (theta, "motion.theta_deg"), (points, "path.points")):
-        if not np.all(np.isfinite(array)):
-            fail(field, "contains NaN or infinite values")
+        view_plan(plan)
+    except ValueError as error:
+        raise PlanFileError(f"{name}: {error}") from None

@@ -15,7 +15,7 @@ except ImportError as error:  # pragma: no cover - depends on the environment
                       "install them with: pip install 'snakeplan[report]'") from error
 
 from snakeplan.report.builder import FIGURES, build_report
-from snakeplan.report.plan_view import PlanView, view_plan
+from snakeplan.plan_view import PlanView, view_plan
 
 read_plan = view_plan  # the old name (plan_io.read_plan reads plan.json; this views a plan dict)
 

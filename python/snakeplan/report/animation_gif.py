@@ -14,7 +14,7 @@ from snakeplan import figure_style as style
 from snakeplan.report import scene3d
 from snakeplan.atomic_files import atomic_target
 from snakeplan.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 def canvas_image(figure, crop: Optional[tuple[int, int, int, int]] = None) -> Image.Image:

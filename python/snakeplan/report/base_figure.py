@@ -5,7 +5,7 @@ from matplotlib.figure import Figure
 
 from snakeplan import figure_style as style
 from snakeplan.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 def make_base_figure(view: PlanView) -> Figure:

@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 from snakeplan import figure_style as style
 from snakeplan.figure_output import new_figure
 from snakeplan.report.joint_series import add_joint_colorbar, plot_joint_series
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 def _panel(ax, times: np.ndarray, theta_deg: np.ndarray, theta_max: float, title: str, prefix: str) -> None:

@@ -15,7 +15,7 @@ from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.convergence_figure import make_convergence_figure
 from snakeplan.figure_output import png_bytes
 from snakeplan.report.html_page import EmbeddedImage, render_page
-from snakeplan.report.plan_view import PlanView, view_plan
+from snakeplan.plan_view import PlanView, view_plan
 from snakeplan.report.rotation_figure import make_rotation_figure
 from snakeplan.report.scene_figure import make_scene_figure
 

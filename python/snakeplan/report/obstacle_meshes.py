@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from snakeplan.report.plan_view import ObstacleView
+from snakeplan.plan_view import ObstacleView
 
 Polygons = list[np.ndarray]  # each (k, 3)
 

@@ -11,7 +11,7 @@ from matplotlib.patches import Circle, Rectangle
 from snakeplan.geometry import bezier_points
 from snakeplan import figure_style as style
 from snakeplan.report.obstacle_meshes import world_polygons
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 from snakeplan.report.scene3d import SceneBox, clip_segments
 
 

@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 
 from snakeplan.figure_output import new_figure
 from snakeplan.report.joint_series import add_joint_colorbar, break_wraps, plot_joint_series
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 def vertical_links_masked(view: PlanView) -> np.ndarray:

@@ -11,7 +11,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 from snakeplan.geometry import bezier_points
 from snakeplan import figure_style as style
 from snakeplan.report.obstacle_meshes import world_polygons
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 OBSTACLE_LABEL = "obstacle (real size)"

@@ -14,7 +14,7 @@ from matplotlib.patches import Patch
 from snakeplan import figure_style as style
 from snakeplan.report import projection2d, scene3d
 from snakeplan.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 @dataclass(frozen=True)

@@ -150,7 +150,9 @@ def _segments(raw: Any, name: str) -> list[np.ndarray]:
 def view_plan(plan: Mapping[str, Any]) -> PlanView:
     """Checks shapes against each other (joints vs num_links, theta vs joints) so a figure
     never silently shows a truncated or misaligned series."""
-    num_links = int(_get(plan, "manipulator.num_links"))
+    num_links = _get(plan, "manipulator.num_links")
+    if isinstance(num_links, bool) or not isinstance(num_links, int) or num_links < 1:
+        raise ValueError(f"plan: field 'manipulator.num_links' must be an integer >= 1, got {num_links!r}")
     link_length = float(_get(plan, "manipulator.link_length"))
     feed_limit = float(_get(plan, "manipulator.feed_limit", 0.0))
     joints = _array(_get(plan, "motion.joints"), "motion.joints", (num_links + 1, 3), 3)
@@ -168,7 +170,7 @@ def view_plan(plan: Mapping[str, Any]) -> PlanView:
         initial_theta = _array(initial_theta, "initial_motion.theta_deg", (num_links,), 2)
     initial_segments = _get(plan, "initial_segments", None)
     targets = _array(_get(plan, "targets", np.zeros((0, 3))), "targets").reshape(-1, 3)
-    return PlanView(
+    view = PlanView(
         name=str(_get(plan, "scenario.name", "unnamed")),
         unit=str(_get(plan, "scenario.units", None) or _get(plan, "scenario.unit", "cm")),
         num_links=num_links,
@@ -201,3 +203,18 @@ def view_plan(plan: Mapping[str, Any]) -> PlanView:
         best_objective_deg=_array(_get(plan, "history.best_objective_deg", []), "history.best_objective_deg").ravel(),
         violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
     )
+    _check_consistency(view)
+    return view
+
+
+def _check_consistency(view: PlanView) -> None:
+    """What the shapes alone do not say: stops index the path, one segment per target, finite."""
+    if len(view.path_points) < 2:
+        raise ValueError(f"plan: field 'path.points' must have shape (k >= 2, 3), got {view.path_points.shape}")
+    if len(view.stops) != view.num_steps or np.any((view.stops < 0) | (view.stops >= len(view.path_points))):
+        raise ValueError(f"plan: field 'path.stops' must hold one index into path.points per step ({view.num_steps})")
+    if len(view.targets) == 0 or len(view.segments) != len(view.targets):
+        raise ValueError("plan: field 'segments' must hold one (m + 1, 3) control-point array per target")
+    for name, array in (("motion.joints", view.joints), ("motion.theta_deg", view.theta_deg), ("path.points", view.path_points)):
+        if not np.all(np.isfinite(array)):
+            raise ValueError(f"plan: field '{name}' contains NaN or infinite values")

@@ -82,58 +82,47 @@ class Field:
         """The value checked and converted, or the default after recording a problem."""
         if value is None and self.optional and overriding:
             return None
-        problem = getattr(self, "_" + self.type)(value, name, problems, overriding)
-        if problem is not None:
-            if problem:  # "" = already recorded (a vector names its bad item)
-                problems.append((name, problem))
-            return self.default
-        return self._convert(value)
-
-    def _convert(self, value: Any) -> Any:
-        if self.type == "integer":
-            return int(value)
-        if self.type == "number":
-            return float(value)
         if self.type == "vector":
-            return tuple(float(v) for v in value)
-        return value
+            return self._vector(value, name, problems, overriding)
+        problem = self.problem(value, overriding)
+        if problem:
+            problems.append((name, problem))
+            return self.default
+        return {"integer": int, "number": float}.get(self.type, lambda v: v)(value)
 
-    def _integer(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
-        if not _is_integer(value):
-            return f"must be an integer, got {kind(value)}"
-        if (self.low is not None and value < self.low) or (self.high is not None and value > self.high):
-            return f"must be {f'>= {self.low}' if self.high is None else f'in [{self.low}, {self.high}]'}, got {value}"
+    def problem(self, value: Any, overriding: bool = False) -> Optional[str]:
+        """What is wrong with a (non-vector) value, or None."""
+        if self.type == "integer":
+            if not _is_integer(value):
+                return f"must be an integer, got {kind(value)}"
+            if (self.low is not None and value < self.low) or (self.high is not None and value > self.high):
+                return f"must be {f'>= {self.low}' if self.high is None else f'in [{self.low}, {self.high}]'}, got {value}"
+        elif self.type == "number":
+            if not _is_number(value):
+                return f"must be a number, got {kind(value)}"
+            if not math.isfinite(value):
+                return f"must be {'a finite number' if overriding else 'finite'}, got {float(value)}"
+            problem = self.check(float(value)) if self.check else None
+            return f"{problem}, got {fmt(float(value))}" if problem else None
+        elif self.type == "boolean" and not isinstance(value, bool):
+            return f"must be true or false, got {kind(value)}"
+        elif self.type == "choice" and not (isinstance(value, str) and value in self.options):
+            return f"must be one of {', '.join(repr(o) for o in self.options)}, got {value!r}"
+        elif self.type == "text" and not isinstance(value, str):
+            return f"must be a string, got {kind(value)}"
         return None
 
-    def _number(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
-        if not _is_number(value):
-            return f"must be a number, got {kind(value)}"
-        if not math.isfinite(value):
-            return f"must be {'a finite number' if overriding else 'finite'}, got {float(value)}"
-        problem = self.check(float(value)) if self.check else None
-        return f"{problem}, got {fmt(float(value))}" if problem else None
-
-    def _boolean(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
-        return None if isinstance(value, bool) else f"must be true or false, got {kind(value)}"
-
-    def _choice(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
-        if isinstance(value, str) and value in self.options:
-            return None
-        return f"must be one of {', '.join(repr(o) for o in self.options)}, got {value!r}"
-
-    def _text(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
-        return None if isinstance(value, str) else f"must be a string, got {kind(value)}"
-
-    def _vector(self, value: Any, name: str, problems: Problems, overriding: bool) -> Optional[str]:
+    def _vector(self, value: Any, name: str, problems: Problems, overriding: bool) -> Any:
         size = len(self.default)
         if not isinstance(value, (list, tuple)) or len(value) != size:
-            return f"must be a list of {size} numbers, got {kind(value)}"
+            problems.append((name, f"must be a list of {size} numbers, got {kind(value)}"))
+            return self.default
         for index, item in enumerate(value):
-            problem = NUMBER._number(item, name, problems, overriding)
+            problem = NUMBER.problem(item, overriding)
             if problem:
                 problems.append((f"{name}[{index}]", problem))
-                return ""
-        return None
+                return self.default
+        return tuple(float(v) for v in value)
 
 
 NUMBER = Field("", "number")

@@ -6,24 +6,20 @@ message naming the file, the field and the problem; nothing is written).
 from __future__ import annotations
 
 import math
-import os
-import shutil
 import signal
 import sys
-import tempfile
-from contextlib import contextmanager
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator, Optional
+from typing import Optional
 
 import click
 from rich.console import Console
 from rich.table import Table
 
-from snakeplan import export as export_module
+import snakeplan.export as export_module
+from snakeplan.atomic_files import OutputError, staged_folder, write_text_atomic
 from snakeplan.cli_progress import planning_progress, report_progress
-from snakeplan.output_files import PLAN_FILES, REPORT_FILES
-from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
+from snakeplan.output_files import REPORT_FILES
+from snakeplan.plan_io import PlanFileError, read_plan
 from snakeplan.run_info import current_run
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
@@ -52,55 +48,6 @@ def _err() -> Console:
 def main() -> None:
     """Obstacle-avoiding paths and joint commands for snake-arm manipulators entering a tank
     through a hole in its floor."""
-
-
-# --------------------------------------------------------------------------------------
-# Output directories: everything is built in a temporary directory next to DIR and moved in
-# only when complete, so an error leaves no partial output.
-
-
-# Every file a command may write into --out (output_files): after a run, those it did not write
-# this time are removed, so the folder never mixes this run's plan.json with an older report.html.
-
-
-@dataclass
-class StagedOutput:
-    """The staging folder and, once moved into place, the names written this run."""
-    path: Path
-    written: list[str] = field(default_factory=list)
-
-
-@contextmanager
-def _staging(out_dir: Path, owned: tuple[str, ...] = ()) -> Iterator[StagedOutput]:
-    """Files in ``owned`` that are in ``out_dir`` but were not written this run are removed
-    once the run's files are in place; other files in ``out_dir`` are left alone."""
-    if out_dir.exists() and not out_dir.is_dir():
-        raise BadInput(f"--out {out_dir}: exists and is not a directory")
-    anchor = out_dir.resolve().parent
-    while not anchor.exists():  # missing parents are created only when the output is complete
-        anchor = anchor.parent
-    if not anchor.is_dir():
-        raise BadInput(f"--out {out_dir}: {anchor} is not a directory")
-    try:
-        staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".partial", dir=anchor))
-    except OSError as error:
-        raise BadInput(f"--out {out_dir}: cannot write in {anchor}: {error.strerror}") from None
-    output = StagedOutput(staging)
-    try:
-        yield output
-        out_dir.mkdir(parents=True, exist_ok=True)
-        for item in sorted(staging.rglob("*")):
-            target = out_dir / item.relative_to(staging)
-            if item.is_dir():
-                target.mkdir(exist_ok=True)
-            else:
-                os.replace(item, target)
-                output.written.append(str(item.relative_to(staging)))
-        for name in owned:
-            if name not in output.written and (out_dir / name).is_file():
-                (out_dir / name).unlink()
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
 
 
 def _build_report(plan: dict, out_dir: Path, err: Console, quiet: bool, thin_margin: float) -> list[Path]:
@@ -142,7 +89,7 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     """Plan SCENARIO (a built-in name, see `snakeplan scenarios`, or a TOML file) and write the
     results into --out. Exits 1 if no feasible path was found (the best attempt is still
     written), 2 on bad input."""
-    from snakeplan import verify as verify_module
+    from snakeplan.pipeline import plan_verify_write
     from snakeplan.planning import plan as run_plan
 
     overrides = {k: v for k, v in (("seed", seed), ("threads", threads), ("stop", stop), ("swarm_size", swarm_size),
@@ -164,28 +111,25 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             raise KeyboardInterrupt
         stop_requested["flag"] = True
 
-    with _staging(out_dir, PLAN_FILES + REPORT_FILES) as staged:
-        staging = staged.path
+    def run():
         previous = signal.signal(signal.SIGINT, on_interrupt) if _main_thread() else None
         try:
-            result = _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
+            return _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
         except (ScenarioError, ValueError) as error:
             raise BadInput(str(error)) from None
         finally:
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
-        plan = result.to_dict()
-        plan["run"] = current_run(scenario, _command_words(click.get_current_context())).run_section()
-        if stop_requested["flag"]:
-            plan["metrics"]["stopped_by_user"] = True
-        report = verify_module.verify_plan(plan)
-        plan["metrics"]["verified"] = report.passed
-        write_plan(plan, staging / "plan.json")
-        export_module.write_trajectory(export_module.trajectory(plan), staging / "trajectory.csv", "csv")
-        if not no_report:
-            _build_report(plan, staging, err, quiet, thin_margin)
 
-    _print_summary(out, plan, report, out_dir, staged.written)
+    provenance = current_run(scenario, _command_words(click.get_current_context())).run_section()
+    try:
+        draw = None if no_report else (lambda plan, folder: _build_report(plan, folder, err, quiet, thin_margin))
+        outcome = plan_verify_write(run, out_dir, draw=draw, stopped=lambda: stop_requested["flag"],
+                                    provenance=provenance)
+    except OutputError as error:
+        raise BadInput(str(error)) from None
+    plan, report = outcome.plan, outcome.verification
+    _print_summary(out, plan, report, out_dir, sorted(path.name for path in outcome.written))
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
 
@@ -307,12 +251,15 @@ def report_command(plan_file: Path, out_dir: Path, quiet: bool, thin_margin: flo
     """Rebuild the figures, the animation and report.html of a plan (plan.json and
     trajectory.csv in --out are left as they are)."""
     plan = _read(plan_file)
-    with _staging(out_dir, REPORT_FILES) as staged:
-        try:
-            _build_report(plan, staged.path, _err(), quiet, thin_margin)
-        except ValueError as error:
-            raise BadInput(f"{plan_file}: {error}") from None
-    click.echo(f"wrote {len(staged.written)} files into {out_dir}/: " + ", ".join(staged.written))
+    try:
+        with staged_folder(out_dir, replaces=REPORT_FILES) as staging:
+            try:
+                written = sorted(path.name for path in _build_report(plan, staging, _err(), quiet, thin_margin))
+            except ValueError as error:
+                raise BadInput(f"{plan_file}: {error}") from None
+    except OutputError as error:
+        raise BadInput(str(error)) from None
+    click.echo(f"wrote {len(written)} files into {out_dir}/: " + ", ".join(written))
 
 
 @main.command("verify")
@@ -365,12 +312,12 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
         raise BadInput(f"--out {out_file}: is a directory")
     if not out_file.resolve().parent.is_dir():
         raise BadInput(f"--out {out_file}: the directory does not exist")
-    atomic_write_text(out_file, text)
+    write_text_atomic(out_file, text)
     click.echo(f"wrote {len(traj.time)} rows at {traj.period:g} s to {out_file}", err=True)
 
 
 def _register_extensions() -> None:
-    from snakeplan.coverage.cli_commands import register_commands  # snakeplan coverage / sweep
+    from snakeplan.reach.cli_commands import register_commands  # snakeplan coverage / sweep
 
     register_commands(main)
 

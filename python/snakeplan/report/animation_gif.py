@@ -10,10 +10,11 @@ import numpy as np
 from matplotlib.animation import PillowWriter
 from PIL import Image, ImageChops
 
-from snakeplan.report import scene3d, style
-from snakeplan.report.atomic_files import atomic_target
-from snakeplan.report.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
+from snakeplan import figure_style as style
+from snakeplan.report import scene3d
+from snakeplan.atomic_files import atomic_target
+from snakeplan.figure_output import new_figure
+from snakeplan.plan_view import PlanView
 
 
 def canvas_image(figure, crop: Optional[tuple[int, int, int, int]] = None) -> Image.Image:

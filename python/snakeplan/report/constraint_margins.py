@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import Optional
 
 from snakeplan.report.critical_instants import format_length
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 DEFAULT_THIN_FRACTION = 0.05
 

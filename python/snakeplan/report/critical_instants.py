@@ -10,7 +10,7 @@ from typing import Optional
 import numpy as np
 
 from snakeplan import replay
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 @dataclass(frozen=True)

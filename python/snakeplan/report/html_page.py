@@ -10,9 +10,9 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from snakeplan.plan_view import PlanView
 from snakeplan.report.constraint_margins import ConstraintRow
 from snakeplan.report.metric_labels import label_of
-from snakeplan.report.plan_view import PlanView
 from snakeplan.run_info import RunInfo
 
 CSS = """

@@ -18,10 +18,10 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from snakeplan.report import style
+from snakeplan import figure_style as style
 from snakeplan.report.critical_instants import CriticalInstant, arm_at, critical_instants
 from snakeplan.report.obstacle_meshes import world_polygons
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT, curve_points, mesh_resolution
 
 DIV_ID = "scene3d"

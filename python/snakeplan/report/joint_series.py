@@ -8,7 +8,7 @@ from matplotlib import colormaps
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import BoundaryNorm, ListedColormap
 
-from snakeplan.report import style
+from snakeplan import figure_style as style
 
 
 JOINT_CMAP_END = 0.8  # viridis beyond this is a pale yellow that fades on white

@@ -10,10 +10,11 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from snakeplan.report import projection2d, scene3d, style
+from snakeplan import figure_style as style
+from snakeplan.figure_output import new_figure
+from snakeplan.plan_view import PlanView
+from snakeplan.report import projection2d, scene3d
 from snakeplan.report.critical_instants import CriticalInstant, critical_instants
-from snakeplan.report.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
 
 
 @dataclass(frozen=True)

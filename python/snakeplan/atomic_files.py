@@ -8,7 +8,7 @@ import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Iterator, Union
+from typing import Iterator, Sequence, Union
 
 PathLike = Union[str, Path]
 
@@ -48,9 +48,11 @@ def write_text_atomic(path: PathLike, text: str) -> Path:
 
 
 @contextlib.contextmanager
-def staged_folder(out_dir: Path) -> Iterator[Path]:
+def staged_folder(out_dir: Path, replaces: Sequence[str] = ()) -> Iterator[Path]:
     """Yields an empty staging folder next to ``out_dir``; on success its files are moved into
-    ``out_dir`` (created with its parents only then), on error nothing is written."""
+    ``out_dir`` (created with its parents only then), on error nothing is written. Then the
+    files named in ``replaces`` that this run did not write are removed from ``out_dir`` (an
+    older run's outputs never sit next to this run's); other files are left alone."""
     if out_dir.exists() and not out_dir.is_dir():
         raise OutputError(f"--out {out_dir}: exists and is not a directory")
     anchor = out_dir.resolve().parent
@@ -62,6 +64,7 @@ def staged_folder(out_dir: Path) -> Iterator[Path]:
         staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".partial", dir=anchor))
     except OSError as error:
         raise OutputError(f"--out {out_dir}: cannot write in {anchor}: {error.strerror}") from None
+    moved: set[str] = set()
     try:
         yield staging
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -71,5 +74,9 @@ def staged_folder(out_dir: Path) -> Iterator[Path]:
                 target.mkdir(exist_ok=True)
             else:
                 os.replace(item, target)
+                moved.add(str(item.relative_to(staging)))
+        for name in replaces:
+            if name not in moved and (out_dir / name).is_file():
+                (out_dir / name).unlink()
     finally:
         shutil.rmtree(staging, ignore_errors=True)

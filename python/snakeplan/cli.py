@@ -13,12 +13,14 @@ from typing import Optional
 
 import click
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 import snakeplan.export as export_module
 from snakeplan.atomic_files import OutputError, staged_folder, write_text_atomic
+from snakeplan.cli_progress import planning_progress, report_progress
+from snakeplan.output_files import REPORT_FILES
 from snakeplan.plan_io import PlanFileError, read_plan
+from snakeplan.run_info import current_run
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -48,10 +50,18 @@ def main() -> None:
     through a hole in its floor."""
 
 
-def _build_report(plan: dict, out_dir: Path) -> list[Path]:
-    from snakeplan.pipeline import draw_report
+def _build_report(plan: dict, out_dir: Path, err: Console, quiet: bool, thin_margin: float) -> list[Path]:
+    from snakeplan.report import build_report
+    from snakeplan.report.builder import ReportOptions
 
-    return draw_report(plan, out_dir)
+    with report_progress(err, quiet) as progress:
+        return build_report(plan, out_dir, ReportOptions(thin_fraction=thin_margin), progress)
+
+
+def _thin_margin_option(function):
+    return click.option("--thin-margin", type=click.FloatRange(min=0.0, max=1.0), default=0.05, show_default=True,
+                        help="Flag a constraint margin in the report when it is below this fraction of its scale "
+                             "(θmax, the link diameter, the feed limit).")(function)
 
 
 # --------------------------------------------------------------------------------------
@@ -71,10 +81,11 @@ def _build_report(plan: dict, out_dir: Path) -> list[Path]:
 @click.option("--theta-max", "theta_max_deg", type=float, help="Bend limit in degrees (overrides the scenario).")
 @click.option("--links", "num_links", type=click.IntRange(min=1), help="Number of modules (overrides the scenario).")
 @click.option("--no-report", is_flag=True, help="Skip the figures, the animation and report.html.")
-@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bars.")
+@_thin_margin_option
 def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Optional[int], stop: Optional[str],
                  swarm_size: Optional[int], iterations: Optional[int], theta_max_deg: Optional[float],
-                 num_links: Optional[int], no_report: bool, quiet: bool) -> None:
+                 num_links: Optional[int], no_report: bool, quiet: bool, thin_margin: float) -> None:
     """Plan SCENARIO (a built-in name, see `snakeplan scenarios`, or a TOML file) and write the
     results into --out. Exits 1 if no feasible path was found (the best attempt is still
     written), 2 on bad input."""
@@ -110,15 +121,38 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
 
+    provenance = current_run(scenario, _command_words(click.get_current_context())).run_section()
     try:
-        draw = None if no_report else (lambda plan, folder: _build_report(plan, folder))
-        outcome = plan_verify_write(run, out_dir, draw=draw, stopped=lambda: stop_requested["flag"])
+        draw = None if no_report else (lambda plan, folder: _build_report(plan, folder, err, quiet, thin_margin))
+        outcome = plan_verify_write(run, out_dir, draw=draw, stopped=lambda: stop_requested["flag"],
+                                    provenance=provenance)
     except OutputError as error:
         raise BadInput(str(error)) from None
     plan, report = outcome.plan, outcome.verification
-    _print_summary(out, plan, report, out_dir)
+    _print_summary(out, plan, report, out_dir, sorted(path.name for path in outcome.written))
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
+
+
+def _command_words(ctx: click.Context) -> list[str]:
+    """The command as given on the command line (arguments, then the options set there, in
+    their declared order), the same under a test runner as in a shell."""
+    from click.core import ParameterSource
+
+    arguments, options = [], []
+    for param in ctx.command.params:
+        if ctx.get_parameter_source(param.name) != ParameterSource.COMMANDLINE:
+            continue
+        value = ctx.params[param.name]
+        if isinstance(param, click.Argument):
+            arguments.append(str(value))
+            continue
+        flag = max(param.opts, key=len)
+        if getattr(param, "is_flag", False):
+            options += [flag] if value else []
+        else:
+            options += [flag, str(value)]
+    return ["snakeplan", ctx.info_name or ctx.command.name or "", *arguments, *options]
 
 
 def _main_thread() -> bool:
@@ -130,9 +164,7 @@ def _main_thread() -> bool:
 def _plan_with_progress(run_plan, scenario, err: Console, quiet: bool, stop_requested: dict):
     if quiet:
         return run_plan(scenario, progress=lambda p: not stop_requested["flag"])
-    columns = (TextColumn("[bold]planning[/]"), BarColumn(bar_width=20), MofNCompleteColumn(), TimeElapsedColumn(),
-               TextColumn("{task.fields[status]}"))
-    with Progress(*columns, console=err, transient=False) as bar:
+    with planning_progress(err) as bar:
         task = bar.add_task("plan", total=None, status="")
 
         def progress(p) -> bool:
@@ -143,7 +175,7 @@ def _plan_with_progress(run_plan, scenario, err: Console, quiet: bool, stop_requ
 
         result = run_plan(scenario, progress=progress)
         m = result.metrics
-        bar.update(task, completed=m["iterations"],
+        bar.update(task, total=m["iterations"], completed=m["iterations"],
                    status=f"J {m['max_theta_deg']:.2f}° (dense re-check), stopped: {m['stop_reason']}")
     return result
 
@@ -152,14 +184,15 @@ def _fmt_time(value) -> str:
     return "never" if value is None else f"{value * 1000:.1f} ms" if value < 1 else f"{value:.2f} s"
 
 
-def _print_summary(out: Console, plan: dict, report, out_dir: Path) -> None:
+def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: list[str]) -> None:
     m = plan["metrics"]
     theta_max = plan["manipulator"]["theta_max_deg"]
     table = Table(title=f"snakeplan: {plan['scenario']['name']}", show_header=False)
     table.add_column("metric", style="bold")
     table.add_column("value")
     table.add_row("feasible", "[green]yes[/]" if m["feasible"] else f"[red]no[/] ({m.get('reason') or 'see metrics'})")
-    table.add_row("max theta vs theta_max", f"{m['max_theta_deg']:.3f} deg / {theta_max:g} deg")
+    table.add_row("max theta vs theta_max", f"{m['max_theta_deg']:.3f} deg / {theta_max:g} deg "
+                  f"(margin {theta_max - m['max_theta_deg']:.2f} deg)")
     clearance = m.get("min_clearance")
     table.add_row("min clearance", "no obstacles" if clearance is None else f"{clearance:.4f} {plan['scenario'].get('units', '')}")
     table.add_row("evaluations", f"{m.get('evaluations', 0)} (+{m.get('dense_evaluations', 0)} dense)")
@@ -170,8 +203,7 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path) -> None:
     if m.get("stopped_by_user"):
         table.add_row("note", "stopped by the user (Ctrl-C): the best path so far")
     out.print(table)
-    out.print(f"wrote {out_dir}/: plan.json, trajectory.csv" + ("" if not (out_dir / "report.html").exists()
-                                                              else ", figures, motion.gif, report.html"))
+    out.print(f"wrote {out_dir}/: " + ", ".join(written))
 
 
 # --------------------------------------------------------------------------------------
@@ -213,18 +245,21 @@ def _read(plan_file: Path) -> dict:
 @main.command("report")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
 @click.option("--out", "out_dir", required=True, type=click.Path(path_type=Path), help="Directory for the figures and report.html.")
-def report_command(plan_file: Path, out_dir: Path) -> None:
-    """Rebuild the figures, the animation and report.html of a plan."""
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@_thin_margin_option
+def report_command(plan_file: Path, out_dir: Path, quiet: bool, thin_margin: float) -> None:
+    """Rebuild the figures, the animation and report.html of a plan (plan.json and
+    trajectory.csv in --out are left as they are)."""
     plan = _read(plan_file)
     try:
-        with staged_folder(out_dir) as staging:
+        with staged_folder(out_dir, replaces=REPORT_FILES) as staging:
             try:
-                written = _build_report(plan, staging)
+                written = sorted(path.name for path in _build_report(plan, staging, _err(), quiet, thin_margin))
             except ValueError as error:
                 raise BadInput(f"{plan_file}: {error}") from None
     except OutputError as error:
         raise BadInput(str(error)) from None
-    click.echo(f"wrote {len(written)} files into {out_dir}/")
+    click.echo(f"wrote {len(written)} files into {out_dir}/: " + ", ".join(written))
 
 
 @main.command("verify")

@@ -7,6 +7,7 @@ from typing import Any, Callable, Optional
 
 from snakeplan.atomic_files import staged_folder
 from snakeplan.export import trajectory, write_trajectory
+from snakeplan.output_files import PLAN_FILES, REPORT_FILES
 from snakeplan.plan_io import write_plan
 from snakeplan.planning import PlanResult
 from snakeplan.verify import VerifyReport, verify_plan
@@ -19,9 +20,13 @@ class PipelineOutcome:
     written: list[Path]               # inside the staging folder, moved into out_dir since
 
 
-def verified_plan(result: PlanResult, stopped_by_user: bool = False) -> tuple[dict[str, Any], VerifyReport]:
-    """The plan.json dict of ``result``, re-checked by ``verify`` (``metrics.verified``)."""
+def verified_plan(result: PlanResult, stopped_by_user: bool = False,
+                  run: Optional[dict[str, Any]] = None) -> tuple[dict[str, Any], VerifyReport]:
+    """The plan.json dict of ``result``, re-checked by ``verify`` (``metrics.verified``), with
+    ``run`` (how it was made: ``created``, ``command``) when given."""
     plan = result.to_dict()
+    if run is not None:
+        plan["run"] = dict(run)
     if stopped_by_user:
         plan["metrics"]["stopped_by_user"] = True
     verification = verify_plan(plan)
@@ -49,10 +54,13 @@ def write_outputs(plan: dict[str, Any], folder: Path, draw: Optional[Draw] = dra
 
 
 def plan_verify_write(run: Callable[[], PlanResult], out_dir: Path, *, draw: Optional[Draw] = draw_report,
-                      stopped: Callable[[], bool] = lambda: False) -> PipelineOutcome:
+                      stopped: Callable[[], bool] = lambda: False,
+                      provenance: Optional[dict[str, Any]] = None) -> PipelineOutcome:
     """Runs ``run`` (a plan), verifies it and writes every output into ``out_dir``, all built
-    in a staging folder first so an error leaves no partial output."""
-    with staged_folder(out_dir) as staging:
-        plan, verification = verified_plan(run(), stopped())
+    in a staging folder first so an error leaves no partial output. ``out_dir`` then holds
+    exactly this run's outputs: a plan.json, report.html, ... of an older run that this one
+    did not write (e.g. without ``draw``) is removed."""
+    with staged_folder(out_dir, replaces=PLAN_FILES + REPORT_FILES) as staging:
+        plan, verification = verified_plan(run(), stopped(), provenance)
         written = write_outputs(plan, staging, draw)
     return PipelineOutcome(plan, verification, written)

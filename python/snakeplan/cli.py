@@ -22,6 +22,7 @@ from rich.table import Table
 
 from snakeplan import export as export_module
 from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
+from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -241,10 +242,14 @@ def scenarios_command(show: Optional[str]) -> None:
 
 
 def _read(plan_file: Path) -> dict:
+    from snakeplan.plan_values import PlanValueError, check_plan_values
+
     try:
-        return read_plan(plan_file)
-    except PlanFileError as error:
-        raise BadInput(str(error)) from None
+        plan = read_plan(plan_file)
+        check_plan_values(plan)
+        return plan
+    except (PlanFileError, PlanValueError) as error:
+        raise BadInput(f"{plan_file}: {error}" if isinstance(error, PlanValueError) else str(error)) from None
 
 
 @main.command("report")
@@ -273,6 +278,8 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
     plan = _read(plan_file)
     try:
         report = verify_plan(plan, substeps)
+    except SizeError as error:
+        raise BadInput(f"--{error}") from None
     except (KeyError, TypeError, ValueError, IndexError) as error:
         raise BadInput(f"{plan_file}: cannot be checked: {error}") from None
     table = Table(title=f"verify {plan_file} ({report.num_poses} poses, {report.substeps} per portion)")
@@ -301,6 +308,8 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
         raise BadInput(f"--period: must be a finite number > 0, got {period}")
     try:
         traj = export_module.trajectory(plan, period)
+    except SizeError as error:
+        raise BadInput(f"--{error}") from None
     except ValueError as error:
         raise BadInput(f"{plan_file}: {error}") from None
     text = export_module.trajectory_text(traj, fmt)

@@ -21,6 +21,7 @@ import numpy as np
 
 from snakeplan import replay
 from snakeplan.plan_io import atomic_write_text
+from snakeplan.sizes import MAX_TRAJECTORY_ROWS, check_count
 
 FORMATS = ("csv", "json")
 TRAJECTORY_FORMAT = "snakeplan.trajectory"
@@ -66,7 +67,8 @@ def trajectory(plan: Mapping[str, Any], period: Optional[float] = None) -> Traje
     arc = replay.cumulative_arc(points)
     at_stops = arc[np.asarray(plan["path"]["stops"], dtype=int)]
     duration = (len(at_stops) - 1) * plan_period
-    rows = int(math.ceil(duration / period - 1e-9)) + 1
+    rows = check_count("period", math.ceil(duration / period - 1e-9) + 1, MAX_TRAJECTORY_ROWS,
+                       f"trajectory rows at {period:g} s over {duration:g} s")
     time = np.arange(rows) * period
     tips = np.interp(np.minimum(time, duration) / plan_period, np.arange(len(at_stops)), at_stops)
     joints, bases = replay.replay(points, tips, n, l)

@@ -122,10 +122,56 @@ def tip_arcs(arc: np.ndarray, stops: np.ndarray, substeps: int) -> np.ndarray:
 
 
 def replay(points: np.ndarray, tips: np.ndarray, num_links: int, link_length: float) -> tuple[np.ndarray, np.ndarray]:
-    """Joints (P, n + 1, 3) and base arc positions (P,) for tip arc positions ``tips`` (P,)."""
+    """Joints (P, n + 1, 3) and base arc positions (P,) for tip arc positions ``tips`` (P,):
+    ``place_arm`` for every pose at once (the same steps, vectorised over the poses), so the
+    cost is O(P x n) numpy element operations. Raises ValueError as ``place_arm`` does."""
+    points = np.asarray(points, dtype=float)
     arc = cumulative_arc(points)
-    joints = np.empty((len(tips), num_links + 1, 3))
-    bases = np.empty(len(tips))
-    for k, s in enumerate(tips):
-        joints[k], bases[k] = place_arm(points, arc, float(s), num_links, link_length)
+    tips = np.clip(np.asarray(tips, dtype=float).reshape(-1), 0.0, arc[-1])
+    poses = len(tips)
+    j = np.clip(np.searchsorted(arc, tips, side="right") - 1, 0, len(points) - 2)
+    length = arc[j + 1] - arc[j]
+    limit = np.clip(np.where(length > 0, (tips - arc[j]) / np.where(length > 0, length, 1.0), 1.0), 0.0, 1.0)
+    current = points[j] + limit[:, None] * (points[j + 1] - points[j])
+    joints = np.empty((poses, num_links + 1, 3))
+    joints[:, num_links] = current
+    bases = np.zeros(poses)
+    square = float(link_length) ** 2
+    current_arc = tips.copy()
+    for i in range(num_links - 1, -1, -1):
+        # The joint is at chord distance l behind `current`, so at arc distance >= l: pieces
+        # wholly within arc l of it hold no root and are skipped (one piece of slack for rounding).
+        jump = np.searchsorted(arc, current_arc - link_length, side="right")
+        skip = jump < j
+        j[skip], limit[skip] = jump[skip], 1.0
+        open_ = np.arange(poses)
+        while len(open_):
+            if (j[open_] < 0).any():
+                raise ValueError("the polyline behind the tip is shorter than the arm")
+            js = j[open_]
+            a, w = points[js], points[js + 1] - points[js]
+            d = a - current[open_]
+            ww = np.einsum("pi,pi->p", w, w)
+            half_b = np.einsum("pi,pi->p", w, d)
+            disc = half_b * half_b - ww * (np.einsum("pi,pi->p", d, d) - square)
+            usable = (ww > 0) & (disc >= 0)
+            root_disc = np.sqrt(np.where(usable, disc, 0.0))
+            safe = np.where(usable, ww, 1.0)
+            lim = limit[open_]
+            low, high = (-half_b - root_disc) / safe, (-half_b + root_disc) / safe
+            low_ok = usable & (low >= -1e-12) & (low <= lim + 1e-12)
+            high_ok = usable & (high >= -1e-12) & (high <= lim + 1e-12)
+            found = low_ok | high_ok
+            root = np.clip(np.where(high_ok, high, low), 0.0, lim)
+            hit = open_[found]
+            r = root[found]
+            current[hit] = a[found] + r[:, None] * w[found]
+            joints[hit, i] = current[hit]
+            limit[hit] = r
+            bases[hit] = arc[js[found]] + r * (arc[js[found] + 1] - arc[js[found]])
+            current_arc[hit] = bases[hit]
+            miss = open_[~found]
+            j[miss] -= 1
+            limit[miss] = 1.0
+            open_ = miss
     return joints, bases

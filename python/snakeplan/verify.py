@@ -16,6 +16,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from snakeplan import replay, shapes
+from snakeplan.plan_values import check_plan_values
+from snakeplan.polyline_distance import distance_to_polyline
+from snakeplan.sizes import MAX_JOINT_POSITIONS, check_count
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -46,7 +49,17 @@ class VerifyReport:
 
 
 def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyReport:
-    """All checks of a plan dict (as read by ``plan_io.read_plan``)."""
+    """All checks of a plan dict (as read by ``plan_io.read_plan``). Raises ``PlanValueError``
+    (a ValueError naming the field) for a plan that is not well formed, and ``SizeError`` if
+    ``substeps`` asks for a replay that cannot fit."""
+    if len(plan["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate
+        reason = plan.get("metrics", {}).get("reason") or "the plan holds no motion"
+        return VerifyReport((Check("motion", False, f"nothing to check: {reason}"),), substeps or 0, 0,
+                            float("nan"), float("nan"))
+    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer))
+                                 or substeps < 1):
+        raise ValueError(f"substeps: must be an integer >= 1, got {substeps!r}")
+    check_plan_values(plan)
     arm = plan["manipulator"]
     n, l, d = int(arm["num_links"]), float(arm["link_length"]), float(arm["diameter"])
     theta_max = float(arm["theta_max_deg"])
@@ -67,7 +80,7 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     error = float(np.abs(lengths - l).max())
     checks.append(Check("link lengths", error <= tol, f"largest |link - l| = {error:.3g} (tolerance {tol:.1g})"))
 
-    off_path = _distance_to_polyline(joints.reshape(-1, 3), points)
+    off_path = distance_to_polyline(joints.reshape(-1, 3), points)
     worst = int(np.argmax(off_path))
     checks.append(Check("joints on the path", off_path[worst] <= tol,
                         f"largest distance of a joint from the guide polyline = {off_path[worst]:.3g} "
@@ -93,7 +106,9 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(_segments_check(plan, tol))
 
     # --- the dense replay ----------------------------------------------------------------
-    substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    substeps = int(substeps) if substeps else max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    check_count("substeps", ((len(stops) - 1) * substeps + 1) * (n + 1), MAX_JOINT_POSITIONS,
+                "joint positions in the dense replay")
     tips = replay.tip_arcs(arc, stops, substeps)
     try:
         dense, dense_bases = replay.replay(points, tips, n, l)
@@ -124,15 +139,6 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(Check("feed limit", rise <= feed_limit + tol, f"largest base rise {rise:.3f} vs feed limit {feed_limit:g}"))
 
     return VerifyReport(tuple(checks), substeps, len(dense), max_theta, clearance)
-
-
-def _distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
-    best = np.full(len(query), np.inf)
-    for start in range(0, len(points) - 1, 256):
-        b = points[start + 1:start + 257]
-        a = points[start:start + len(b)]
-        best = np.minimum(best, shapes.point_segment_distance(query[:, None, :], a[None], b[None]).min(axis=1))
-    return best
 
 
 def _targets_check(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> Check:
@@ -168,15 +174,19 @@ def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: floa
     obstacles, and where: (pose, link, obstacle id)."""
     a, b = joints[:, :-1], joints[:, 1:]
     best, where = np.inf, None
+    links = _LinkIndex.of(a, b) if obstacles else None
     for obstacle in obstacles:
         kind = obstacle["type"]
+        center = np.asarray(obstacle["center"], dtype=float)
         if kind == "sphere":
-            distance = shapes.point_segment_distance(np.asarray(obstacle["center"], float), a, b) - obstacle["radius"]
+            distance = _pruned(a, b, links, center, obstacle["radius"], obstacle["radius"],
+                               lambda pa, pb: shapes.point_segment_distance(center, pa, pb) - obstacle["radius"])
         elif kind == "capsule":
             rotation = shapes.rotation_of(obstacle)
             axis = rotation[:, 2] * 0.5 * obstacle["length"]
-            center = np.asarray(obstacle["center"], dtype=float)
-            distance = shapes.segment_segment_distance(a, b, center - axis, center + axis) - obstacle["radius"]
+            distance = _pruned(a, b, links, center, obstacle["radius"] + 0.5 * obstacle["length"], obstacle["radius"],
+                               lambda pa, pb: shapes.segment_segment_distance(pa, pb, center - axis, center + axis)
+                               - obstacle["radius"])
         elif kind in ("box", "mesh"):
             distance = _near_only(a, b, obstacle, envelope, link_length,
                                   lambda pa, pb: shapes.segment_signed_distance(pa, pb, obstacle))
@@ -187,6 +197,36 @@ def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: floa
         if distance[index] < best:
             best, where = float(distance[index]), (int(index[0]), int(index[1]), obstacle["id"])
     return best, where
+
+
+def _pruned(a: np.ndarray, b: np.ndarray, links: "_LinkIndex", center: np.ndarray, reach: float, inner: float,
+            exact) -> np.ndarray:
+    """``exact`` (link-to-shape distance) for the links that may hold the minimum and +inf for
+    the rest, so the minimum and where it is are exact. For a shape within ``reach`` of
+    ``center`` with a point within ``inner`` of it, |midpoint - center| - half link - reach is a
+    lower bound of every link's distance and |midpoint - center| - inner an upper bound: only
+    the links whose midpoints are within (smallest upper bound + inner) + longest half link +
+    reach of the centre can hold the minimum (a k-d tree of the midpoints finds them)."""
+    nearest, _ = links.tree.query(center)
+    candidates = links.tree.query_ball_point(center, nearest + links.longest_half + reach)
+    distance = np.full(a.shape[:-1], np.inf)
+    index = np.unravel_index(np.asarray(candidates, dtype=np.int64), distance.shape)
+    distance[index] = exact(a[index], b[index])
+    return distance
+
+
+@dataclass(frozen=True)
+class _LinkIndex:
+    """A k-d tree of the link midpoints of every pose (flattened), built once per check."""
+
+    tree: Any
+    longest_half: float
+
+    @staticmethod
+    def of(a: np.ndarray, b: np.ndarray) -> "_LinkIndex":
+        from scipy.spatial import cKDTree
+
+        return _LinkIndex(cKDTree((0.5 * (a + b)).reshape(-1, 3)), 0.5 * float(np.linalg.norm(b - a, axis=-1).max()))
 
 
 def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float, exact) -> np.ndarray:

@@ -1,0 +1,133 @@
+"""The values of a plan.json that ``verify`` and ``export`` read, each checked before use.
+
+``plan_io.check_plan`` checks the structure (sections, keys, shapes); this checks every number
+the verifier relies on: finite, in range, integers where indices are meant. A plan that fails is
+not a well-formed plan and is refused (``PlanValueError``, exit 2 on the command line) rather
+than checked: a NaN margin, a NaN obstacle centre or a negative diameter would otherwise turn a
+check into a silent pass.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+MAX_LINKS = 10_000  # also the cap of the scenario reader
+MAX_DENSE_SUBSTEPS = 10_000
+OBSTACLE_TYPES = ("sphere", "box", "cylinder", "capsule", "mesh")
+
+
+class PlanValueError(ValueError):
+    """Raised with ``not a well-formed plan: FIELD: PROBLEM``."""
+
+
+def _fail(field: str, problem: str) -> None:
+    raise PlanValueError(f"not a well-formed plan: {field}: {problem}")
+
+
+def _number(value: Any, field: str, test: Callable[[float], bool], wanted: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        _fail(field, f"must be a number {wanted}, got {value!r}")
+    number = float(value)
+    if not (math.isfinite(number) and test(number)):
+        _fail(field, f"must be a finite number {wanted}, got {value!r}")
+    return number
+
+
+def _integer(value: Any, field: str, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        _fail(field, f"must be an integer in [{low}, {high}], got {value!r}")
+    return value
+
+
+def _array(value: Any, field: str, shape_tail: tuple[int, ...] = (3,)) -> np.ndarray:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        _fail(field, "must be an array of numbers")
+    if array.ndim < len(shape_tail) or array.shape[-len(shape_tail):] != shape_tail:
+        _fail(field, f"must end in shape {shape_tail}, got {array.shape}")
+    if not np.isfinite(array).all():
+        _fail(field, "contains NaN or infinite values")
+    return array
+
+
+def positive(x: float) -> bool:
+    return x > 0
+
+
+def non_negative(x: float) -> bool:
+    return x >= 0
+
+
+def check_plan_values(plan: Mapping[str, Any]) -> None:
+    """Raises PlanValueError naming the first field that is not finite or not in range."""
+    arm = plan["manipulator"]
+    _integer(arm["num_links"], "manipulator.num_links", 1, MAX_LINKS)
+    _number(arm["link_length"], "manipulator.link_length", positive, "> 0")
+    _number(arm["diameter"], "manipulator.diameter", positive, "> 0")
+    _number(arm["theta_max_deg"], "manipulator.theta_max_deg", lambda x: 0 < x <= 180, "in (0, 180]")
+    _number(arm["feed_limit"], "manipulator.feed_limit", non_negative, ">= 0")
+    _number(plan["safety_margin"], "safety_margin", non_negative, ">= 0")
+
+    tank = plan["tank"]
+    low, high = _array(tank["min"], "tank.min"), _array(tank["max"], "tank.max")
+    if low.shape != (3,) or high.shape != (3,) or not (low < high).all():
+        _fail("tank.min", f"must be three numbers below tank.max, got {tank['min']!r} and {tank['max']!r}")
+    if _array(tank["entrance"], "tank.entrance").shape != (3,):
+        _fail("tank.entrance", "must be three numbers")
+    _number(tank["entrance_diameter"], "tank.entrance_diameter", positive, "> 0")
+    _number(tank["wall_clearance"], "tank.wall_clearance", non_negative, ">= 0")
+
+    path = plan["path"]
+    points = _array(path["points"], "path.points")
+    _integer(path["entrance_index"], "path.entrance_index", 0, len(points) - 1)
+    for k, stop in enumerate(path["stops"]):
+        _integer(stop, f"path.stops[{k}]", 0, len(points) - 1)
+
+    motion = plan["motion"]
+    _number(motion["period"], "motion.period", positive, "> 0")
+    for key in ("joints", "theta_deg", "phi_relative_deg", "phi_azimuth_deg", "base_s", "base_speed"):
+        values = np.asarray(motion[key], dtype=float)
+        if not np.isfinite(values).all():
+            _fail(f"motion.{key}", "contains NaN or infinite values")
+
+    _array(plan["targets"], "targets")
+    for k, segment in enumerate(plan["segments"]):
+        _array(segment, f"segments[{k}]")
+    dense = plan.get("metrics", {}).get("dense_substeps")
+    if dense is not None:
+        _integer(dense, "metrics.dense_substeps", 1, MAX_DENSE_SUBSTEPS)
+    for k, obstacle in enumerate(plan["obstacles"]):
+        _check_obstacle(obstacle, f"obstacles[{k}]")
+
+
+def _check_obstacle(obstacle: Mapping[str, Any], where: str) -> None:
+    kind = obstacle.get("type")
+    if kind not in OBSTACLE_TYPES:
+        _fail(f"{where}.type", f"must be one of {', '.join(OBSTACLE_TYPES)}, got {kind!r}")
+    if _array(obstacle["center"], f"{where}.center").shape != (3,):
+        _fail(f"{where}.center", "must be three numbers")
+    if obstacle.get("rotation") is not None:
+        rotation = _array(obstacle["rotation"], f"{where}.rotation", (3, 3))
+        if rotation.shape != (3, 3) or not np.allclose(rotation.T @ rotation, np.eye(3), atol=1e-6):
+            _fail(f"{where}.rotation", "must be a 3 x 3 rotation matrix")
+    if kind in ("sphere", "cylinder", "capsule"):
+        _number(obstacle.get("radius"), f"{where}.radius", positive, "> 0")
+    if kind in ("cylinder", "capsule"):
+        _number(obstacle.get("length"), f"{where}.length", positive if kind == "cylinder" else non_negative,
+                "> 0" if kind == "cylinder" else ">= 0")
+    if kind == "box":
+        half = _array(obstacle.get("half_extents"), f"{where}.half_extents")
+        if half.shape != (3,) or not (half > 0).all():
+            _fail(f"{where}.half_extents", "must be three numbers > 0")
+    if kind == "mesh":
+        vertices = _array(obstacle.get("vertices"), f"{where}.vertices")
+        try:
+            triangles = np.asarray(obstacle.get("triangles"), dtype=np.int64)
+        except (TypeError, ValueError, OverflowError):
+            _fail(f"{where}.triangles", "must be an array of vertex indices")
+        if (vertices.ndim != 2 or triangles.ndim != 2 or triangles.shape[1:] != (3,) or len(triangles) == 0
+                or triangles.min() < 0 or triangles.max() >= len(vertices)):
+            _fail(f"{where}.triangles", f"must be (k >= 1, 3) indices into the {len(vertices)} vertices")

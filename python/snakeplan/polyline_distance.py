@@ -1,0 +1,99 @@
+"""Exact distance from many points to a polyline, with a spatial index instead of all pairs.
+
+For a query point q, the distance to the nearest vertex dv is an upper bound of its distance to
+the polyline (vertices lie on it). A segment closer than dv has a point within dv of q, so its
+midpoint is within dv + (half its length) of q. Segments are grouped by length (each group at
+most a factor of two apart, a bounded number of groups), each group's midpoints go into a
+k-d tree, and only the segments of a group whose midpoints lie within dv + (the group's longest
+half length) are measured exactly. For points on or near the polyline (a well-formed plan) that
+is O(1) segments per point, so the whole cost is O(points log segments); far points cost more
+but stay exact.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from snakeplan.shapes import point_segment_distance
+
+_MAX_GROUPS = 12
+_PAIRS_PER_BATCH = 1 << 20
+_NEAREST = 8
+
+
+def distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Distance (Q,) from each of ``query`` (Q, 3) to the polyline through ``points`` (K >= 2, 3).
+    Rows of ``query`` with a non-finite coordinate get NaN; ``points`` must be finite."""
+    query = np.asarray(query, dtype=float).reshape(-1, 3)
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    result = np.full(len(query), np.nan)
+    finite = np.isfinite(query).all(axis=1)
+    if len(points) < 2 or not finite.any():
+        return result
+    q = query[finite]
+    best, _ = cKDTree(points).query(q)
+    a, b = points[:-1], points[1:]
+    half = 0.5 * np.linalg.norm(b - a, axis=1)
+    for members in _length_groups(half):
+        tree = cKDTree(0.5 * (a[members] + b[members]))
+        radius = best + half[members].max()
+        k = min(len(members), _NEAREST)
+        near, index = tree.query(q, k=k)
+        near, index = near.reshape(len(q), k), index.reshape(len(q), k)
+        rows, cols = np.nonzero(near <= radius[:, None])
+        _take_min(best, rows, members[index[rows, cols]], q, a, b)
+        # Rows whose k nearest midpoints are all within reach may have more: ask the tree.
+        more = np.flatnonzero(near[:, -1] <= radius) if k < len(members) else np.empty(0, dtype=np.int64)
+        if len(more) == 0:
+            continue
+        counts = tree.query_ball_point(q[more], radius[more], return_length=True)
+        for batch in _batches(counts):
+            rows = more[batch]
+            found = tree.query_ball_point(q[rows], radius[rows])
+            sizes = np.fromiter((len(f) for f in found), dtype=np.int64, count=len(found))
+            if sizes.sum():
+                segment = members[np.concatenate([np.asarray(f, dtype=np.int64) for f in found])]
+                _take_min(best, np.repeat(rows, sizes), segment, q, a, b)
+    result[finite] = best
+    return result
+
+
+def _take_min(best: np.ndarray, owner: np.ndarray, segment: np.ndarray, q: np.ndarray, a: np.ndarray,
+              b: np.ndarray) -> None:
+    if len(owner):
+        np.minimum.at(best, owner, point_segment_distance(q[owner], a[segment], b[segment]))
+
+
+def _length_groups(half: np.ndarray) -> list[np.ndarray]:
+    """Indices of the non-degenerate segments, grouped so a group's lengths are close (zero-length
+    segments are vertices, already counted)."""
+    useful = np.flatnonzero(half > 0)
+    if len(useful) == 0:
+        return []
+    level = np.floor(np.log2(half[useful])).astype(np.int64)
+    low, high = int(level.min()), int(level.max())
+    width = max(1, -(-(high - low + 1) // _MAX_GROUPS))
+    group = (level - low) // width
+    return [useful[group == g] for g in np.unique(group)]
+
+
+def _batches(counts: np.ndarray) -> list[np.ndarray]:
+    """Query rows split so each batch has at most about _PAIRS_PER_BATCH candidate pairs."""
+    order = np.arange(len(counts))
+    if counts.sum() <= _PAIRS_PER_BATCH:
+        return [order]
+    cut = np.cumsum(counts) // _PAIRS_PER_BATCH
+    return [order[cut == c] for c in np.unique(cut)]
+
+
+def brute_force_distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The same distance by comparing every point with every segment (O(Q x K)): the reference
+    the indexed version is tested and benchmarked against."""
+    query = np.asarray(query, dtype=float).reshape(-1, 3)
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    best = np.full(len(query), np.inf)
+    for start in range(0, len(points) - 1, 256):
+        b = points[start + 1:start + 257]
+        a = points[start:start + len(b)]
+        best = np.minimum(best, point_segment_distance(query[:, None, :], a[None], b[None]).min(axis=1))
+    return best

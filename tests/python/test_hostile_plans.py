@@ -1,0 +1,123 @@
+"""Issue 13 cases 8, 9 and 12: a plan.json the verifier could be fooled by, or that asks for
+more than fits, is refused (exit 2, the field or option named, no traceback), never passed."""
+import copy
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from frontend_helpers import hand_plan
+from snakeplan import cli
+from snakeplan.plan_io import dumps_plan
+from snakeplan.plan_values import PlanValueError
+from snakeplan.sizes import SizeError
+from snakeplan.verify import verify_plan
+
+NAN = float("nan")
+
+
+@pytest.fixture(scope="module")
+def good_plan():
+    plan = json.loads(dumps_plan(hand_plan("paper-5.1")))
+    plan["obstacles"] = [o for o in plan["obstacles"] if o["id"] != 17]
+    assert verify_plan(plan).passed
+    return plan
+
+
+def _set(path, value):
+    def edit(plan):
+        *parents, last = path
+        node = plan
+        for key in parents:
+            node = node[key]
+        node[last] = value
+    return edit
+
+
+# (what is changed, the field the refusal must name)
+HOSTILE = [
+    (_set(["safety_margin"], NAN), "safety_margin"),
+    (_set(["safety_margin"], -100.0), "safety_margin"),
+    (_set(["manipulator", "diameter"], -100.0), "manipulator.diameter"),
+    (_set(["manipulator", "diameter"], NAN), "manipulator.diameter"),
+    (_set(["manipulator", "theta_max_deg"], 1e9), "manipulator.theta_max_deg"),
+    (_set(["manipulator", "theta_max_deg"], NAN), "manipulator.theta_max_deg"),
+    (_set(["manipulator", "link_length"], None), "manipulator.link_length"),
+    (_set(["manipulator", "feed_limit"], -1.0), "manipulator.feed_limit"),
+    (_set(["manipulator", "num_links"], True), "manipulator.num_links"),
+    (_set(["obstacles", 3, "center"], [NAN, 0.0, 0.0]), "obstacles[3].center"),
+    (_set(["obstacles", 3, "radius"], -1.0), "obstacles[3].radius"),
+    (_set(["obstacles", 3, "type"], "blob"), "obstacles[3].type"),
+    (_set(["targets", 0], [NAN, 30.0, 0.0]), "targets"),
+    (_set(["tank", "min"], [NAN, -40.0, 0.0]), "tank.min"),
+    (_set(["tank", "max"], [-100.0, 40.0, 30.0]), "tank.min"),
+    (_set(["tank", "entrance_diameter"], 0.0), "tank.entrance_diameter"),
+    (_set(["tank", "wall_clearance"], float("inf")), "tank.wall_clearance"),
+    (_set(["path", "entrance_index"], 10 ** 9), "path.entrance_index"),
+    (_set(["path", "entrance_index"], -1), "path.entrance_index"),
+    (_set(["motion", "period"], None), "motion.period"),
+    (_set(["motion", "period"], float("inf")), "motion.period"),
+    (_set(["motion", "base_s", 4], NAN), "motion.base_s"),
+    (_set(["metrics", "dense_substeps"], 10 ** 9), "metrics.dense_substeps"),
+]
+
+
+@pytest.mark.parametrize("edit, field", HOSTILE)
+def test_api_refuses_a_plan_that_is_not_well_formed(good_plan, edit, field):
+    plan = copy.deepcopy(good_plan)
+    edit(plan)
+    with pytest.raises(PlanValueError, match=f"not a well-formed plan: {field.replace('[', '.').replace(']', '.')}"):
+        verify_plan(plan)
+
+
+@pytest.mark.parametrize("edit, field", HOSTILE)
+def test_cli_verify_and_export_exit_2_naming_the_field(good_plan, edit, field, tmp_path):
+    plan = copy.deepcopy(good_plan)
+    edit(plan)
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(plan).replace("NaN", "NaN"))
+    for command in (["verify", str(path)], ["export", str(path), "--out", str(tmp_path / "t.csv")]):
+        result = CliRunner().invoke(cli.main, command)
+        assert result.exit_code == 2, (command, result.output)
+        assert field in result.output and "Traceback" not in result.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]
+
+
+@pytest.mark.parametrize("substeps", [10 ** 6, 10 ** 12])
+def test_a_dense_replay_that_cannot_fit_is_refused_before_allocating(good_plan, tmp_path, substeps):
+    with pytest.raises(SizeError, match="substeps"):
+        verify_plan(good_plan, substeps)
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(good_plan))
+    result = CliRunner().invoke(cli.main, ["verify", str(path), "--substeps", str(substeps)])
+    assert result.exit_code == 2 and "substeps" in result.output and "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("substeps", [0, -3, 2.5, True, "10"])
+def test_api_substeps_must_be_a_positive_integer(good_plan, substeps):
+    with pytest.raises(ValueError, match="substeps"):
+        verify_plan(good_plan, substeps)
+
+
+def test_an_empty_motion_is_a_failed_check_with_the_planners_reason(good_plan):
+    plan = copy.deepcopy(good_plan)
+    for key in ("joints", "theta_deg", "phi_relative_deg", "phi_azimuth_deg", "base_s", "base_speed"):
+        plan["motion"][key] = []
+    plan["path"]["stops"] = []
+    plan["metrics"]["reason"] = "the arm cannot reach the first target"
+    report = verify_plan(plan)
+    assert not report.passed and "cannot reach the first target" in report.failed[0].detail
+
+
+@pytest.mark.parametrize("period", ["1e-6", "1e-300"])
+def test_an_export_period_that_cannot_fit_is_refused_naming_the_option(good_plan, tmp_path, period):
+    from snakeplan.export import trajectory
+
+    with pytest.raises(SizeError, match="period"):
+        trajectory(good_plan, float(period))
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(good_plan))
+    result = CliRunner().invoke(cli.main, ["export", str(path), "--period", period, "--out", str(tmp_path / "t.csv")])
+    assert result.exit_code == 2 and "--period" in result.output and "Traceback" not in result.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]

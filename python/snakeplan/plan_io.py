@@ -14,6 +14,8 @@ from typing import Any, Union
 
 import numpy as np
 
+from snakeplan.input_files import InputFileError, load_json, read_input_text
+
 FORMAT = "snakeplan.plan"
 VERSION = 1
 
@@ -74,16 +76,15 @@ def read_plan(path: PathLike) -> dict[str, Any]:
     """Reads and checks the structure of a plan.json (values are checked by ``verify``)."""
     name = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise PlanFileError(f"{name}: no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanFileError(f"{name}: cannot be read: {error}") from None
-    try:
-        plan = json.loads(text)
+        plan = load_json(read_input_text(path))
+    except InputFileError as error:
+        raise PlanFileError(f"{name}: {error}") from None
     except json.JSONDecodeError as error:
         raise PlanFileError(f"{name}: not valid JSON (truncated?): {error}") from None
-    check_plan(plan, name)
+    try:
+        check_plan(plan, name)
+    except (TypeError, KeyError, IndexError, AttributeError) as error:  # a structure check met a wrong type
+        raise PlanFileError(f"{name}: not a plan: a section or array has the wrong type ({type(error).__name__}: {error})") from None
     return plan
 
 
@@ -140,6 +141,8 @@ def check_plan(plan: Any, name: str = "plan.json") -> None:
             fail(f"motion.{key}", f"must have shape ({steps},), got {np.shape(plan['motion'][key])}")
     if points.ndim != 2 or points.shape[1] != 3 or len(points) < 2:
         fail("path.points", f"must have shape (k >= 2, 3), got {points.shape}")
+    if not isinstance(plan["path"]["stops"], list):
+        fail("path.stops", "must be a list of indices")
     if len(plan["path"]["stops"]) != steps:
         fail("path.stops", f"must have one index per step ({steps}), got {len(plan['path']['stops'])}")
     stops = plan["path"]["stops"]

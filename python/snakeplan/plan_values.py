@@ -44,9 +44,9 @@ def _integer(value: Any, field: str, low: int, high: int) -> int:
 def _array(value: Any, field: str, shape_tail: tuple[int, ...] = (3,)) -> np.ndarray:
     try:
         array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         _fail(field, "must be an array of numbers")
-    if array.ndim < len(shape_tail) or array.shape[-len(shape_tail):] != shape_tail:
+    if shape_tail and (array.ndim < len(shape_tail) or array.shape[-len(shape_tail):] != shape_tail):
         _fail(field, f"must end in shape {shape_tail}, got {array.shape}")
     if not np.isfinite(array).all():
         _fail(field, "contains NaN or infinite values")
@@ -89,9 +89,7 @@ def check_plan_values(plan: Mapping[str, Any]) -> None:
     motion = plan["motion"]
     _number(motion["period"], "motion.period", positive, "> 0")
     for key in ("joints", "theta_deg", "phi_relative_deg", "phi_azimuth_deg", "base_s", "base_speed"):
-        values = np.asarray(motion[key], dtype=float)
-        if not np.isfinite(values).all():
-            _fail(f"motion.{key}", "contains NaN or infinite values")
+        _array(motion[key], f"motion.{key}", ())
 
     _array(plan["targets"], "targets")
     for k, segment in enumerate(plan["segments"]):
@@ -101,6 +99,23 @@ def check_plan_values(plan: Mapping[str, Any]) -> None:
         _integer(dense, "metrics.dense_substeps", 1, MAX_DENSE_SUBSTEPS)
     for k, obstacle in enumerate(plan["obstacles"]):
         _check_obstacle(obstacle, f"obstacles[{k}]")
+    for section in ("manipulator", "tank", "obstacles"):  # also the fields no check reads
+        _all_finite(plan[section], section)
+
+
+def _all_finite(node: Any, field: str) -> None:
+    if isinstance(node, dict):
+        for key, value in node.items():
+            _all_finite(value, f"{field}.{key}")
+    elif isinstance(node, list):
+        if node and all(isinstance(v, (int, float)) for v in node):
+            if not np.isfinite(np.asarray(node, dtype=float)).all():
+                _fail(field, "contains NaN or infinite values")
+        else:
+            for k, value in enumerate(node):
+                _all_finite(value, f"{field}[{k}]")
+    elif isinstance(node, float) and not math.isfinite(node):
+        _fail(field, f"must be finite, got {node!r}")
 
 
 def _check_obstacle(obstacle: Mapping[str, Any], where: str) -> None:

@@ -40,10 +40,11 @@ def distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
         k = min(len(members), _NEAREST)
         near, index = tree.query(q, k=k)
         near, index = near.reshape(len(q), k), index.reshape(len(q), k)
-        rows, cols = np.nonzero(near <= radius[:, None])
+        # (a distance that overflows to inf comes back with the index len(members): skip it)
+        rows, cols = np.nonzero((near <= radius[:, None]) & (index < len(members)))
         _take_min(best, rows, members[index[rows, cols]], q, a, b)
         # Rows whose k nearest midpoints are all within reach may have more: ask the tree.
-        more = np.flatnonzero(near[:, -1] <= radius) if k < len(members) else np.empty(0, dtype=np.int64)
+        more = np.flatnonzero((near[:, -1] <= radius) & np.isfinite(radius)) if k < len(members) else np.empty(0, dtype=np.int64)
         if len(more) == 0:
             continue
         counts = tree.query_ball_point(q[more], radius[more], return_length=True)

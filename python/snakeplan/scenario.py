@@ -21,6 +21,7 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
 from snakeplan import shapes
+from snakeplan.input_files import InputFileError, guarded_parse, read_input_text
 from snakeplan.mesh_files import read_mesh
 
 OBSTACLE_KINDS = {"spheres": "sphere", "boxes": "box", "cylinders": "cylinder", "capsules": "capsule", "meshes": "mesh"}
@@ -186,16 +187,10 @@ def load_scenario(source: Union["Scenario", str, Path]) -> Scenario:
     path = Path(source)
     if not path.exists():
         raise ScenarioError(text, [("", f"no such file or built-in scenario (built-ins: {', '.join(builtin_names())})")])
-    if path.is_dir():
-        raise ScenarioError(text, [("", "is a directory, not a scenario file")])
     try:
-        raw = path.read_bytes()
-    except OSError as error:
-        raise ScenarioError(text, [("", f"cannot be read: {error.strerror}")]) from None
-    try:
-        content = raw.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise ScenarioError(text, [("", f"is not UTF-8 text (byte {error.start})")]) from None
+        content = read_input_text(path)
+    except InputFileError as error:
+        raise ScenarioError(text, [("", str(error))]) from None
     return parse_scenario(content, text, base_dir=path.resolve().parent)
 
 
@@ -203,9 +198,11 @@ def parse_scenario(text: str, file: str = "<string>", base_dir: Optional[Path] =
     """Parses and validates TOML text; ``file`` names it in errors, ``base_dir`` resolves
     mesh paths."""
     try:
-        data = tomllib.loads(text)
+        data = guarded_parse(tomllib.loads, text.removeprefix("\ufeff"))
     except tomllib.TOMLDecodeError as error:
         raise ScenarioError(file, [("", f"not valid TOML (truncated or malformed?): {error}")]) from None
+    except InputFileError as error:
+        raise ScenarioError(file, [("", str(error))]) from None
     if not data:
         raise ScenarioError(file, [("", "the file is empty (no settings found)")])
     reader = _Reader(file)

@@ -6,14 +6,11 @@ message naming the file, the field and the problem; nothing is written).
 from __future__ import annotations
 
 import math
-import os
 import shutil
 import signal
 import sys
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Optional
+from typing import Optional
 
 import click
 from rich.console import Console
@@ -22,10 +19,11 @@ from rich.table import Table
 
 from snakeplan import export as export_module
 from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
+from snakeplan.output_dirs import OutputDirError, check_output_dir, staged_output
 from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 class BadInput(click.ClickException):
@@ -57,30 +55,12 @@ def main() -> None:
 # only when complete, so an error leaves no partial output.
 
 
-@contextmanager
-def _staging(out_dir: Path) -> Iterator[Path]:
-    if out_dir.exists() and not out_dir.is_dir():
-        raise BadInput(f"--out {out_dir}: exists and is not a directory")
-    anchor = out_dir.resolve().parent
-    while not anchor.exists():  # missing parents are created only when the output is complete
-        anchor = anchor.parent
-    if not anchor.is_dir():
-        raise BadInput(f"--out {out_dir}: {anchor} is not a directory")
+def _staging(out_dir: Path, keep: tuple[str, ...] = ()):
     try:
-        staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".partial", dir=anchor))
-    except OSError as error:
-        raise BadInput(f"--out {out_dir}: cannot write in {anchor}: {error.strerror}") from None
-    try:
-        yield staging
-        out_dir.mkdir(parents=True, exist_ok=True)
-        for item in sorted(staging.rglob("*")):
-            target = out_dir / item.relative_to(staging)
-            if item.is_dir():
-                target.mkdir(exist_ok=True)
-            else:
-                os.replace(item, target)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        check_output_dir(out_dir)
+    except OutputDirError as error:
+        raise BadInput(str(error)) from None
+    return staged_output(out_dir, keep)
 
 
 def _build_report(plan: dict, out_dir: Path) -> list[Path]:
@@ -152,11 +132,26 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
         write_plan(plan, staging / "plan.json")
         export_module.write_trajectory(export_module.trajectory(plan), staging / "trajectory.csv", "csv")
         if not no_report:
-            _build_report(plan, staging)
+            _report_or_warn(plan, staging, err)
 
     _print_summary(out, plan, report, out_dir)
+    if stop_requested["flag"]:
+        sys.exit(EXIT_INTERRUPTED)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
+
+
+def _report_or_warn(plan: dict, staging: Path, err: Console) -> None:
+    """The report, or (whatever went wrong: a missing plotting library, a figure failing) a
+    one-line warning and no report files: a failing report never costs the plan."""
+    try:
+        _build_report(plan, staging)
+    except Exception as error:  # noqa: BLE001 - any report failure leaves the plan intact
+        for item in staging.iterdir():
+            if item.name not in ("plan.json", "trajectory.csv"):
+                shutil.rmtree(item) if item.is_dir() else item.unlink()
+        err.print(f"warning: the report was not written ({type(error).__name__}: {error}); "
+                  f"rebuild it with: snakeplan report PLAN.json --out DIR")
 
 
 def _main_thread() -> bool:
@@ -258,7 +253,7 @@ def _read(plan_file: Path) -> dict:
 def report_command(plan_file: Path, out_dir: Path) -> None:
     """Rebuild the figures, the animation and report.html of a plan."""
     plan = _read(plan_file)
-    with _staging(out_dir) as staging:
+    with _staging(out_dir, keep=("plan.json", "trajectory.csv")) as staging:
         try:
             written = _build_report(plan, staging)
         except ValueError as error:
@@ -333,4 +328,6 @@ def _register_extensions() -> None:
 _register_extensions()
 
 if __name__ == "__main__":
-    main()
+    from snakeplan.console import main as console_main
+
+    console_main()

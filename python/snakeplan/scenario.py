@@ -21,6 +21,7 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
 from snakeplan import shapes
+from snakeplan.override_values import override_errors, plain, size_errors
 from snakeplan.input_files import InputFileError, guarded_parse, read_input_text
 from snakeplan.mesh_files import read_mesh
 
@@ -150,10 +151,17 @@ class Scenario:
         if unknown:
             raise ScenarioError(self.source, [(name, f"unknown setting (known: {', '.join(sorted(planner_names | arm_names))})")
                                               for name in unknown])
+        overrides = {k: plain(v) for k, v in overrides.items()}
+        bad = override_errors(overrides, {k: "manipulator" for k in arm_names})
+        if bad:
+            raise ScenarioError(self.source, bad)
         planner = replace(self.planner, **{k: v for k, v in overrides.items() if k in planner_names})
         arm = replace(self.manipulator, **{k: v for k, v in overrides.items() if k in arm_names})
         changed = replace(self, planner=planner, manipulator=arm)
         errors = _check_settings(changed)
+        if not errors:
+            errors = size_errors(arm.num_links, len(changed.targets.points), planner.portions_per_segment,
+                                 planner.dense_substeps)
         if errors:
             raise ScenarioError(self.source, errors)
         return changed
@@ -417,7 +425,7 @@ def _build(data: Mapping[str, Any], r: _Reader, base_dir: Optional[Path]) -> Sce
         iterations=r.integer(planner_data, "iterations", p, None, low=1, high=10000000),
         stop=r.choice(planner_data, "stop", p, "converged", STOP_RULES),
         seed=r.integer(planner_data, "seed", p, 1, low=0, high=2**63 - 1),
-        threads=r.integer(planner_data, "threads", p, 0, low=0, high=4096),
+        threads=r.integer(planner_data, "threads", p, 0, low=0, high=256),
         dense_substeps=r.integer(planner_data, "dense_substeps", p, 10, low=1, high=10000),
         initializer=r.choice(planner_data, "initializer", p, "arches", INITIALIZERS),
         search_margin=r.number(planner_data, "search_margin", p, 0.0, _non_negative),

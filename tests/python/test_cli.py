@@ -133,9 +133,10 @@ def test_a_failing_report_leaves_no_partial_output(runner, tmp_path, monkeypatch
     monkeypatch.setattr(cli, "_build_report", broken)
     out = tmp_path / "run"
     result = runner.invoke(cli.main, ["plan", "paper-5.1", "--out", str(out)] + FAST)
-    assert result.exit_code != 0
-    assert not out.exists()
-    assert _listing(tmp_path) == []
+    # issue 13: a failing report never costs the plan; no half-written figure is left
+    assert result.exit_code in (0, 1) and "the report was not written" in result.output
+    assert _listing(out) == ["plan.json", "trajectory.csv"]
+    assert _listing(tmp_path) == ["run"]
 
 
 @pytest.fixture
@@ -195,7 +196,7 @@ def test_report_command_rebuilds_the_figures(runner, tmp_path, plan_file):
 def test_the_console_script_is_declared():
     with open(__file__.rsplit("/tests/", 1)[0] + "/pyproject.toml", "rb") as handle:
         project = tomllib.load(handle)
-    assert project["project"]["scripts"]["snakeplan"] == "snakeplan.cli:main"
+    assert project["project"]["scripts"]["snakeplan"] == "snakeplan.console:main"
 
 
 def test_out_directory_handling(runner, tmp_path):

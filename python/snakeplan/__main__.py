@@ -1,0 +1,4 @@
+"""``python -m snakeplan``: the ``snakeplan`` command."""
+from snakeplan.console import main
+
+main()

@@ -1,0 +1,99 @@
+"""Output folders built whole, then swapped in: no partial, stale or foreign files.
+
+The staging folder is made inside --out itself (so on --out's own file system: a mount point or
+a writable --out under a read-only parent works, and every move is a rename). When the run is
+complete, what --out held before is moved aside and removed, and the staged files are renamed
+in; on any error or signal the staging folder, and every folder the run created, is removed.
+A folder that holds files that are not snakeplan output is refused rather than emptied.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator, Sequence
+
+OUTPUT_MARKERS = ("plan.json", "report.html", "coverage.json", "trajectory.csv")
+PREFIX = ".snakeplan."
+
+
+class OutputDirError(ValueError):
+    """--out cannot be used; the message starts with the option and the path."""
+
+
+def check_output_dir(out_dir: Path) -> None:
+    """Raises OutputDirError unless --out can be (re)placed by a run."""
+    out_dir = Path(out_dir)
+    folder = out_dir
+    while not folder.exists() and not folder.is_symlink():
+        folder = folder.parent
+    if folder != out_dir and not folder.is_dir():
+        raise OutputDirError(f"--out {out_dir}: {folder} is not a directory")
+    if out_dir.is_symlink():
+        raise OutputDirError(f"--out {out_dir}: is a symbolic link (give the folder it points to)")
+    if out_dir.exists() and not out_dir.is_dir():
+        raise OutputDirError(f"--out {out_dir}: exists and is not a directory")
+    if out_dir.is_dir():
+        names = [p.name for p in out_dir.iterdir() if not p.name.startswith(PREFIX)]
+        if names and not any(marker in names for marker in OUTPUT_MARKERS):
+            raise OutputDirError(f"--out {out_dir}: holds files that are not snakeplan output "
+                                 f"({', '.join(sorted(names)[:3])}...); choose a new or empty folder")
+
+
+def _make_parents(out_dir: Path) -> list[Path]:
+    """Creates out_dir and its missing parents; returns those it created, outermost first."""
+    missing = []
+    folder = out_dir
+    while not folder.exists():
+        missing.append(folder)
+        folder = folder.parent
+    if not folder.is_dir():
+        raise OutputDirError(f"--out {out_dir}: {folder} is not a directory")
+    created = []
+    for folder in reversed(missing):
+        folder.mkdir()
+        created.append(folder)
+    return created
+
+
+@contextmanager
+def staged_output(out_dir: Path, keep: Sequence[str] = ()) -> Iterator[Path]:
+    """A staging folder whose content replaces --out's when the block completes. Entries of
+    --out named in ``keep`` stay (``report`` keeps the plan.json it was given)."""
+    out_dir = Path(out_dir)
+    check_output_dir(out_dir)
+    created = _make_parents(out_dir)
+    staging = None
+    try:
+        staging = Path(tempfile.mkdtemp(prefix=PREFIX, suffix=".partial", dir=out_dir))
+        yield staging
+        _swap_in(out_dir, staging, keep)
+    except BaseException:
+        if staging is not None:
+            shutil.rmtree(staging, ignore_errors=True)
+        for folder in reversed(created):
+            shutil.rmtree(folder, ignore_errors=True)
+        raise
+
+
+def _swap_in(out_dir: Path, staging: Path, keep: Sequence[str]) -> None:
+    old = Path(tempfile.mkdtemp(prefix=PREFIX, suffix=".old", dir=out_dir))
+    moved = []
+    try:
+        for entry in list(out_dir.iterdir()):
+            if entry in (staging, old) or entry.name in keep or entry.name.startswith(PREFIX):
+                continue
+            os.replace(entry, old / entry.name)
+            moved.append(entry.name)
+        for entry in list(staging.iterdir()):
+            os.replace(entry, out_dir / entry.name)
+    except BaseException:
+        for name in moved:  # put the previous output back
+            if not (out_dir / name).exists():
+                os.replace(old / name, out_dir / name)
+        raise
+    finally:
+        shutil.rmtree(old, ignore_errors=True)
+        shutil.rmtree(staging, ignore_errors=True)

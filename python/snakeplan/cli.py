@@ -19,7 +19,7 @@ from rich.table import Table
 
 from snakeplan import export as export_module
 from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
-from snakeplan.output_dirs import OutputDirError, check_output_dir, staged_output
+from snakeplan.output_dirs import OutputDirError, check_output_dir, check_replaceable_file, staged_output
 from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
@@ -298,6 +298,13 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
 @click.option("--out", "out_file", type=click.Path(path_type=Path), help="Output file (default: standard output).")
 def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file: Optional[Path]) -> None:
     """Write the controller's joint trajectory: time, s, s-dot, theta_i, phi_i (relative roll)."""
+    if out_file is not None:
+        try:
+            check_replaceable_file(out_file)
+        except OutputDirError as error:
+            raise BadInput(str(error)) from None
+        if out_file.exists() and plan_file.exists() and out_file.samefile(plan_file):
+            raise BadInput(f"--out {out_file}: is the plan being exported; choose another file")
     plan = _read(plan_file)
     if period is not None and not (math.isfinite(period) and period > 0):
         raise BadInput(f"--period: must be a finite number > 0, got {period}")

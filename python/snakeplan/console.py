@@ -83,5 +83,5 @@ def run(argv: Optional[Sequence[str]] = None) -> int:
 
 def main() -> None:
     code = run()
-    sys.stdout.flush()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while exiting changes nothing
     sys.exit(code)

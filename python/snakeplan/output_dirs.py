@@ -97,3 +97,14 @@ def _swap_in(out_dir: Path, staging: Path, keep: Sequence[str]) -> None:
     finally:
         shutil.rmtree(old, ignore_errors=True)
         shutil.rmtree(staging, ignore_errors=True)
+
+
+def check_replaceable_file(path: Path) -> None:
+    """Raises OutputDirError unless ``path`` is absent or a regular file (never replace a
+    device node, a FIFO, a socket or a symbolic link with a regular file)."""
+    path = Path(path)
+    if path.is_symlink():
+        raise OutputDirError(f"--out {path}: is a symbolic link; refusing to replace it")
+    if path.exists() and not path.is_file():
+        kind = "a directory" if path.is_dir() else "not a regular file (a device, FIFO or socket)"
+        raise OutputDirError(f"--out {path}: is {kind}; refusing to replace it")

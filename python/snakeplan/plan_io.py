@@ -14,6 +14,7 @@ from typing import Any, Union
 
 import numpy as np
 
+from snakeplan.output_dirs import check_replaceable_file
 from snakeplan.input_files import InputFileError, load_json, read_input_text
 
 FORMAT = "snakeplan.plan"
@@ -28,6 +29,7 @@ class PlanFileError(ValueError):
 
 def atomic_write_bytes(path: PathLike, data: bytes) -> Path:
     path = Path(path)
+    check_replaceable_file(path)
     descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(descriptor, "wb") as handle:

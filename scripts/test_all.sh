@@ -6,7 +6,8 @@
 #   4. valgrind memcheck over the ctest suite (the heaviest randomised tests excluded for time;
 #      run tests/memcheck.sh without arguments for all of them),
 #   5. the installed C++ package with every example (C++ and Python) as a smoke test,
-#   6. the Python suite with pytest.
+#   6. the Python suite with pytest,
+#   7. a clean install (fresh venv, `pip install .` alone) planning paper-5.1 with figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -35,3 +36,6 @@ BUILD_DIR="$root/build/ctest" PYTHON="$root/.venv/bin/python" bash tests/run_exa
 
 stage "Python: pytest"
 .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+
+stage "Python: clean install (pip install . alone)"
+bash scripts/clean_install_test.sh "$root/build/clean_install"

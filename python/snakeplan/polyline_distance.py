@@ -1,13 +1,14 @@
 """Exact distance from many points to a polyline, with a spatial index instead of all pairs.
 
-For a query point q, the distance to the nearest vertex dv is an upper bound of its distance to
-the polyline (vertices lie on it). A segment closer than dv has a point within dv of q, so its
-midpoint is within dv + (half its length) of q. Segments are grouped by length (each group at
-most a factor of two apart, a bounded number of groups), each group's midpoints go into a
-k-d tree, and only the segments of a group whose midpoints lie within dv + (the group's longest
-half length) are measured exactly. For points on or near the polyline (a well-formed plan) that
-is O(1) segments per point, so the whole cost is O(points log segments); far points cost more
-but stay exact.
+A piece's midpoint lies on the polyline, so the distance to the nearest midpoint is an upper
+bound U of a point's distance; a piece closer than U has its midpoint within U + (its half
+length). The few pieces much longer than the rest (the rail below the floor) are measured
+against every point directly; the midpoints of the others go into a k-d tree, and only the
+pieces whose midpoints are within U + (the longest half length) are measured exactly (the k
+nearest come in one vectorised query; a ball query only for points with more candidates). For
+points on or near the polyline (a well-formed plan) that is O(1) pieces per point, so the cost is
+O(points log pieces); far points cost more but stay exact. Many long pieces of very different
+lengths fall back to groups of similar length, longest first.
 """
 from __future__ import annotations
 
@@ -16,9 +17,10 @@ from scipy.spatial import cKDTree
 
 from snakeplan.shapes import point_segment_distance
 
-_MAX_GROUPS = 12
+_MAX_GROUPS = 3
 _PAIRS_PER_BATCH = 1 << 20
-_NEAREST = 8
+_NEAREST = 32
+_FEW_LONG = 8
 
 
 def distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -31,15 +33,29 @@ def distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
     if len(points) < 2 or not finite.any():
         return result
     q = query[finite]
-    best, _ = cKDTree(points).query(q)
     a, b = points[:-1], points[1:]
     half = 0.5 * np.linalg.norm(b - a, axis=1)
-    for members in _length_groups(half):
+    useful = np.flatnonzero(half > 0)
+    if len(useful) == 0:  # every piece has length 0: the polyline is its vertices
+        result[finite] = cKDTree(points).query(q)[0]
+        return result
+    # A few pieces much longer than the rest (the rail below the floor) are measured against every
+    # point directly; the rest form groups of similar length (usually one).
+    is_long = half > 16.0 * float(np.median(half[useful]))
+    long = np.flatnonzero(is_long)
+    if len(long) <= _FEW_LONG:
+        best = brute_force_distance_to_polyline_pieces(q, a[long], b[long])
+        groups = _length_groups(np.where(is_long, 0.0, half))
+    else:
+        best = cKDTree(points).query(q)[0]
+        groups = _length_groups(half)
+    for members in groups:
         tree = cKDTree(0.5 * (a[members] + b[members]))
-        radius = best + half[members].max()
         k = min(len(members), _NEAREST)
         near, index = tree.query(q, k=k)
         near, index = near.reshape(len(q), k), index.reshape(len(q), k)
+        best = np.minimum(best, near[:, 0])  # a midpoint lies on the polyline: an upper bound
+        radius = best + half[members].max()
         # (a distance that overflows to inf comes back with the index len(members): skip it)
         rows, cols = np.nonzero((near <= radius[:, None]) & (index < len(members)))
         _take_min(best, rows, members[index[rows, cols]], q, a, b)
@@ -75,7 +91,9 @@ def _length_groups(half: np.ndarray) -> list[np.ndarray]:
     low, high = int(level.min()), int(level.max())
     width = max(1, -(-(high - low + 1) // _MAX_GROUPS))
     group = (level - low) // width
-    return [useful[group == g] for g in np.unique(group)]
+    # Longest pieces first: a point on a long piece (the rail) gets its exact, small distance
+    # there, which keeps the search radius small in the groups of short pieces after it.
+    return [useful[group == g] for g in np.unique(group)[::-1]]
 
 
 def _batches(counts: np.ndarray) -> list[np.ndarray]:
@@ -85,6 +103,15 @@ def _batches(counts: np.ndarray) -> list[np.ndarray]:
         return [order]
     cut = np.cumsum(counts) // _PAIRS_PER_BATCH
     return [order[cut == c] for c in np.unique(cut)]
+
+
+def brute_force_distance_to_polyline_pieces(query: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance (Q,) from each query point to the nearest of the pieces a-b (+inf if none)."""
+    best = np.full(len(query), np.inf)
+    for start in range(0, len(a), 16):
+        distance = point_segment_distance(query[:, None, :], a[None, start:start + 16], b[None, start:start + 16])
+        best = np.minimum(best, distance.min(axis=1))
+    return best
 
 
 def brute_force_distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:

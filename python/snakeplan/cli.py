@@ -1,12 +1,13 @@
-"""The ``snakeplan`` command.
+"""The ``snakeplan`` command (run it through ``snakeplan.console``, which maps faults and signals
+to exit codes).
 
 Exit codes: 0 success; 1 infeasible plan or failed verification; 2 bad input (a clean
-message naming the file, the field and the problem; nothing is written).
+message naming the file, the field and the problem; nothing is written); 3 the output could not
+be written; 130 interrupted; 128 + N another signal (see ``snakeplan.console``).
 """
 from __future__ import annotations
 
 import math
-import shutil
 import signal
 import sys
 from pathlib import Path
@@ -17,9 +18,9 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from snakeplan import export as export_module
-from snakeplan.plan_io import PlanFileError, atomic_write_text, read_plan, write_plan
-from snakeplan.output_dirs import OutputDirError, check_output_dir, check_replaceable_file, staged_output
+import snakeplan.export as export_module
+from snakeplan.atomic_files import OutputError, check_replaceable_file, staged_folder, write_text_atomic
+from snakeplan.plan_io import PlanFileError, read_plan
 from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
@@ -50,23 +51,10 @@ def main() -> None:
     through a hole in its floor."""
 
 
-# --------------------------------------------------------------------------------------
-# Output directories: everything is built in a temporary directory next to DIR and moved in
-# only when complete, so an error leaves no partial output.
-
-
-def _staging(out_dir: Path, keep: tuple[str, ...] = ()):
-    try:
-        check_output_dir(out_dir)
-    except OutputDirError as error:
-        raise BadInput(str(error)) from None
-    return staged_output(out_dir, keep)
-
-
 def _build_report(plan: dict, out_dir: Path) -> list[Path]:
-    from snakeplan.report import build_report
+    from snakeplan.pipeline import draw_report
 
-    return build_report(plan, out_dir)
+    return draw_report(plan, out_dir)
 
 
 # --------------------------------------------------------------------------------------
@@ -93,7 +81,7 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     """Plan SCENARIO (a built-in name, see `snakeplan scenarios`, or a TOML file) and write the
     results into --out. Exits 1 if no feasible path was found (the best attempt is still
     written), 2 on bad input."""
-    from snakeplan import verify as verify_module
+    from snakeplan.pipeline import plan_verify_write
     from snakeplan.planning import plan as run_plan
 
     overrides = {k: v for k, v in (("seed", seed), ("threads", threads), ("stop", stop), ("swarm_size", swarm_size),
@@ -115,43 +103,30 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
             raise KeyboardInterrupt
         stop_requested["flag"] = True
 
-    with _staging(out_dir) as staging:
+    def run():
         previous = signal.signal(signal.SIGINT, on_interrupt) if _main_thread() else None
         try:
-            result = _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
+            return _plan_with_progress(run_plan, loaded, err, quiet, stop_requested)
         except (ScenarioError, ValueError) as error:
             raise BadInput(str(error)) from None
         finally:
             if previous is not None:
                 signal.signal(signal.SIGINT, previous)
-        plan = result.to_dict()
-        if stop_requested["flag"]:
-            plan["metrics"]["stopped_by_user"] = True
-        report = verify_module.verify_plan(plan)
-        plan["metrics"]["verified"] = report.passed
-        write_plan(plan, staging / "plan.json")
-        export_module.write_trajectory(export_module.trajectory(plan), staging / "trajectory.csv", "csv")
-        if not no_report:
-            _report_or_warn(plan, staging, err)
 
+    try:
+        draw = None if no_report else (lambda plan, folder: _build_report(plan, folder))
+        outcome = plan_verify_write(run, out_dir, draw=draw, stopped=lambda: stop_requested["flag"])
+    except OutputError as error:
+        raise BadInput(str(error)) from None
+    plan, report = outcome.plan, outcome.verification
+    if outcome.report_error:
+        err.print(f"warning: the report was not written ({outcome.report_error}); "
+                  f"rebuild it with: snakeplan report {out_dir}/plan.json --out {out_dir}")
     _print_summary(out, plan, report, out_dir)
     if stop_requested["flag"]:
         sys.exit(EXIT_INTERRUPTED)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
-
-
-def _report_or_warn(plan: dict, staging: Path, err: Console) -> None:
-    """The report, or (whatever went wrong: a missing plotting library, a figure failing) a
-    one-line warning and no report files: a failing report never costs the plan."""
-    try:
-        _build_report(plan, staging)
-    except Exception as error:  # noqa: BLE001 - any report failure leaves the plan intact
-        for item in staging.iterdir():
-            if item.name not in ("plan.json", "trajectory.csv"):
-                shutil.rmtree(item) if item.is_dir() else item.unlink()
-        err.print(f"warning: the report was not written ({type(error).__name__}: {error}); "
-                  f"rebuild it with: snakeplan report PLAN.json --out DIR")
 
 
 def _main_thread() -> bool:
@@ -253,11 +228,14 @@ def _read(plan_file: Path) -> dict:
 def report_command(plan_file: Path, out_dir: Path) -> None:
     """Rebuild the figures, the animation and report.html of a plan."""
     plan = _read(plan_file)
-    with _staging(out_dir, keep=("plan.json", "trajectory.csv")) as staging:
-        try:
-            written = _build_report(plan, staging)
-        except ValueError as error:
-            raise BadInput(f"{plan_file}: {error}") from None
+    try:
+        with staged_folder(out_dir, keep=("plan.json", "trajectory.csv")) as staging:
+            try:
+                written = _build_report(plan, staging)
+            except ValueError as error:
+                raise BadInput(f"{plan_file}: {error}") from None
+    except OutputError as error:
+        raise BadInput(str(error)) from None
     click.echo(f"wrote {len(written)} files into {out_dir}/")
 
 
@@ -301,7 +279,7 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
     if out_file is not None:
         try:
             check_replaceable_file(out_file)
-        except OutputDirError as error:
+        except OutputError as error:
             raise BadInput(str(error)) from None
         if out_file.exists() and plan_file.exists() and out_file.samefile(plan_file):
             raise BadInput(f"--out {out_file}: is the plan being exported; choose another file")
@@ -322,12 +300,12 @@ def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file:
         raise BadInput(f"--out {out_file}: is a directory")
     if not out_file.resolve().parent.is_dir():
         raise BadInput(f"--out {out_file}: the directory does not exist")
-    atomic_write_text(out_file, text)
+    write_text_atomic(out_file, text)
     click.echo(f"wrote {len(traj.time)} rows at {traj.period:g} s to {out_file}", err=True)
 
 
 def _register_extensions() -> None:
-    from snakeplan.coverage.cli_commands import register_commands  # snakeplan coverage / sweep
+    from snakeplan.reach.cli_commands import register_commands  # snakeplan coverage / sweep
 
     register_commands(main)
 

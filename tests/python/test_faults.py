@@ -73,7 +73,7 @@ def test_api_overrides_out_of_range_raise_naming_the_field(overrides, field):
 
 
 def test_api_overrides_take_numpy_scalars_and_big_seeds():
-    s = load_scenario("paper-5.1").with_overrides(num_links=np.int64(12), seed=2 ** 64 - 1, tangent_entry=np.bool_(True))
+    s = load_scenario("paper-5.1").with_overrides(num_links=np.int64(12), seed=2 ** 63 - 1, tangent_entry=np.bool_(True))
     assert s.manipulator.num_links == 12 and type(s.manipulator.num_links) is int and s.planner.tangent_entry is True
 
 

@@ -14,7 +14,7 @@ from PIL import Image
 
 from report_fixtures import infeasible_plan, paper_51_plan, two_target_mixed_plan
 from snakeplan.report import FIGURES, build_report, read_plan
-from snakeplan.report.atomic_files import atomic_target, write_bytes_atomic
+from snakeplan.atomic_files import atomic_target, write_bytes_atomic
 from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.base_figure import make_base_figure
 from snakeplan.report.convergence_figure import make_convergence_figure
@@ -23,7 +23,7 @@ from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.report.rotation_figure import make_rotation_figure
 from snakeplan.report.scene3d import clip_segments
 from snakeplan.report.scene_figure import make_scene_figure
-from snakeplan.report.style import DPI
+from snakeplan.figure_style import DPI
 
 EXPECTED_FILES = {spec.filename for spec in FIGURES} | {"motion.gif", "report.html"}
 

@@ -63,7 +63,7 @@ def read_plan(path: PathLike) -> dict[str, Any]:
         raise PlanFileError(f"{name}: not valid JSON (truncated?): {error}") from None
     try:
         check_plan(plan, name)
-    except (TypeError, KeyError, IndexError, AttributeError) as error:  # a structure check met a wrong type
+    except (TypeError, KeyError, IndexError, AttributeError, OverflowError) as error:  # a wrong type met
         raise PlanFileError(f"{name}: not a plan: a section or array has the wrong type ({type(error).__name__}: {error})") from None
     return plan
 

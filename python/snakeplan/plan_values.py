@@ -62,7 +62,17 @@ def non_negative(x: float) -> bool:
 
 
 def check_plan_values(plan: Mapping[str, Any]) -> None:
-    """Raises PlanValueError naming the first field that is not finite or not in range."""
+    """Raises PlanValueError naming the first field that is not finite or not in range (or
+    missing, or of the wrong kind)."""
+    try:
+        _check_values(plan)
+    except KeyError as error:
+        _fail(str(error.args[0]) if error.args else "?", "missing")
+    except (TypeError, IndexError, AttributeError, OverflowError) as error:
+        _fail("plan", f"a section or field has the wrong kind ({type(error).__name__}: {error})")
+
+
+def _check_values(plan: Mapping[str, Any]) -> None:
     arm = plan["manipulator"]
     _integer(arm["num_links"], "manipulator.num_links", 1, MAX_LINKS)
     _number(arm["link_length"], "manipulator.link_length", positive, "> 0")
@@ -119,6 +129,8 @@ def _all_finite(node: Any, field: str) -> None:
 
 
 def _check_obstacle(obstacle: Mapping[str, Any], where: str) -> None:
+    if not isinstance(obstacle, dict) or "id" not in obstacle:
+        _fail(f"{where}.id", "missing")
     kind = obstacle.get("type")
     if kind not in OBSTACLE_TYPES:
         _fail(f"{where}.type", f"must be one of {', '.join(OBSTACLE_TYPES)}, got {kind!r}")

@@ -312,7 +312,5 @@ def _register_extensions() -> None:
 
 _register_extensions()
 
-if __name__ == "__main__":
-    from snakeplan.console import main as console_main
-
-    console_main()
+if __name__ == "__main__":  # `python -m snakeplan` (snakeplan.console) also maps faults and signals
+    main()

@@ -1,7 +1,9 @@
-"""The ``snakeplan`` command.
+"""The ``snakeplan`` command (run it through ``snakeplan.console``, which maps faults and signals
+to exit codes).
 
 Exit codes: 0 success; 1 infeasible plan or failed verification; 2 bad input (a clean
-message naming the file, the field and the problem; nothing is written).
+message naming the file, the field and the problem; nothing is written); 3 the output could not
+be written; 130 interrupted; 128 + N another signal (see ``snakeplan.console``).
 """
 from __future__ import annotations
 
@@ -16,14 +18,15 @@ from rich.console import Console
 from rich.table import Table
 
 import snakeplan.export as export_module
-from snakeplan.atomic_files import OutputError, staged_folder, write_text_atomic
+from snakeplan.atomic_files import OutputError, check_replaceable_file, staged_folder, write_text_atomic
 from snakeplan.cli_progress import planning_progress, report_progress
-from snakeplan.output_files import REPORT_FILES
+from snakeplan.output_files import PLAN_FILES
 from snakeplan.plan_io import PlanFileError, read_plan
 from snakeplan.run_info import current_run
+from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 class BadInput(click.ClickException):
@@ -129,7 +132,12 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     except OutputError as error:
         raise BadInput(str(error)) from None
     plan, report = outcome.plan, outcome.verification
+    if outcome.report_error:
+        err.print(f"warning: the report was not written ({outcome.report_error}); "
+                  f"rebuild it with: snakeplan report {out_dir}/plan.json --out {out_dir}")
     _print_summary(out, plan, report, out_dir, sorted(path.name for path in outcome.written))
+    if stop_requested["flag"]:
+        sys.exit(EXIT_INTERRUPTED)
     if not (plan["metrics"]["feasible"] and report.passed):
         sys.exit(EXIT_FAILED)
 
@@ -236,10 +244,14 @@ def scenarios_command(show: Optional[str]) -> None:
 
 
 def _read(plan_file: Path) -> dict:
+    from snakeplan.plan_values import PlanValueError, check_plan_values
+
     try:
-        return read_plan(plan_file)
-    except PlanFileError as error:
-        raise BadInput(str(error)) from None
+        plan = read_plan(plan_file)
+        check_plan_values(plan)
+        return plan
+    except (PlanFileError, PlanValueError) as error:
+        raise BadInput(f"{plan_file}: {error}" if isinstance(error, PlanValueError) else str(error)) from None
 
 
 @main.command("report")
@@ -252,7 +264,7 @@ def report_command(plan_file: Path, out_dir: Path, quiet: bool, thin_margin: flo
     trajectory.csv in --out are left as they are)."""
     plan = _read(plan_file)
     try:
-        with staged_folder(out_dir, replaces=REPORT_FILES) as staging:
+        with staged_folder(out_dir, keep=PLAN_FILES) as staging:
             try:
                 written = sorted(path.name for path in _build_report(plan, staging, _err(), quiet, thin_margin))
             except ValueError as error:
@@ -274,6 +286,8 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
     plan = _read(plan_file)
     try:
         report = verify_plan(plan, substeps)
+    except SizeError as error:
+        raise BadInput(f"--{error}") from None
     except (KeyError, TypeError, ValueError, IndexError) as error:
         raise BadInput(f"{plan_file}: cannot be checked: {error}") from None
     table = Table(title=f"verify {plan_file} ({report.num_poses} poses, {report.substeps} per portion)")
@@ -297,11 +311,20 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
 @click.option("--out", "out_file", type=click.Path(path_type=Path), help="Output file (default: standard output).")
 def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file: Optional[Path]) -> None:
     """Write the controller's joint trajectory: time, s, s-dot, theta_i, phi_i (relative roll)."""
+    if out_file is not None:
+        try:
+            check_replaceable_file(out_file)
+        except OutputError as error:
+            raise BadInput(str(error)) from None
+        if out_file.exists() and plan_file.exists() and out_file.samefile(plan_file):
+            raise BadInput(f"--out {out_file}: is the plan being exported; choose another file")
     plan = _read(plan_file)
     if period is not None and not (math.isfinite(period) and period > 0):
         raise BadInput(f"--period: must be a finite number > 0, got {period}")
     try:
         traj = export_module.trajectory(plan, period)
+    except SizeError as error:
+        raise BadInput(f"--{error}") from None
     except ValueError as error:
         raise BadInput(f"{plan_file}: {error}") from None
     text = export_module.trajectory_text(traj, fmt)
@@ -324,5 +347,5 @@ def _register_extensions() -> None:
 
 _register_extensions()
 
-if __name__ == "__main__":
+if __name__ == "__main__":  # `python -m snakeplan` (snakeplan.console) also maps faults and signals
     main()

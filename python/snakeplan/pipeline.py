@@ -1,13 +1,14 @@
 """The plan → verify → write pipeline shared by ``snakeplan plan`` and coverage runs."""
 from __future__ import annotations
 
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Optional
 
 from snakeplan.atomic_files import staged_folder
 from snakeplan.export import trajectory, write_trajectory
-from snakeplan.output_files import PLAN_FILES, REPORT_FILES
+from snakeplan.output_files import PLAN_FILES
 from snakeplan.plan_io import write_plan
 from snakeplan.planning import PlanResult
 from snakeplan.verify import VerifyReport, verify_plan
@@ -18,6 +19,7 @@ class PipelineOutcome:
     plan: dict[str, Any]              # the plan.json dict, ``metrics.verified`` set
     verification: VerifyReport
     written: list[Path]               # inside the staging folder, moved into out_dir since
+    report_error: Optional[str] = None  # why the report was not written (the plan still was)
 
 
 def verified_plan(result: PlanResult, stopped_by_user: bool = False,
@@ -53,14 +55,32 @@ def write_outputs(plan: dict[str, Any], folder: Path, draw: Optional[Draw] = dra
     return written
 
 
+def draw_or_explain(plan: dict[str, Any], folder: Path, draw: Draw) -> tuple[list[Path], Optional[str]]:
+    """``draw``'s files, or (whatever went wrong: a missing plotting library, a figure failing)
+    no report files and why: a failing report never costs the plan (issue 13). A disk fault
+    (OSError) is not a report problem and propagates."""
+    try:
+        return draw(plan, folder), None
+    except OSError:
+        raise
+    except Exception as error:  # noqa: BLE001 - any report failure leaves the plan intact
+        for item in folder.iterdir():
+            if item.name not in PLAN_FILES:
+                shutil.rmtree(item) if item.is_dir() else item.unlink()
+        return [], f"{type(error).__name__}: {error}"
+
+
 def plan_verify_write(run: Callable[[], PlanResult], out_dir: Path, *, draw: Optional[Draw] = draw_report,
                       stopped: Callable[[], bool] = lambda: False,
                       provenance: Optional[dict[str, Any]] = None) -> PipelineOutcome:
     """Runs ``run`` (a plan), verifies it and writes every output into ``out_dir``, all built
-    in a staging folder first so an error leaves no partial output. ``out_dir`` then holds
-    exactly this run's outputs: a plan.json, report.html, ... of an older run that this one
-    did not write (e.g. without ``draw``) is removed."""
-    with staged_folder(out_dir, replaces=PLAN_FILES + REPORT_FILES) as staging:
+    in a staging folder first so an error leaves no partial output; ``out_dir`` then holds
+    exactly this run's outputs (the staged folder replaces its whole content)."""
+    with staged_folder(out_dir) as staging:
         plan, verification = verified_plan(run(), stopped(), provenance)
-        written = write_outputs(plan, staging, draw)
-    return PipelineOutcome(plan, verification, written)
+        written = write_outputs(plan, staging, None)
+        report_error = None
+        if draw is not None:
+            drawn, report_error = draw_or_explain(plan, staging, draw)
+            written.extend(drawn)
+    return PipelineOutcome(plan, verification, written, report_error)

@@ -13,6 +13,7 @@ from typing import Any, Union
 import numpy as np
 
 from snakeplan.atomic_files import write_text_atomic
+from snakeplan.input_files import InputFileError, load_json, read_input_text
 from snakeplan.plan_view import view_plan
 
 FORMAT = "snakeplan.plan"
@@ -55,16 +56,15 @@ def read_plan(path: PathLike) -> dict[str, Any]:
     """Reads and checks the structure of a plan.json (values are checked by ``verify``)."""
     name = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise PlanFileError(f"{name}: no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanFileError(f"{name}: cannot be read: {error}") from None
-    try:
-        plan = json.loads(text)
+        plan = load_json(read_input_text(path))
+    except InputFileError as error:
+        raise PlanFileError(f"{name}: {error}") from None
     except json.JSONDecodeError as error:
         raise PlanFileError(f"{name}: not valid JSON (truncated?): {error}") from None
-    check_plan(plan, name)
+    try:
+        check_plan(plan, name)
+    except (TypeError, KeyError, IndexError, AttributeError, OverflowError) as error:  # a wrong type met
+        raise PlanFileError(f"{name}: not a plan: a section or array has the wrong type ({type(error).__name__}: {error})") from None
     return plan
 
 

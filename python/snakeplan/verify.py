@@ -16,6 +16,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from snakeplan import replay, shapes
+from snakeplan.plan_values import check_plan_values
+from snakeplan.polyline_distance import distance_to_polyline
+from snakeplan.sizes import MAX_JOINT_POSITIONS, check_count
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -46,7 +49,17 @@ class VerifyReport:
 
 
 def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyReport:
-    """All checks of a plan dict (as read by ``plan_io.read_plan``)."""
+    """All checks of a plan dict (as read by ``plan_io.read_plan``). Raises ``PlanValueError``
+    (a ValueError naming the field) for a plan that is not well formed, and ``SizeError`` if
+    ``substeps`` asks for a replay that cannot fit."""
+    if len(plan["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate
+        reason = plan.get("metrics", {}).get("reason") or "the plan holds no motion"
+        return VerifyReport((Check("motion", False, f"nothing to check: {reason}"),), substeps or 0, 0,
+                            float("nan"), float("nan"))
+    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer))
+                                 or substeps < 1):
+        raise ValueError(f"substeps: must be an integer >= 1, got {substeps!r}")
+    check_plan_values(plan)
     arm = plan["manipulator"]
     n, l, d = int(arm["num_links"]), float(arm["link_length"]), float(arm["diameter"])
     theta_max = float(arm["theta_max_deg"])
@@ -67,7 +80,7 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     error = float(np.abs(lengths - l).max())
     checks.append(Check("link lengths", error <= tol, f"largest |link - l| = {error:.3g} (tolerance {tol:.1g})"))
 
-    off_path = _distance_to_polyline(joints.reshape(-1, 3), points)
+    off_path = distance_to_polyline(joints.reshape(-1, 3), points)
     worst = int(np.argmax(off_path))
     checks.append(Check("joints on the path", off_path[worst] <= tol,
                         f"largest distance of a joint from the guide polyline = {off_path[worst]:.3g} "
@@ -93,7 +106,9 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(_segments_check(plan, tol))
 
     # --- the dense replay ----------------------------------------------------------------
-    substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    substeps = int(substeps) if substeps else max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    check_count("substeps", ((len(stops) - 1) * substeps + 1) * (n + 1), MAX_JOINT_POSITIONS,
+                "joint positions in the dense replay")
     tips = replay.tip_arcs(arc, stops, substeps)
     try:
         dense, dense_bases = replay.replay(points, tips, n, l)
@@ -126,15 +141,6 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     return VerifyReport(tuple(checks), substeps, len(dense), max_theta, clearance)
 
 
-def _distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
-    best = np.full(len(query), np.inf)
-    for start in range(0, len(points) - 1, 256):
-        b = points[start + 1:start + 257]
-        a = points[start:start + len(b)]
-        best = np.minimum(best, shapes.point_segment_distance(query[:, None, :], a[None], b[None]).min(axis=1))
-    return best
-
-
 def _targets_check(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> Check:
     tips = joints[:, -1]
     step = 0
@@ -163,22 +169,32 @@ def _segments_check(plan: Mapping[str, Any], tol: float) -> Check:
     return Check("segments chained", True, f"{len(segments)} segment(s), continuous and C1 at the junctions")
 
 
-def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length: float):
+def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length: float, pruned: bool = False):
     """Per pose and link (P, n): the smallest (distance from the link axis to an obstacle) -
     envelope over the obstacles, and the id of that obstacle (-1 without obstacles). Far from
-    a non-spherical obstacle the distance is the (smaller) bounding-sphere one."""
+    a non-spherical obstacle the distance is the (smaller) bounding-sphere one. With ``pruned``
+    only the links that may hold each obstacle's minimum are measured (the rest read +inf), so
+    the overall minimum and where it is stay exact at a fraction of the cost."""
     a, b = joints[:, :-1], joints[:, 1:]
     best = np.full(a.shape[:2], np.inf)
     ids = np.full(a.shape[:2], -1)
+    links = _LinkIndex.of(a, b) if (pruned and len(obstacles)) else None
+
+    def measured(center, reach, inner, exact):
+        return exact(a, b) if links is None else _pruned(a, b, links, center, reach, inner, exact)
+
     for obstacle in obstacles:
         kind = obstacle["type"]
+        center = np.asarray(obstacle["center"], dtype=float)
         if kind == "sphere":
-            distance = shapes.point_segment_distance(np.asarray(obstacle["center"], float), a, b) - obstacle["radius"]
+            distance = measured(center, obstacle["radius"], obstacle["radius"],
+                                lambda pa, pb: shapes.point_segment_distance(center, pa, pb) - obstacle["radius"])
         elif kind == "capsule":
             rotation = shapes.rotation_of(obstacle)
             axis = rotation[:, 2] * 0.5 * obstacle["length"]
-            center = np.asarray(obstacle["center"], dtype=float)
-            distance = shapes.segment_segment_distance(a, b, center - axis, center + axis) - obstacle["radius"]
+            distance = measured(center, obstacle["radius"] + 0.5 * obstacle["length"], obstacle["radius"],
+                                lambda pa, pb: shapes.segment_segment_distance(pa, pb, center - axis, center + axis)
+                                - obstacle["radius"])
         elif kind in ("box", "mesh"):
             distance = _near_only(a, b, obstacle, envelope, link_length,
                                   lambda pa, pb: shapes.segment_signed_distance(pa, pb, obstacle))
@@ -195,9 +211,39 @@ def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: floa
     obstacles, and where: (pose, link, obstacle id)."""
     if not len(obstacles):
         return np.inf, None
-    distance, ids = link_clearances(joints, obstacles, envelope, link_length)
+    distance, ids = link_clearances(joints, obstacles, envelope, link_length, pruned=True)
     index = np.unravel_index(int(np.argmin(distance)), distance.shape)
-    return float(distance[index]), (int(index[0]), int(index[1]), ids[index])
+    return float(distance[index]), (int(index[0]), int(index[1]), int(ids[index]))
+
+
+def _pruned(a: np.ndarray, b: np.ndarray, links: "_LinkIndex", center: np.ndarray, reach: float, inner: float,
+            exact) -> np.ndarray:
+    """``exact`` (link-to-shape distance) for the links that may hold the minimum and +inf for
+    the rest, so the minimum and where it is are exact. For a shape within ``reach`` of
+    ``center`` with a point within ``inner`` of it, |midpoint - center| - half link - reach is a
+    lower bound of every link's distance and |midpoint - center| - inner an upper bound: only
+    the links whose midpoints are within (smallest upper bound + inner) + longest half link +
+    reach of the centre can hold the minimum (a k-d tree of the midpoints finds them)."""
+    nearest, _ = links.tree.query(center)
+    candidates = links.tree.query_ball_point(center, nearest + links.longest_half + reach)
+    distance = np.full(a.shape[:-1], np.inf)
+    index = np.unravel_index(np.asarray(candidates, dtype=np.int64), distance.shape)
+    distance[index] = exact(a[index], b[index])
+    return distance
+
+
+@dataclass(frozen=True)
+class _LinkIndex:
+    """A k-d tree of the link midpoints of every pose (flattened), built once per check."""
+
+    tree: Any
+    longest_half: float
+
+    @staticmethod
+    def of(a: np.ndarray, b: np.ndarray) -> "_LinkIndex":
+        from scipy.spatial import cKDTree
+
+        return _LinkIndex(cKDTree((0.5 * (a + b)).reshape(-1, 3)), 0.5 * float(np.linalg.norm(b - a, axis=-1).max()))
 
 
 def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float, exact) -> np.ndarray:

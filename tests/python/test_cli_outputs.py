@@ -1,5 +1,5 @@
-"""The output folder holds exactly this run's files (nothing stale from an older run, other
-files left alone), the summary lists what was written, plan.json records how it was made, and
+"""The output folder holds exactly this run's files (its whole content is replaced: nothing
+stale from an older run survives), the summary lists what was written, plan.json records how it was made, and
 report building shows progress."""
 from __future__ import annotations
 
@@ -34,7 +34,7 @@ def test_a_run_replaces_the_older_runs_files_and_lists_what_it_wrote(tmp_path):
     (out / "notes.txt").write_text("mine")
     second = runner.invoke(cli.main, ["plan", "paper-5.1", "--out", str(out), "--no-report", "--quiet"] + FAST)
     assert second.exit_code == 0, second.output
-    assert _listing(out) == sorted(PLAN_FILES + ("notes.txt",))  # no report.html of the first run survives
+    assert _listing(out) == sorted(PLAN_FILES)  # the folder is replaced whole: no report.html of the first run survives
     assert _written(second.output) == sorted(PLAN_FILES)
     plan = json.loads((out / "plan.json").read_text())
     assert plan["run"]["command"].startswith("snakeplan plan paper-5.1 --out") and "--no-report" in plan["run"]["command"]

@@ -169,7 +169,7 @@ PLANNER = (
     Field("iterations", "integer", _PLANNER.iterations, low=1, high=10000000, optional=True),
     Field("stop", "choice", _PLANNER.stop, options=STOP_RULES),
     Field("seed", "integer", _PLANNER.seed, low=0, high=2**63 - 1),
-    Field("threads", "integer", _PLANNER.threads, low=0, high=4096),
+    Field("threads", "integer", _PLANNER.threads, low=0, high=256),  # more aborts in libgomp
     Field("dense_substeps", "integer", _PLANNER.dense_substeps, low=1, high=10000),
     Field("initializer", "choice", _PLANNER.initializer, options=INITIALIZERS),
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),

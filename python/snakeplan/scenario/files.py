@@ -5,6 +5,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Union
 
+from snakeplan.input_files import InputFileError, read_input_text
 from snakeplan.scenario.errors import ScenarioError
 from snakeplan.scenario.model import Scenario
 from snakeplan.scenario.reader import parse_scenario
@@ -36,14 +37,8 @@ def load_scenario(source: Union[Scenario, str, Path]) -> Scenario:
     path = Path(source)
     if not path.exists():
         raise ScenarioError(text, [("", f"no such file or built-in scenario (built-ins: {', '.join(builtin_names())})")])
-    if path.is_dir():
-        raise ScenarioError(text, [("", "is a directory, not a scenario file")])
     try:
-        raw = path.read_bytes()
-    except OSError as error:
-        raise ScenarioError(text, [("", f"cannot be read: {error.strerror}")]) from None
-    try:
-        content = raw.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise ScenarioError(text, [("", f"is not UTF-8 text (byte {error.start})")]) from None
+        content = read_input_text(path)  # a regular file only (not a FIFO or /dev/zero), bounded
+    except InputFileError as error:
+        raise ScenarioError(text, [("", str(error))]) from None
     return parse_scenario(content, text, base_dir=path.resolve().parent)

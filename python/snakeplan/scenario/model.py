@@ -7,6 +7,7 @@ from typing import Any, Mapping
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacle, Obstacles
 from snakeplan.planner_settings import PlannerSettings
+from snakeplan.override_values import plain, size_errors
 from snakeplan.scenario.errors import ScenarioError
 from snakeplan.scenario.fields import read_overrides
 from snakeplan.tank import Tank
@@ -30,11 +31,16 @@ class Scenario:
         (``theta_max_deg=...``, ``num_links=...``) replaced, checked by the scenario file's
         field table (so a value a file may not hold is rejected here too)."""
         problems: list[tuple[str, str]] = []
-        sections = read_overrides(overrides, problems)
+        sections = read_overrides({k: plain(v) for k, v in overrides.items()}, problems)
         if problems:
             raise ScenarioError(self.source, problems)
-        return replace(self, planner=replace(self.planner, **sections["planner"]),
-                       manipulator=replace(self.manipulator, **sections["manipulator"]))
+        planner = replace(self.planner, **sections["planner"])
+        manipulator = replace(self.manipulator, **sections["manipulator"])
+        too_big = size_errors(manipulator.num_links, len(self.targets.points), planner.portions_per_segment,
+                              planner.dense_substeps)
+        if too_big:
+            raise ScenarioError(self.source, too_big)
+        return replace(self, planner=planner, manipulator=manipulator)
 
     def with_targets(self, *points: Any) -> "Scenario":
         return replace(self, targets=Targets(tuple(points)))

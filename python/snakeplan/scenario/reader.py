@@ -14,6 +14,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
+from snakeplan.input_files import InputFileError, guarded_parse
 from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import PlannerSettings
 from snakeplan.scenario.errors import ScenarioError
@@ -32,9 +33,11 @@ def parse_scenario(text: str, file: str = "<string>", base_dir: Optional[Path] =
     """Parses and validates TOML text; ``file`` names it in errors, ``base_dir`` resolves
     mesh paths."""
     try:
-        data = tomllib.loads(text)
+        data = guarded_parse(tomllib.loads, text.removeprefix("\ufeff"))  # a UTF-8 BOM is fine
     except tomllib.TOMLDecodeError as error:
         raise ScenarioError(file, [("", f"not valid TOML (truncated or malformed?): {error}")]) from None
+    except InputFileError as error:
+        raise ScenarioError(file, [("", str(error))]) from None
     if not data:
         raise ScenarioError(file, [("", "the file is empty (no settings found)")])
     problems: Problems = []

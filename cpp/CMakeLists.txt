@@ -7,6 +7,8 @@ add_library(snakeplan
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp
+  src/joint_trajectory.cpp
+  src/timing.cpp
   src/tank.cpp
   src/obstacles.cpp
   src/paper_obstacles.cpp

@@ -9,6 +9,8 @@
 #include "snakeplan/joint_commands.hpp"
 #include "snakeplan/kinematics.hpp"
 #include "snakeplan/motion.hpp"
+#include "snakeplan/joint_trajectory.hpp"
+#include "snakeplan/timing.hpp"
 #include "snakeplan/distance.hpp"
 #include "snakeplan/world.hpp"
 #include "snakeplan/evaluation.hpp"

@@ -1,0 +1,84 @@
+#pragma once
+// Time-optimal timing of a joint trajectory (TOPP-RA, Pham & Pham 2018, on the plan's steps).
+//
+// Path parameter: the tip's arc sigma from the entrance; the grid is the plan's steps. Every
+// command q (base rise s, and both angles of every module) is a piecewise cubic Hermite curve
+// q(sigma) through the step values with monotone (Fritsch-Carlson / PCHIP) slopes, so it never
+// overshoots the step values. With x = sigma-dot^2 at each step and a constant path acceleration
+// u_k on each interval (x_{k+1} = x_k + 2 (sigma_{k+1} - sigma_k) u_k):
+//  - rate limits:  |q'(sigma)| sigma-dot <= rate, with q' bounded over both neighbouring
+//    intervals, so the limit holds everywhere between steps, not only at them;
+//  - accel limits: |q'(sigma_k) u_k + q''(sigma_k) x_k| <= accel at every step (collocation);
+//  - the motion starts and ends at rest.
+// A backward pass computes the largest controllable x at every step and a greedy forward pass
+// takes the largest admissible u_k: the time-optimal timing on this grid.
+#include "snakeplan/joint_trajectory.hpp"
+#include "snakeplan/status.hpp"
+
+namespace snakeplan {
+
+/// Actuator limits. Lengths in the plan's unit (cm for the paper), angles in rad. For pitch-yaw
+/// modules both angles are bends (bend_rate, bend_accel); roll limits apply to roll-bend rolls.
+struct MotionLimits {
+  double feed_speed = 2.0;                ///< |s-dot| of the base (length/s).
+  double feed_accel = 4.0;                ///< |s-ddot| (length/s^2).
+  double bend_rate = deg_to_rad(20.0);    ///< |theta-dot| (rad/s).
+  double bend_accel = deg_to_rad(40.0);   ///< |theta-ddot| (rad/s^2).
+  double roll_rate = deg_to_rad(45.0);    ///< |phi-dot| (rad/s).
+  double roll_accel = deg_to_rad(90.0);   ///< |phi-ddot| (rad/s^2).
+};
+
+/// Every field finite and > 0; the message names the first bad one.
+Outcome validate(const MotionLimits& limits);
+
+/// Which limit bounds the timing at a step.
+enum class ActiveLimit : int {
+  None = 0,  ///< Start/end at rest only.
+  FeedSpeed = 1,
+  FeedAccel = 2,
+  BendRate = 3,
+  BendAccel = 4,
+  RollRate = 5,
+  RollAccel = 6,
+};
+const char* active_limit_name(ActiveLimit limit) noexcept;
+
+/// The timed motion: the commands as Hermite curves over sigma and the timing of every step.
+struct TimedMotion {
+  JointTrajectory commands;            ///< Step values (q at each step).
+  std::vector<double> base_slope;      ///< T, ds/dsigma at each step
+  std::vector<double> first_slope;     ///< T x n, d first / dsigma
+  std::vector<double> second_slope;    ///< T x n, d second / dsigma
+  std::vector<double> time;            ///< T, time of each step (s); time[0] = 0
+  std::vector<double> speed;           ///< T, sigma-dot at each step
+  std::vector<double> accel;           ///< T - 1, sigma-ddot on each interval
+  std::vector<ActiveLimit> active;     ///< T, the limit that bounds step k
+  std::vector<int> active_module;      ///< T, the module of that limit (-1 for the feed or none)
+  MotionLimits limits;
+
+  int num_steps() const { return commands.num_steps; }
+  int num_links() const { return commands.num_links; }
+  double total_time() const { return time.empty() ? 0.0 : time.back(); }
+};
+
+/// The time-optimal timing of `commands` under `limits`. Fails on bad limits, fewer than 3
+/// steps or a tip arc that does not increase from step to step.
+Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out);
+
+/// The commands at time t (clamped to [0, total_time]). Arrays hold num_links values; any pointer
+/// may be null. `hint` (optional) is the interval of the previous call, for O(1) sequential use.
+/// Never allocates.
+struct TimedSample {
+  double time = 0.0;
+  double arc = 0.0;         ///< sigma
+  double speed = 0.0;       ///< sigma-dot
+  double base_s = 0.0;
+  double base_rate = 0.0;   ///< s-dot
+  double* first = nullptr;
+  double* second = nullptr;
+  double* first_rate = nullptr;
+  double* second_rate = nullptr;
+};
+void sample_timed_motion(const TimedMotion& timed, double t, TimedSample* sample, int* hint = nullptr) noexcept;
+
+}  // namespace snakeplan

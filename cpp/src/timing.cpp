@@ -1,0 +1,305 @@
+#include "snakeplan/timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "validation.hpp"
+
+namespace snakeplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One command curve: values q at the steps of a grid (stride apart in memory) and its slopes.
+struct Curve {
+  const double* q;
+  double* d;
+  int stride;
+  double rate, accel;
+  ActiveLimit rate_limit, accel_limit;
+  int module;
+};
+
+int sign(double v) { return (v > 0.0) - (v < 0.0); }
+
+// Monotone cubic Hermite slopes (Fritsch-Carlson, with SciPy PchipInterpolator's end rule).
+void pchip_slopes(const double* x, const double* q, int stride, int count, double* d) {
+  auto Q = [&](int k) { return q[static_cast<size_t>(k) * stride]; };
+  auto D = [&](int k) -> double& { return d[static_cast<size_t>(k) * stride]; };
+  if (count == 2) {
+    D(0) = D(1) = (Q(1) - Q(0)) / (x[1] - x[0]);
+    return;
+  }
+  for (int k = 1; k + 1 < count; ++k) {
+    const double h0 = x[k] - x[k - 1], h1 = x[k + 1] - x[k];
+    const double m0 = (Q(k) - Q(k - 1)) / h0, m1 = (Q(k + 1) - Q(k)) / h1;
+    if (sign(m0) * sign(m1) <= 0) {
+      D(k) = 0.0;
+    } else {
+      const double w1 = 2.0 * h1 + h0, w2 = h1 + 2.0 * h0;
+      D(k) = (w1 + w2) / (w1 / m0 + w2 / m1);
+    }
+  }
+  auto edge = [](double h0, double h1, double m0, double m1) {
+    double e = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+    if (sign(e) != sign(m0)) e = 0.0;
+    else if (sign(m0) != sign(m1) && std::abs(e) > 3.0 * std::abs(m0)) e = 3.0 * m0;
+    return e;
+  };
+  D(0) = edge(x[1] - x[0], x[2] - x[1], (Q(1) - Q(0)) / (x[1] - x[0]), (Q(2) - Q(1)) / (x[2] - x[1]));
+  const int e = count - 1;
+  D(e) = edge(x[e] - x[e - 1], x[e - 1] - x[e - 2], (Q(e) - Q(e - 1)) / (x[e] - x[e - 1]),
+              (Q(e - 1) - Q(e - 2)) / (x[e - 1] - x[e - 2]));
+}
+
+// Hermite value, first and second derivative on [x0, x0 + h] at local t in [0, 1].
+struct Hermite {
+  double q0, q1, d0, d1, h;
+  double value(double t) const {
+    const double t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * q0 + (t3 - 2 * t2 + t) * h * d0 + (-2 * t3 + 3 * t2) * q1 + (t3 - t2) * h * d1;
+  }
+  double slope(double t) const {
+    const double t2 = t * t;
+    return (6 * t2 - 6 * t) * (q0 - q1) / h + (3 * t2 - 4 * t + 1) * d0 + (3 * t2 - 2 * t) * d1;
+  }
+  double curvature(double t) const {
+    return (12 * t - 6) * (q0 - q1) / (h * h) + ((6 * t - 4) * d0 + (6 * t - 2) * d1) / h;
+  }
+  // Largest |slope| on the interval (a quadratic: ends and vertex).
+  double max_abs_slope() const {
+    double best = std::max(std::abs(d0), std::abs(d1));
+    const double a = 6 * (q0 - q1) / h + 3 * d0 + 3 * d1, b = -6 * (q0 - q1) / h - 4 * d0 - 2 * d1;
+    if (a != 0.0) {
+      const double t = -b / (2 * a);
+      if (t > 0.0 && t < 1.0) best = std::max(best, std::abs(slope(t)));
+    }
+    return best;
+  }
+};
+
+Hermite piece(const Curve& c, const std::vector<double>& x, int k) {
+  const size_t a = static_cast<size_t>(k) * c.stride, b = a + c.stride;
+  return {c.q[a], c.q[b], c.d[a], c.d[b], x[k + 1] - x[k]};
+}
+
+// Acceleration constraint of one curve at a step, as u in [-c - m x, c - m x].
+struct Band {
+  double c, m;
+  int curve;
+};
+
+}  // namespace
+
+Outcome validate(const MotionLimits& limits) {
+  using detail::str;
+  const std::pair<const char*, double> fields[] = {
+      {"feed_speed", limits.feed_speed}, {"feed_accel", limits.feed_accel}, {"bend_rate", limits.bend_rate},
+      {"bend_accel", limits.bend_accel}, {"roll_rate", limits.roll_rate},   {"roll_accel", limits.roll_accel}};
+  for (const auto& [name, value] : fields)
+    if (!std::isfinite(value) || value <= 0.0)
+      return Outcome::error(Status::ErrorInvalidParameter,
+                            std::string("limits.") + name + " must be finite and > 0 (got " + str(value) + ")");
+  return Outcome::success();
+}
+
+const char* active_limit_name(ActiveLimit limit) noexcept {
+  switch (limit) {
+    case ActiveLimit::None: return "none";
+    case ActiveLimit::FeedSpeed: return "feed_speed";
+    case ActiveLimit::FeedAccel: return "feed_accel";
+    case ActiveLimit::BendRate: return "bend_rate";
+    case ActiveLimit::BendAccel: return "bend_accel";
+    case ActiveLimit::RollRate: return "roll_rate";
+    case ActiveLimit::RollAccel: return "roll_accel";
+  }
+  return "unknown";
+}
+
+Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out) {
+  using detail::str;
+  if (Outcome ok = validate(limits); !ok.ok()) return ok;
+  const int steps = commands.num_steps, n = commands.num_links;
+  if (steps < 3)
+    return Outcome::error(Status::ErrorPathTooShort, "the timing needs at least 3 steps (got " + str(steps) + ")");
+  if (commands.arc.size() != static_cast<size_t>(steps) || commands.base_s.size() != static_cast<size_t>(steps) ||
+      commands.first.size() != static_cast<size_t>(steps) * n || commands.second.size() != commands.first.size())
+    return Outcome::error(Status::ErrorDimensionMismatch, "the joint trajectory arrays do not match num_steps x num_links");
+  const std::vector<double>& x = commands.arc;
+  for (int k = 0; k + 1 < steps; ++k)
+    if (!(x[k + 1] > x[k]))
+      return Outcome::error(Status::ErrorDegeneratePath, "the tip arc does not increase between steps " + str(k) +
+                                                             " and " + str(k + 1) + " (" + str(x[k]) + ", " +
+                                                             str(x[k + 1]) + ")");
+
+  TimedMotion timed;
+  timed.commands = commands;
+  timed.limits = limits;
+  timed.base_slope.resize(steps);
+  timed.first_slope.resize(commands.first.size());
+  timed.second_slope.resize(commands.first.size());
+  const JointTrajectory& c = timed.commands;
+
+  const bool roll_bend = c.model == ModuleModel::RollBend;
+  std::vector<Curve> curves;
+  curves.reserve(2 * n + 1);
+  curves.push_back({c.base_s.data(), timed.base_slope.data(), 1, limits.feed_speed, limits.feed_accel,
+                    ActiveLimit::FeedSpeed, ActiveLimit::FeedAccel, -1});
+  for (int i = 0; i < n; ++i) {
+    curves.push_back({c.first.data() + i, timed.first_slope.data() + i, n,
+                      roll_bend ? limits.roll_rate : limits.bend_rate, roll_bend ? limits.roll_accel : limits.bend_accel,
+                      roll_bend ? ActiveLimit::RollRate : ActiveLimit::BendRate,
+                      roll_bend ? ActiveLimit::RollAccel : ActiveLimit::BendAccel, i});
+    curves.push_back({c.second.data() + i, timed.second_slope.data() + i, n, limits.bend_rate, limits.bend_accel,
+                      ActiveLimit::BendRate, ActiveLimit::BendAccel, i});
+  }
+  for (const Curve& curve : curves) pchip_slopes(x.data(), curve.q, curve.stride, steps, curve.d);
+
+  // Per step: the largest x from the rate limits (and which curve), and the acceleration bands.
+  const int last = steps - 1;
+  std::vector<double> x_max(steps, kInf);
+  std::vector<int> x_curve(steps, -1);
+  std::vector<Band> bands;
+  std::vector<int> band_start(steps + 1, 0);
+  bands.reserve(static_cast<size_t>(steps) * curves.size());
+  for (int k = 0; k < steps; ++k) {
+    for (int j = 0; j < static_cast<int>(curves.size()); ++j) {
+      const Curve& curve = curves[j];
+      double slope_bound = 0.0;
+      if (k > 0) slope_bound = std::max(slope_bound, piece(curve, x, k - 1).max_abs_slope());
+      if (k < last) slope_bound = std::max(slope_bound, piece(curve, x, k).max_abs_slope());
+      if (slope_bound > 0.0) {
+        const double bound = (curve.rate / slope_bound) * (curve.rate / slope_bound);
+        if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
+      }
+      if (k == last) continue;
+      const Hermite h = piece(curve, x, k);  // right-hand side at the step (the interval u_k acts on)
+      const double a = h.slope(0.0), b = h.curvature(0.0);
+      if (std::abs(a) > 1e-300) {
+        bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
+      } else if (std::abs(b) > 0.0) {
+        const double bound = curve.accel / std::abs(b);
+        if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
+      }
+    }
+    band_start[k + 1] = static_cast<int>(bands.size());
+  }
+  // Feasible x of the bands: upper_i(x) >= lower_j(x) for every pair.
+  for (int k = 0; k < last; ++k)
+    for (int i = band_start[k]; i < band_start[k + 1]; ++i)
+      for (int j = band_start[k]; j < band_start[k + 1]; ++j)
+        if (bands[i].m > bands[j].m) {
+          const double bound = (bands[i].c + bands[j].c) / (bands[i].m - bands[j].m);
+          if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = bands[i].curve; }
+        }
+
+  // Backward pass: the largest controllable x at every step (end at rest).
+  std::vector<double> reach(steps);
+  reach[last] = 0.0;
+  for (int k = last - 1; k >= 0; --k) {
+    const double delta2 = 2.0 * (x[k + 1] - x[k]);
+    // Landing at rest one step before the end would stall (x = 0 at both ends of the last
+    // interval): keep a quarter of the reachable speed there.
+    const double floor = k + 2 == last ? 0.25 * reach[k + 1] : 0.0;
+    double best = x_max[k];
+    for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
+      // Some u in the band must land in [0, reach[k+1]]: x + 2 delta (-c - m x) <= reach[k+1]
+      // (the slowest admissible u) and x + 2 delta (c - m x) >= 0 (the fastest).
+      const double coefficient = 1.0 - delta2 * bands[j].m;
+      if (coefficient > 0.0) best = std::min(best, (reach[k + 1] + delta2 * bands[j].c) / coefficient);
+      if (coefficient < 0.0) best = std::min(best, (delta2 * bands[j].c - floor) / -coefficient);
+    }
+    reach[k] = std::max(0.0, best);
+  }
+
+  // Forward pass: the largest admissible acceleration from rest.
+  timed.time.assign(steps, 0.0);
+  timed.speed.assign(steps, 0.0);
+  timed.accel.assign(last, 0.0);
+  timed.active.assign(steps, ActiveLimit::None);
+  timed.active_module.assign(steps, -1);
+  double xk = 0.0;
+  for (int k = 0; k < last; ++k) {
+    const double delta2 = 2.0 * (x[k + 1] - x[k]);
+    double upper = kInf;
+    int upper_curve = -1;
+    for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
+      const double value = bands[j].c - bands[j].m * xk;
+      if (value < upper) { upper = value; upper_curve = bands[j].curve; }
+    }
+    const double braking = (reach[k + 1] - xk) / delta2;
+    double u = std::min(upper, braking);
+    if (!std::isfinite(u)) u = 0.0;
+    int curve = -1;
+    bool rate = false;
+    if (xk >= x_max[k] * (1.0 - 1e-9) && x_curve[k] >= 0) {
+      curve = x_curve[k];
+      rate = true;
+    } else if (upper <= braking) {
+      curve = upper_curve;
+    } else {  // braking for a later limit: the deceleration band that is tight
+      double lower = -kInf;
+      for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
+        const double value = -bands[j].c - bands[j].m * xk;
+        if (value > lower) { lower = value; curve = bands[j].curve; }
+      }
+    }
+    if (curve >= 0) {
+      timed.active[k] = rate ? curves[curve].rate_limit : curves[curve].accel_limit;
+      timed.active_module[k] = curves[curve].module;
+    }
+    const double next = std::max(0.0, xk + delta2 * u);  // >= 0 up to rounding (backward pass)
+    u = (next - xk) / delta2;
+    timed.accel[k] = u;
+    timed.speed[k] = std::sqrt(xk);
+    const double sum = std::sqrt(xk) + std::sqrt(next);
+    if (!(sum > 0.0))
+      return Outcome::error(Status::ErrorInvalidParameter, "the timing stalls between steps " + str(k) + " and " +
+                                                               str(k + 1) + " (no admissible speed)");
+    timed.time[k + 1] = timed.time[k] + delta2 / sum;
+    xk = next;
+  }
+  timed.speed[last] = std::sqrt(xk);
+  *out = std::move(timed);
+  return Outcome::success();
+}
+
+void sample_timed_motion(const TimedMotion& timed, double t, TimedSample* sample, int* hint) noexcept {
+  const JointTrajectory& c = timed.commands;
+  const int steps = c.num_steps, n = c.num_links;
+  if (steps < 2 || !sample) return;
+  t = std::clamp(t, 0.0, timed.total_time());
+  int k = hint ? std::clamp(*hint, 0, steps - 2) : 0;
+  if (!(timed.time[k] <= t && t <= timed.time[k + 1])) {
+    if (hint && k + 2 < steps && timed.time[k + 1] <= t && t <= timed.time[k + 2]) {
+      ++k;
+    } else {
+      const auto it = std::upper_bound(timed.time.begin(), timed.time.end(), t);
+      k = std::clamp(static_cast<int>(it - timed.time.begin()) - 1, 0, steps - 2);
+    }
+  }
+  if (hint) *hint = k;
+  const double tau = t - timed.time[k];
+  const double h = c.arc[k + 1] - c.arc[k];
+  const double speed = timed.speed[k] + timed.accel[k] * tau;
+  const double arc = std::min(c.arc[k + 1], c.arc[k] + timed.speed[k] * tau + 0.5 * timed.accel[k] * tau * tau);
+  const double local = std::clamp((arc - c.arc[k]) / h, 0.0, 1.0);
+  sample->time = t;
+  sample->arc = arc;
+  sample->speed = speed;
+  const Hermite base{c.base_s[k], c.base_s[k + 1], timed.base_slope[k], timed.base_slope[k + 1], h};
+  sample->base_s = base.value(local);
+  sample->base_rate = base.slope(local) * speed;
+  const size_t a = static_cast<size_t>(k) * n, b = a + n;
+  for (int i = 0; i < n; ++i) {
+    const Hermite f{c.first[a + i], c.first[b + i], timed.first_slope[a + i], timed.first_slope[b + i], h};
+    const Hermite s{c.second[a + i], c.second[b + i], timed.second_slope[a + i], timed.second_slope[b + i], h};
+    if (sample->first) sample->first[i] = f.value(local);
+    if (sample->second) sample->second[i] = s.value(local);
+    if (sample->first_rate) sample->first_rate[i] = f.slope(local) * speed;
+    if (sample->second_rate) sample->second_rate[i] = s.slope(local) * speed;
+  }
+}
+
+}  // namespace snakeplan

@@ -94,7 +94,9 @@ void bind_motion(py::module_& m) {
                              "Bend theta (roll-bend) or yaw (pitch-yaw) per step, (T, n), rad.")
       .def_property_readonly("time", [](const TimedMotion& t) { return from_vector(t.time, {t.num_steps()}); })
       .def_property_readonly("speed", [](const TimedMotion& t) { return from_vector(t.speed, {t.num_steps()}); })
-      .def_property_readonly("accel", [](const TimedMotion& t) { return from_vector(t.accel, {t.num_steps() - 1}); })
+      .def_property_readonly("substeps", [](const TimedMotion& t) { return t.substeps; })
+      .def_property_readonly("grid_arc", [](const TimedMotion& t) { return from_vector(t.grid_arc, {static_cast<py::ssize_t>(t.grid_arc.size())}); })
+      .def_property_readonly("grid_time", [](const TimedMotion& t) { return from_vector(t.grid_time, {static_cast<py::ssize_t>(t.grid_time.size())}); })
       .def_property_readonly("active", [](const TimedMotion& t) {
         std::vector<std::string> names;
         for (ActiveLimit a : t.active) names.emplace_back(active_limit_name(a));
@@ -107,7 +109,7 @@ void bind_motion(py::module_& m) {
 
   m.def("timed_motion", [](const Array& joints, const Array& tip_arc, const Array& base_s, const Array& base_rest,
                            const Array& rail_direction, double link_length, const std::string& module,
-                           const std::string& bend_sign, const MotionLimits& limits) {
+                           const std::string& bend_sign, const MotionLimits& limits, int substeps) {
         const Motion motion = motion_from_arrays(joints, tip_arc, base_s);
         ArmMount mount;
         mount.base_rest = to_vec3(base_rest, "base_rest");
@@ -119,11 +121,11 @@ void bind_motion(py::module_& m) {
         JointTrajectory commands;
         raise_if_error(compute_joint_trajectory(motion, mount, options, &commands));
         TimedMotion timed;
-        raise_if_error(time_optimal_timing(commands, limits, &timed));
+        raise_if_error(time_optimal_timing(commands, limits, &timed, substeps));
         return timed;
       }, py::arg("joints"), py::arg("tip_arc"), py::arg("base_s"), py::arg("base_rest"), py::arg("rail_direction"),
       py::arg("link_length"), py::arg("module") = "roll-bend", py::arg("bend_sign") = "positive",
-      py::arg("limits") = MotionLimits{},
+      py::arg("limits") = MotionLimits{}, py::arg("substeps") = 16,
       "Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their "
       "time-optimal timing under `limits`.");
 

@@ -117,7 +117,8 @@ const char* active_limit_name(ActiveLimit limit) noexcept {
   return "unknown";
 }
 
-Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out) {
+Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out,
+                            int substeps) {
   using detail::str;
   if (Outcome ok = validate(limits); !ok.ok()) return ok;
   const int steps = commands.num_steps, n = commands.num_links;
@@ -133,14 +134,19 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
                                                              " and " + str(k + 1) + " (" + str(x[k]) + ", " +
                                                              str(x[k + 1]) + ")");
 
+  if (substeps < 1 || substeps > 64)
+    return Outcome::error(Status::ErrorInvalidParameter, "substeps must be in [1, 64] (got " + str(substeps) + ")");
+
   TimedMotion timed;
   timed.commands = commands;
   timed.limits = limits;
+  timed.substeps = substeps;
   timed.base_slope.resize(steps);
   timed.first_slope.resize(commands.first.size());
   timed.second_slope.resize(commands.first.size());
   const JointTrajectory& c = timed.commands;
 
+  // The command curves on the plan's steps: values and monotone slopes.
   const bool roll_bend = c.model == ModuleModel::RollBend;
   std::vector<Curve> curves;
   curves.reserve(2 * n + 1);
@@ -156,25 +162,47 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
   }
   for (const Curve& curve : curves) pchip_slopes(x.data(), curve.q, curve.stride, steps, curve.d);
 
-  // Per step: the largest x from the rate limits (and which curve), and the acceleration bands.
-  const int last = steps - 1;
-  std::vector<double> x_max(steps, kInf);
-  std::vector<int> x_curve(steps, -1);
+  // The timing grid: every plan interval split into `substeps` (the same cubic on each part).
+  const int grid = (steps - 1) * substeps + 1, last = grid - 1;
+  const int num_curves = static_cast<int>(curves.size());
+  timed.grid_arc.resize(grid);
+  std::vector<double> grid_q(static_cast<size_t>(num_curves) * grid), grid_d(grid_q.size());
+  for (int g = 0; g < grid; ++g) {
+    const int k = std::min(g / substeps, steps - 2);
+    const double local = static_cast<double>(g - k * substeps) / substeps;
+    timed.grid_arc[g] = g == last ? x[steps - 1] : x[k] + local * (x[k + 1] - x[k]);
+    for (int j = 0; j < num_curves; ++j) {
+      const Hermite h = piece(curves[j], x, k);
+      grid_q[static_cast<size_t>(j) * grid + g] = g % substeps == 0 && g != last ? curves[j].q[static_cast<size_t>(k) * curves[j].stride] : h.value(local);
+      grid_d[static_cast<size_t>(j) * grid + g] = h.slope(local);
+    }
+  }
+  const std::vector<double>& gx = timed.grid_arc;
+  std::vector<Curve> on_grid = curves;
+  for (int j = 0; j < num_curves; ++j) {
+    on_grid[j].q = grid_q.data() + static_cast<size_t>(j) * grid;
+    on_grid[j].d = grid_d.data() + static_cast<size_t>(j) * grid;
+    on_grid[j].stride = 1;
+  }
+
+  // Per grid point: the largest x from the rate limits (and which curve), and the acceleration bands.
+  std::vector<double> x_max(grid, kInf);
+  std::vector<int> x_curve(grid, -1);
   std::vector<Band> bands;
-  std::vector<int> band_start(steps + 1, 0);
-  bands.reserve(static_cast<size_t>(steps) * curves.size());
-  for (int k = 0; k < steps; ++k) {
-    for (int j = 0; j < static_cast<int>(curves.size()); ++j) {
-      const Curve& curve = curves[j];
+  std::vector<int> band_start(grid + 1, 0);
+  bands.reserve(static_cast<size_t>(grid) * num_curves);
+  for (int k = 0; k < grid; ++k) {
+    for (int j = 0; j < num_curves; ++j) {
+      const Curve& curve = on_grid[j];
       double slope_bound = 0.0;
-      if (k > 0) slope_bound = std::max(slope_bound, piece(curve, x, k - 1).max_abs_slope());
-      if (k < last) slope_bound = std::max(slope_bound, piece(curve, x, k).max_abs_slope());
+      if (k > 0) slope_bound = std::max(slope_bound, piece(curve, gx, k - 1).max_abs_slope());
+      if (k < last) slope_bound = std::max(slope_bound, piece(curve, gx, k).max_abs_slope());
       if (slope_bound > 0.0) {
         const double bound = (curve.rate / slope_bound) * (curve.rate / slope_bound);
         if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
       }
       if (k == last) continue;
-      const Hermite h = piece(curve, x, k);  // right-hand side at the step (the interval u_k acts on)
+      const Hermite h = piece(curve, gx, k);  // right-hand side at the point (the interval u_k acts on)
       const double a = h.slope(0.0), b = h.curvature(0.0);
       if (std::abs(a) > 1e-300) {
         bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
@@ -194,18 +222,18 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
           if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = bands[i].curve; }
         }
 
-  // Backward pass: the largest controllable x at every step (end at rest).
-  std::vector<double> reach(steps);
+  // Backward pass: the largest controllable x at every grid point (end at rest).
+  std::vector<double> reach(grid);
   reach[last] = 0.0;
   for (int k = last - 1; k >= 0; --k) {
-    const double delta2 = 2.0 * (x[k + 1] - x[k]);
-    // Landing at rest one step before the end would stall (x = 0 at both ends of the last
+    const double delta2 = 2.0 * (gx[k + 1] - gx[k]);
+    // Landing at rest one point before the end would stall (x = 0 at both ends of the last
     // interval): keep a quarter of the reachable speed there.
     const double floor = k + 2 == last ? 0.25 * reach[k + 1] : 0.0;
     double best = x_max[k];
     for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
-      // Some u in the band must land in [0, reach[k+1]]: x + 2 delta (-c - m x) <= reach[k+1]
-      // (the slowest admissible u) and x + 2 delta (c - m x) >= 0 (the fastest).
+      // Some u in the band must land in [floor, reach[k+1]]: x + 2 delta (-c - m x) <= reach[k+1]
+      // (the slowest admissible u) and x + 2 delta (c - m x) >= floor (the fastest).
       const double coefficient = 1.0 - delta2 * bands[j].m;
       if (coefficient > 0.0) best = std::min(best, (reach[k + 1] + delta2 * bands[j].c) / coefficient);
       if (coefficient < 0.0) best = std::min(best, (delta2 * bands[j].c - floor) / -coefficient);
@@ -214,14 +242,14 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
   }
 
   // Forward pass: the largest admissible acceleration from rest.
-  timed.time.assign(steps, 0.0);
-  timed.speed.assign(steps, 0.0);
-  timed.accel.assign(last, 0.0);
-  timed.active.assign(steps, ActiveLimit::None);
-  timed.active_module.assign(steps, -1);
+  timed.grid_time.assign(grid, 0.0);
+  timed.grid_speed.assign(grid, 0.0);
+  timed.grid_accel.assign(last, 0.0);
+  std::vector<ActiveLimit> active(grid, ActiveLimit::None);
+  std::vector<int> active_module(grid, -1);
   double xk = 0.0;
   for (int k = 0; k < last; ++k) {
-    const double delta2 = 2.0 * (x[k + 1] - x[k]);
+    const double delta2 = 2.0 * (gx[k + 1] - gx[k]);
     double upper = kInf;
     int upper_curve = -1;
     for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
@@ -246,44 +274,60 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
       }
     }
     if (curve >= 0) {
-      timed.active[k] = rate ? curves[curve].rate_limit : curves[curve].accel_limit;
-      timed.active_module[k] = curves[curve].module;
+      active[k] = rate ? curves[curve].rate_limit : curves[curve].accel_limit;
+      active_module[k] = curves[curve].module;
     }
     const double next = std::max(0.0, xk + delta2 * u);  // >= 0 up to rounding (backward pass)
     u = (next - xk) / delta2;
-    timed.accel[k] = u;
-    timed.speed[k] = std::sqrt(xk);
+    timed.grid_accel[k] = u;
+    timed.grid_speed[k] = std::sqrt(xk);
     const double sum = std::sqrt(xk) + std::sqrt(next);
     if (!(sum > 0.0))
-      return Outcome::error(Status::ErrorInvalidParameter, "the timing stalls between steps " + str(k) + " and " +
-                                                               str(k + 1) + " (no admissible speed)");
-    timed.time[k + 1] = timed.time[k] + delta2 / sum;
+      return Outcome::error(Status::ErrorInvalidParameter, "the timing stalls at tip arc " + str(gx[k]) +
+                                                               " (no admissible speed)");
+    timed.grid_time[k + 1] = timed.grid_time[k] + delta2 / sum;
     xk = next;
   }
-  timed.speed[last] = std::sqrt(xk);
+  timed.grid_speed[last] = std::sqrt(xk);
+
+  // The plan's steps: every substeps-th grid point.
+  timed.time.resize(steps);
+  timed.speed.resize(steps);
+  timed.active.resize(steps);
+  timed.active_module.resize(steps);
+  for (int k = 0; k < steps; ++k) {
+    const int g = k * substeps;
+    timed.time[k] = timed.grid_time[g];
+    timed.speed[k] = timed.grid_speed[g];
+    timed.active[k] = active[g];
+    timed.active_module[k] = active_module[g];
+  }
   *out = std::move(timed);
   return Outcome::success();
 }
 
 void sample_timed_motion(const TimedMotion& timed, double t, TimedSample* sample, int* hint) noexcept {
   const JointTrajectory& c = timed.commands;
-  const int steps = c.num_steps, n = c.num_links;
-  if (steps < 2 || !sample) return;
+  const int steps = c.num_steps, n = c.num_links, grid = static_cast<int>(timed.grid_time.size());
+  if (steps < 2 || grid < 2 || !sample) return;
+  const std::vector<double>& gt = timed.grid_time;
   t = std::clamp(t, 0.0, timed.total_time());
-  int k = hint ? std::clamp(*hint, 0, steps - 2) : 0;
-  if (!(timed.time[k] <= t && t <= timed.time[k + 1])) {
-    if (hint && k + 2 < steps && timed.time[k + 1] <= t && t <= timed.time[k + 2]) {
-      ++k;
+  int g = hint ? std::clamp(*hint, 0, grid - 2) : 0;
+  if (!(gt[g] <= t && t <= gt[g + 1])) {
+    if (hint && g + 2 < grid && gt[g + 1] <= t && t <= gt[g + 2]) {
+      ++g;
     } else {
-      const auto it = std::upper_bound(timed.time.begin(), timed.time.end(), t);
-      k = std::clamp(static_cast<int>(it - timed.time.begin()) - 1, 0, steps - 2);
+      const auto it = std::upper_bound(gt.begin(), gt.end(), t);
+      g = std::clamp(static_cast<int>(it - gt.begin()) - 1, 0, grid - 2);
     }
   }
-  if (hint) *hint = k;
-  const double tau = t - timed.time[k];
+  if (hint) *hint = g;
+  const double tau = t - gt[g];
+  const double speed = std::max(0.0, timed.grid_speed[g] + timed.grid_accel[g] * tau);
+  const double arc = std::min(timed.grid_arc[g + 1],
+                              timed.grid_arc[g] + timed.grid_speed[g] * tau + 0.5 * timed.grid_accel[g] * tau * tau);
+  const int k = std::min(g / timed.substeps, steps - 2);
   const double h = c.arc[k + 1] - c.arc[k];
-  const double speed = timed.speed[k] + timed.accel[k] * tau;
-  const double arc = std::min(c.arc[k + 1], c.arc[k] + timed.speed[k] * tau + 0.5 * timed.accel[k] * tau * tau);
   const double local = std::clamp((arc - c.arc[k]) / h, 0.0, 1.0);
   sample->time = t;
   sample->arc = arc;

@@ -10,8 +10,9 @@
 //    intervals, so the limit holds everywhere between steps, not only at them;
 //  - accel limits: |q'(sigma_k) u_k + q''(sigma_k) x_k| <= accel at every step (collocation);
 //  - the motion starts and ends at rest.
-// A backward pass computes the largest controllable x at every step and a greedy forward pass
-// takes the largest admissible u_k: the time-optimal timing on this grid.
+// The timing grid splits every plan interval into `substeps` parts (the same cubics). A backward
+// pass computes the largest controllable x at every grid point and a greedy forward pass takes
+// the largest admissible u_k: the time-optimal timing on this grid.
 #include "snakeplan/joint_trajectory.hpp"
 #include "snakeplan/status.hpp"
 
@@ -51,19 +52,25 @@ struct TimedMotion {
   std::vector<double> second_slope;    ///< T x n, d second / dsigma
   std::vector<double> time;            ///< T, time of each step (s); time[0] = 0
   std::vector<double> speed;           ///< T, sigma-dot at each step
-  std::vector<double> accel;           ///< T - 1, sigma-ddot on each interval
-  std::vector<ActiveLimit> active;     ///< T, the limit that bounds step k
+  std::vector<ActiveLimit> active;     ///< T, the limit that bounds the motion leaving step k
   std::vector<int> active_module;      ///< T, the module of that limit (-1 for the feed or none)
   MotionLimits limits;
+  int substeps = 16;                   ///< Timing grid points per plan interval
+  std::vector<double> grid_arc;        ///< G = (T - 1) substeps + 1 grid points of sigma
+  std::vector<double> grid_time;       ///< G, time at each grid point
+  std::vector<double> grid_speed;      ///< G, sigma-dot
+  std::vector<double> grid_accel;      ///< G - 1, constant sigma-ddot on each grid interval
 
   int num_steps() const { return commands.num_steps; }
   int num_links() const { return commands.num_links; }
   double total_time() const { return time.empty() ? 0.0 : time.back(); }
 };
 
-/// The time-optimal timing of `commands` under `limits`. Fails on bad limits, fewer than 3
-/// steps or a tip arc that does not increase from step to step.
-Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out);
+/// The time-optimal timing of `commands` under `limits` on a grid of `substeps` points per plan
+/// interval (1-64; finer grids lose less to the between-points rate bound). Fails on bad limits,
+/// fewer than 3 steps or a tip arc that does not increase from step to step.
+Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out,
+                            int substeps = 16);
 
 /// The commands at time t (clamped to [0, total_time]). Arrays hold num_links values; any pointer
 /// may be null. `hint` (optional) is the interval of the previous call, for O(1) sequential use.

@@ -1,0 +1,122 @@
+"""Executable motion of a plan: the engine's continuous joint commands (unwrapped rolls,
+straight modules pre-positioned, optional signed bends, roll-bend or pitch-yaw modules) and
+their time-optimal timing under the actuator limits (TOPP-RA over the tip's arc; C++
+``joint_trajectory.hpp`` and ``timing.hpp``). No copy of the algorithms lives in Python: this
+module only converts a plan dict to the engine's inputs and the results back.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any, Mapping, Optional
+
+import numpy as np
+
+from snakeplan import _core, replay
+
+MODULES = ("roll-bend", "pitch-yaw")
+BEND_SIGNS = ("positive", "signed")
+RAIL = np.array([0.0, 0.0, 1.0])
+
+
+@dataclass(frozen=True)
+class MotionLimits:
+    """Actuator limits, in the scenario's length unit and degrees. Pitch-yaw modules use the bend
+    limits for both angles. The defaults suit a slow inspection arm (they are not in the paper)."""
+
+    feed_speed: float = 2.0        # base feed speed |s-dot| (length/s)
+    feed_accel: float = 4.0        # base feed acceleration (length/s^2)
+    bend_rate_deg: float = 20.0    # bend rate |theta-dot| (deg/s)
+    bend_accel_deg: float = 40.0   # bend acceleration (deg/s^2)
+    roll_rate_deg: float = 45.0    # roll rate |phi-dot| (deg/s)
+    roll_accel_deg: float = 90.0   # roll acceleration (deg/s^2)
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"limits.{f.name}: must be a number, got {type(value).__name__} {value!r}")
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"limits.{f.name}: must be a finite number > 0, got {value!r}")
+
+    @classmethod
+    def from_dict(cls, data: Optional[Mapping[str, Any]]) -> "MotionLimits":
+        data = dict(data or {})
+        unknown = sorted(set(data) - {f.name for f in fields(cls)})
+        if unknown:
+            raise ValueError(f"limits.{unknown[0]}: unknown field (known: {', '.join(f.name for f in fields(cls))})")
+        return cls(**data)
+
+    def to_dict(self) -> dict[str, float]:
+        return {f.name: float(getattr(self, f.name)) for f in fields(self)}
+
+    def to_core(self) -> "_core.MotionLimits":
+        core = _core.MotionLimits()
+        core.feed_speed, core.feed_accel = float(self.feed_speed), float(self.feed_accel)
+        core.bend_rate, core.bend_accel = math.radians(self.bend_rate_deg), math.radians(self.bend_accel_deg)
+        core.roll_rate, core.roll_accel = math.radians(self.roll_rate_deg), math.radians(self.roll_accel_deg)
+        return core
+
+    def angle_limits(self, module: str) -> tuple[tuple[float, float], tuple[float, float]]:
+        """((rate, accel) of the first angle, (rate, accel) of the second), deg/s and deg/s^2."""
+        bend = (self.bend_rate_deg, self.bend_accel_deg)
+        return ((self.roll_rate_deg, self.roll_accel_deg) if module == "roll-bend" else bend), bend
+
+
+def angle_names(module: str) -> tuple[str, str]:
+    """Column stems of a module's two angles: (roll, bend) as (phi, theta), or (pitch, yaw)."""
+    return ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+
+
+def motion_options(plan: Mapping[str, Any]) -> tuple[str, str, MotionLimits]:
+    """(module, bend_sign, limits) of a plan dict; plans written before these fields existed get
+    the defaults (roll-bend, positive, default limits)."""
+    arm = plan["manipulator"]
+    module = str(arm.get("module", "roll-bend"))
+    bend_sign = str(arm.get("bend_sign", "positive"))
+    if module not in MODULES:
+        raise ValueError(f"manipulator.module: must be one of {', '.join(MODULES)}, got {module!r}")
+    if bend_sign not in BEND_SIGNS:
+        raise ValueError(f"manipulator.bend_sign: must be one of {', '.join(BEND_SIGNS)}, got {bend_sign!r}")
+    return module, bend_sign, MotionLimits.from_dict(plan.get("limits"))
+
+
+def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
+                 bend_sign: Optional[str] = None) -> "_core.TimedMotion":
+    """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
+    module, bend sign and limits unless given)."""
+    plan_module, plan_sign, plan_limits = motion_options(plan)
+    arm = plan["manipulator"]
+    n, l = int(arm["num_links"]), float(arm["link_length"])
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    arc = replay.cumulative_arc(points)
+    entrance = int(plan["path"]["entrance_index"])
+    tip_arc = arc[np.asarray(plan["path"]["stops"], dtype=int)] - arc[entrance]
+    joints = np.asarray(plan["motion"]["joints"], dtype=float)
+    base_rest = points[entrance] - n * l * RAIL
+    return _core.timed_motion(joints, tip_arc, np.asarray(plan["motion"]["base_s"], dtype=float), base_rest, RAIL, l,
+                              module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core())
+
+
+def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, Any]:
+    """plan.json's ``timing`` table: the time of every step and the continuous commands."""
+    first, second = angle_names(timed.module)
+    return {
+        "module": timed.module, "bend_sign": timed.bend_sign, "limits": limits.to_dict(),
+        "total_time_s": float(timed.total_time),
+        "time_s": timed.time.tolist(), "arc": timed.arc.tolist(), "speed": timed.speed.tolist(),
+        f"{first}_deg": np.degrees(timed.first).tolist(), f"{second}_deg": np.degrees(timed.second).tolist(),
+        "active_limit": list(timed.active), "active_module": [int(i) for i in timed.active_module],
+    }
+
+
+def timing_metrics(timed: "_core.TimedMotion") -> dict[str, Any]:
+    """Total motion time and, per limit, the share of steps it bounds and their time span."""
+    active = list(timed.active)
+    time = timed.time
+    spans: dict[str, dict[str, float]] = {}
+    for k, name in enumerate(active[:-1]):
+        entry = spans.setdefault(name, {"steps": 0, "time_s": 0.0})
+        entry["steps"] += 1
+        entry["time_s"] += float(time[k + 1] - time[k])
+    return {"motion_time_s": float(timed.total_time), "active_limits": spans}

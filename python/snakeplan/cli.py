@@ -291,28 +291,35 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
 
 @main.command("export")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
-@click.option("--format", "fmt", type=click.Choice(export_module.FORMATS), default="csv", show_default=True)
-@click.option("--period", type=float, help="Controller period in seconds (default: the plan's).")
+@click.option("--format", "fmt", type=click.Choice(export_module.FORMATS), default=None,
+              help="csv or json (default: the --out suffix; csv on standard output).")
+@click.option("--period", type=float, help=f"Sample period in seconds (default {export_module.DEFAULT_PERIOD:g}).")
 @click.option("--out", "out_file", type=click.Path(path_type=Path), help="Output file (default: standard output).")
-def export_command(plan_file: Path, fmt: str, period: Optional[float], out_file: Optional[Path]) -> None:
-    """Write the controller's joint trajectory: time, s, s-dot, theta_i, phi_i (relative roll)."""
+def export_command(plan_file: Path, fmt: Optional[str], period: Optional[float], out_file: Optional[Path]) -> None:
+    """Write the timed joint trajectory: time_s, s, s-dot, the module angles and the tip, sampled
+    every PERIOD seconds along the time-optimal timing under the plan's limits."""
     plan = _read(plan_file)
     if period is not None and not (math.isfinite(period) and period > 0):
         raise BadInput(f"--period: must be a finite number > 0, got {period}")
+    if out_file is not None:
+        if out_file.is_dir():
+            raise BadInput(f"--out {out_file}: is a directory")
+        if not out_file.resolve().parent.is_dir():
+            raise BadInput(f"--out {out_file}: the directory does not exist")
+        try:
+            fmt = export_module.format_for(out_file, fmt)
+        except ValueError as error:
+            raise BadInput(f"--out {out_file}: {error}") from None
     try:
         traj = export_module.trajectory(plan, period)
     except ValueError as error:
         raise BadInput(f"{plan_file}: {error}") from None
-    text = export_module.trajectory_text(traj, fmt)
+    text = export_module.trajectory_text(traj, fmt or "csv")
     if out_file is None:
         click.echo(text, nl=False)
         return
-    if out_file.is_dir():
-        raise BadInput(f"--out {out_file}: is a directory")
-    if not out_file.resolve().parent.is_dir():
-        raise BadInput(f"--out {out_file}: the directory does not exist")
     atomic_write_text(out_file, text)
-    click.echo(f"wrote {len(traj.time)} rows at {traj.period:g} s to {out_file}", err=True)
+    click.echo(f"wrote {len(traj.time)} rows at {traj.period:g} s ({fmt}) to {out_file}", err=True)
 
 
 def _register_extensions() -> None:

@@ -1,11 +1,12 @@
-"""The controller's joint trajectory from a plan: time, base rise s, s-dot, bending angles
-theta_i and roll angles phi_i (the relative roll each roll-then-bend module executes), at a
-fixed period.
+"""The controller's timed joint trajectory from a plan, sampled at a fixed period.
 
-At the plan's own period the stored motion is exported as is. At another period the tip's arc
-position is interpolated in time (it advances one portion per plan period) and the arm is
-placed on the same guide polyline by follow-the-leader, so every row is a pose a controller
-can execute exactly, not an interpolation of angles. The last row holds the final pose.
+The commands are the engine's continuous ones (``timing.timed_motion``: unwrapped rolls,
+straight modules pre-positioned, the plan's module model and bend sign) and the time is the
+time-optimal timing under the plan's limits, so every column respects its rate limit between
+any two samples. Columns carry their units: ``time_s, s_<u>, s_dot_<u>_s``, then the module
+angles (``theta_1_deg .. theta_n_deg, phi_1_deg .. phi_n_deg`` for roll-bend modules,
+``pitch_i_deg, yaw_i_deg`` for pitch-yaw), then the tip position ``tip_x_<u>, tip_y_<u>,
+tip_z_<u>`` (forward kinematics of the commands). The last row is the final pose.
 """
 from __future__ import annotations
 
@@ -19,11 +20,15 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
-from snakeplan import replay
+from snakeplan import _core, timing
 from snakeplan.plan_io import atomic_write_text
 
 FORMATS = ("csv", "json")
 TRAJECTORY_FORMAT = "snakeplan.trajectory"
+DEFAULT_PERIOD = 0.01
+# Decimal places written: time (us), lengths, angles (deg). Enough for FK of the written
+# commands to reproduce the joints to ~1e-9 of the plan's length unit.
+DECIMALS = {"time": 6, "length": 9, "angle": 10}
 
 
 @dataclass(frozen=True)
@@ -31,49 +36,68 @@ class Trajectory:
     period: float
     time: np.ndarray        # (R,) s
     s: np.ndarray           # (R,) base rise
-    s_dot: np.ndarray       # (R,) (s_k - s_{k-1}) / period, 0 in the first row
-    theta_deg: np.ndarray   # (R, n)
-    phi_deg: np.ndarray     # (R, n) relative roll
+    s_dot: np.ndarray       # (R,) base feed speed
+    theta_deg: np.ndarray   # (R, n) second angle: bend theta (roll-bend) or yaw (pitch-yaw)
+    phi_deg: np.ndarray     # (R, n) first angle: relative roll phi (roll-bend) or pitch (pitch-yaw)
+    tip: np.ndarray         # (R, 3)
+    module: str = "roll-bend"
+    unit: str = "cm"
 
     @property
     def num_links(self) -> int:
         return self.theta_deg.shape[1]
 
+    def angle_columns(self) -> tuple[list[str], list[str]]:
+        """(first-angle columns, second-angle columns), numbered 1..n from the rail."""
+        first, second = timing.angle_names(self.module)
+        n = range(1, self.num_links + 1)
+        return [f"{first}_{i}_deg" for i in n], [f"{second}_{i}_deg" for i in n]
+
     def columns(self) -> list[str]:
-        n = self.num_links
-        return (["time", "s", "s_dot"] + [f"theta_{i}_deg" for i in range(n)]
-                + [f"phi_{i}_deg" for i in range(n)])
+        u = self.unit
+        first, second = self.angle_columns()
+        # roll-bend keeps the theta-then-phi order; pitch-yaw lists pitch then yaw
+        angles = second + first if self.module == "roll-bend" else first + second
+        return [f"time_s", f"s_{u}", f"s_dot_{u}_s"] + angles + [f"tip_x_{u}", f"tip_y_{u}", f"tip_z_{u}"]
 
     def table(self) -> np.ndarray:
-        return np.column_stack([self.time, self.s, self.s_dot, self.theta_deg, self.phi_deg])
+        angles = ([self.theta_deg, self.phi_deg] if self.module == "roll-bend" else [self.phi_deg, self.theta_deg])
+        return np.column_stack([self.time, self.s, self.s_dot, *angles, self.tip])
+
+    def column_decimals(self) -> list[int]:
+        n = self.num_links
+        return ([DECIMALS["time"], DECIMALS["length"], DECIMALS["length"]] + [DECIMALS["angle"]] * (2 * n)
+                + [DECIMALS["length"]] * 3)
+
+
+def sample_times(total: float, period: float) -> np.ndarray:
+    """0, P, 2P, ... and the end time (the final pose) as the last row."""
+    rows = int(math.floor(total / period + 1e-9)) + 1
+    times = np.arange(rows) * period
+    return times if math.isclose(times[-1], total, rel_tol=0, abs_tol=1e-9) else np.append(times, total)
 
 
 def trajectory(plan: Mapping[str, Any], period: Optional[float] = None) -> Trajectory:
-    """The joint trajectory of a plan dict at ``period`` seconds (default: the plan's)."""
-    motion = plan["motion"]
-    plan_period = float(motion["period"])
-    period = plan_period if period is None else float(period)
+    """The timed trajectory of a plan dict sampled every ``period`` seconds (default 10 ms)."""
+    period = DEFAULT_PERIOD if period is None else float(period)
     if not (math.isfinite(period) and period > 0):
         raise ValueError(f"period must be a finite number > 0, got {period}")
-    if math.isclose(period, plan_period, rel_tol=1e-12):
-        s = np.asarray(motion["base_s"], dtype=float)
-        return Trajectory(period, np.arange(len(s)) * period, s, np.asarray(motion["base_speed"], dtype=float),
-                          np.asarray(motion["theta_deg"], dtype=float), np.asarray(motion["phi_relative_deg"], dtype=float))
+    timed = timing.timed_motion(plan)
+    return trajectory_at(plan, timed, sample_times(timed.total_time, period), period)
 
+
+def trajectory_at(plan: Mapping[str, Any], timed: "_core.TimedMotion", times: np.ndarray, period: float) -> Trajectory:
+    """The timed commands at the given times (and the tip from forward kinematics)."""
+    sample = timed.sample(np.asarray(times, dtype=float))
     arm = plan["manipulator"]
     n, l = int(arm["num_links"]), float(arm["link_length"])
     points = np.asarray(plan["path"]["points"], dtype=float)
-    arc = replay.cumulative_arc(points)
-    at_stops = arc[np.asarray(plan["path"]["stops"], dtype=int)]
-    duration = (len(at_stops) - 1) * plan_period
-    rows = int(math.ceil(duration / period - 1e-9)) + 1
-    time = np.arange(rows) * period
-    tips = np.interp(np.minimum(time, duration) / plan_period, np.arange(len(at_stops)), at_stops)
-    joints, bases = replay.replay(points, tips, n, l)
-    s = bases - (arc[int(plan["path"]["entrance_index"])] - n * l)
-    theta, roll, _ = replay.joint_angles(joints)
-    s_dot = np.concatenate([[0.0], np.diff(s) / period])
-    return Trajectory(period, time, s, s_dot, np.degrees(theta), np.degrees(roll))
+    base_rest = points[int(plan["path"]["entrance_index"])] - n * l * timing.RAIL
+    tip = np.array([_core.forward_kinematics_model(timed.module, s, f, q, l, base_rest, timing.RAIL)[-1]
+                    for s, f, q in zip(sample["base_s"], sample["first"], sample["second"])])
+    unit = str(plan.get("scenario", {}).get("units") or "cm")
+    return Trajectory(period, sample["time"], sample["base_s"], sample["base_rate"], np.degrees(sample["second"]),
+                      np.degrees(sample["first"]), tip.reshape(-1, 3), timed.module, unit)
 
 
 def trajectory_text(traj: Trajectory, fmt: str) -> str:
@@ -81,22 +105,34 @@ def trajectory_text(traj: Trajectory, fmt: str) -> str:
         out = io.StringIO()
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(traj.columns())
+        decimals = traj.column_decimals()
         for row in traj.table():
-            writer.writerow([repr(float(v)) for v in row])
+            writer.writerow([f"{v:.{d}f}" for v, d in zip(row, decimals)])
         return out.getvalue()
     if fmt == "json":
+        first, second = timing.angle_names(traj.module)
         return json.dumps({
-            "format": TRAJECTORY_FORMAT, "version": 1, "period": traj.period,
-            "units": {"time": "s", "s": "length", "s_dot": "length/s", "theta_deg": "deg", "phi_deg": "deg"},
-            "time": traj.time.tolist(), "s": traj.s.tolist(), "s_dot": traj.s_dot.tolist(),
-            "theta_deg": traj.theta_deg.tolist(), "phi_deg": traj.phi_deg.tolist(),
+            "format": TRAJECTORY_FORMAT, "version": 2, "period_s": traj.period, "module": traj.module,
+            "units": {"time": "s", "length": traj.unit, "angles": "deg"},
+            "columns": traj.columns(), "rows": [[round(float(v), d) for v, d in zip(row, traj.column_decimals())]
+                                                for row in traj.table()],
         }) + "\n"
     raise ValueError(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
 
 
+def format_for(path: Union[str, Path], fmt: Optional[str] = None) -> str:
+    """The explicit format, else the file's suffix; ValueError for an unknown suffix."""
+    if fmt:
+        return fmt
+    suffix = Path(path).suffix.lstrip(".").lower()
+    if suffix not in FORMATS:
+        raise ValueError(f"cannot tell the format from the suffix {Path(path).suffix!r}: "
+                         f"use .csv or .json, or give --format")
+    return suffix
+
+
 def write_trajectory(traj: Trajectory, path: Union[str, Path], fmt: Optional[str] = None) -> Path:
-    fmt = fmt or Path(path).suffix.lstrip(".").lower()
-    return atomic_write_text(path, trajectory_text(traj, fmt))
+    return atomic_write_text(path, trajectory_text(traj, format_for(path, fmt)))
 
 
 def read_trajectory(path: Union[str, Path]) -> Trajectory:
@@ -104,11 +140,14 @@ def read_trajectory(path: Union[str, Path]) -> Trajectory:
     text = Path(path).read_text(encoding="utf-8")
     if Path(path).suffix.lower() == ".json":
         data = json.loads(text)
-        return Trajectory(float(data["period"]), np.asarray(data["time"]), np.asarray(data["s"]),
-                          np.asarray(data["s_dot"]), np.asarray(data["theta_deg"]), np.asarray(data["phi_deg"]))
-    rows = list(csv.reader(io.StringIO(text)))
-    header, values = rows[0], np.asarray(rows[1:], dtype=float)
-    n = (len(header) - 3) // 2
-    time = values[:, 0]
-    period = float(time[1] - time[0]) if len(time) > 1 else 0.0
-    return Trajectory(period, time, values[:, 1], values[:, 2], values[:, 3:3 + n], values[:, 3 + n:])
+        header, values, period = data["columns"], np.asarray(data["rows"], dtype=float), float(data["period_s"])
+    else:
+        rows = list(csv.reader(io.StringIO(text)))
+        header, values = rows[0], np.asarray(rows[1:], dtype=float)
+        period = float(values[1, 0] - values[0, 0]) if len(values) > 1 else 0.0
+    n = (len(header) - 6) // 2
+    module = "roll-bend" if header[3].startswith("theta_") else "pitch-yaw"
+    unit = header[1][2:]
+    a, b = values[:, 3:3 + n], values[:, 3 + n:3 + 2 * n]
+    theta, phi = (a, b) if module == "roll-bend" else (b, a)
+    return Trajectory(period, values[:, 0], values[:, 1], values[:, 2], theta, phi, values[:, -3:], module, unit)

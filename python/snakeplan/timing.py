@@ -82,7 +82,7 @@ def motion_options(plan: Mapping[str, Any]) -> tuple[str, str, MotionLimits]:
 
 
 def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
-                 bend_sign: Optional[str] = None) -> "_core.TimedMotion":
+                 bend_sign: Optional[str] = None, substeps: int = 16) -> "_core.TimedMotion":
     """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
     module, bend sign and limits unless given)."""
     plan_module, plan_sign, plan_limits = motion_options(plan)
@@ -95,7 +95,8 @@ def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None,
     joints = np.asarray(plan["motion"]["joints"], dtype=float)
     base_rest = points[entrance] - n * l * RAIL
     return _core.timed_motion(joints, tip_arc, np.asarray(plan["motion"]["base_s"], dtype=float), base_rest, RAIL, l,
-                              module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core())
+                              module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core(),
+                              substeps)
 
 
 def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, Any]:

@@ -9,6 +9,7 @@ add_library(snakeplan
   src/motion.cpp
   src/joint_trajectory.cpp
   src/timing.cpp
+  src/timed_tracker.cpp
   src/tank.cpp
   src/obstacles.cpp
   src/paper_obstacles.cpp

@@ -6,7 +6,7 @@ project(snakeplan_examples LANGUAGES CXX)
 
 find_package(snakeplan 0.1 REQUIRED)
 
-foreach(example 01_place_arm 02_plan_paper_case 03_tracker_loop)
+foreach(example 01_place_arm 02_plan_paper_case 03_tracker_loop 04_timed_loop)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE snakeplan::snakeplan)
 endforeach()

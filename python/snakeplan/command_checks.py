@@ -85,3 +85,56 @@ def limits_table(limits: dict, module: str) -> Sequence[tuple[str, str, float, f
     second = ("bend", limits["bend_rate_deg"], limits["bend_accel_deg"]) if module == "roll-bend" else \
         ("yaw", limits["bend_rate_deg"], limits["bend_accel_deg"])
     return (("s", "feed", limits["feed_speed"], limits["feed_accel"]), ("first", *first), ("second", *second))
+
+
+def timed_command_checks(plan) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) checks of plan["timing"]: step times, FK of the commands back to
+    the plan's joints (1e-9), roll continuity, rates (finite differences over the step times, which
+    the mean-value theorem bounds by the largest rate) and accelerations (second differences,
+    within ACCEL_TOLERANCE)."""
+    table = plan.get("timing")
+    if not table:
+        return [("timed commands", True, "no timing table in this plan (written before timing existed): not checked")]
+    module = table["module"]
+    first_name, second_name = ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+    time = np.asarray(table["time_s"], dtype=float)
+    first = np.asarray(table[f"{first_name}_deg"], dtype=float)
+    second = np.asarray(table[f"{second_name}_deg"], dtype=float)
+    motion, arm = plan["motion"], plan["manipulator"]
+    base_s = np.asarray(motion["base_s"], dtype=float)
+    joints = np.asarray(motion["joints"], dtype=float)
+    checks: list[tuple[str, bool, str]] = []
+
+    increasing = bool(time[0] == 0.0 and (np.diff(time) > 0).all())
+    checks.append(("step times", increasing, f"{len(time)} steps from 0 to {time[-1]:.3f} s, strictly increasing"
+                   if increasing else "step times must start at 0 and increase"))
+
+    n, l = int(arm["num_links"]), float(arm["link_length"])
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    base_rest = points[int(plan["path"]["entrance_index"])] - n * l * np.array([0.0, 0.0, 1.0])
+    on_rail = base_s <= float(arm["feed_limit"]) + 1e-9
+    fk = forward_kinematics(module, base_s[on_rail], np.radians(first[on_rail]), np.radians(second[on_rail]), l, base_rest)
+    error = float(np.linalg.norm(fk - joints[on_rail], axis=-1).max()) if on_rail.any() else 0.0
+    checks.append(("commands reproduce the joints", error <= 1e-9,
+                   f"largest |FK(commands) - joint| = {error:.3g} over {int(on_rail.sum())} steps (tolerance 1e-9)"))
+
+    bound = 180.0 if (module, table["bend_sign"]) == ("roll-bend", "positive") else 90.0
+    step = largest_step(first)
+    checks.append((f"{first_name} continuity", step <= bound + 1e-9,
+                   f"largest step between plan steps {step:.3f} deg (<= {bound:g}: unwrapped, no +-180 wrap)"))
+
+    values = {"s": base_s, "first": first, "second": second}
+    rates, accels = [], []
+    for group, label, rate, accel in limits_table(table["limits"], module):
+        worst, where = rate_ratio(values[group], time, rate)
+        rates.append((worst, where, label))
+        worst_a, where_a = accel_ratio(values[group], time, accel)
+        accels.append((worst_a, where_a, label))
+    worst, where, label = max(rates)
+    checks.append(("command rates", worst <= 1.0 + 1e-9,
+                   f"largest mean rate / limit {worst:.4f} ({label}, step {where}); tolerance 1e-9"))
+    worst, where, label = max(accels)
+    checks.append(("command accelerations", worst <= 1.0 + ACCEL_TOLERANCE,
+                   f"largest second difference / limit {worst:.4f} ({label}, step {where}); "
+                   f"tolerance {ACCEL_TOLERANCE:.0%}"))
+    return checks

@@ -13,8 +13,9 @@ from typing import Any, Callable, Optional, Union
 
 import numpy as np
 
-from snakeplan import _core
+from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap, chain_map
+from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
 from snakeplan.scenario import Scenario, load_scenario
 
@@ -70,7 +71,7 @@ class PlanResult:
         """The plan.json dict (see the README's table of fields)."""
         s = self.scenario
         arm, tank = s.manipulator, s.tank
-        return {
+        plan = {
             "format": FORMAT,
             "version": VERSION,
             "snakeplan_version": _core.__version__,
@@ -78,7 +79,8 @@ class PlanResult:
                          "planner": _planner_dict(s)},
             "manipulator": {"num_links": arm.num_links, "link_length": arm.link_length, "diameter": arm.diameter,
                             "theta_max_deg": arm.theta_max_deg, "feed_limit": arm.feed_limit or arm.arm_length,
-                            "sample_period": arm.sample_period},
+                            "sample_period": arm.sample_period, "module": arm.module, "bend_sign": arm.bend_sign},
+            "limits": s.limits.to_dict(),
             "tank": {"min": list(tank.min), "max": list(tank.max), "entrance": list(tank.entrance),
                      "entrance_diameter": tank.entrance_diameter, "wall_clearance": tank.wall_clearance},
             "safety_margin": s.obstacles.safety_margin,
@@ -96,10 +98,26 @@ class PlanResult:
             "optimizer": self.optimizer,
             "history": {"best_objective_deg": self.history_objective_deg, "violation": self.history_violation},
         }
+        return with_timing(plan, s.limits)
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""
         return write_plan(self.to_dict(), path)
+
+
+def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
+    """The plan dict with its ``timing`` table (time of every step, continuous commands) and the
+    total motion time and active limits in ``metrics``; timing None (and the reason in
+    ``metrics.timing_error``) if the motion cannot be timed."""
+    try:
+        timed = timing.timed_motion(plan)
+    except ValueError as problem:
+        plan["timing"] = None
+        plan["metrics"].update(motion_time_s=None, active_limits={}, timing_error=str(problem))
+        return plan
+    plan["timing"] = timing.timing_dict(timed, limits)
+    plan["metrics"].update(timing.timing_metrics(timed))
+    return plan
 
 
 def _planner_dict(s: Scenario) -> dict[str, Any]:

@@ -21,6 +21,7 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
 from snakeplan import shapes
+from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.mesh_files import read_mesh
 
 OBSTACLE_KINDS = {"spheres": "sphere", "boxes": "box", "cylinders": "cylinder", "capsules": "capsule", "meshes": "mesh"}
@@ -50,6 +51,8 @@ class ManipulatorSpec:
     theta_max_deg: float = 30.0
     feed_limit: float = 0.0
     sample_period: float = 1.0
+    module: str = "roll-bend"      # "roll-bend" (roll then bend) or "pitch-yaw" (universal joint)
+    bend_sign: str = "positive"    # "positive" (theta >= 0, the paper) or "signed" (either way)
 
     @property
     def arm_length(self) -> float:
@@ -138,6 +141,7 @@ class Scenario:
     obstacles: ObstaclesSpec = ObstaclesSpec()
     targets: TargetsSpec = TargetsSpec()
     planner: PlannerSettings = PlannerSettings()
+    limits: MotionLimits = MotionLimits()
     source: str = "<memory>"
 
     def with_overrides(self, **overrides: Any) -> "Scenario":
@@ -365,7 +369,7 @@ def _theta(value: float) -> Optional[str]:
 # ---------------------------------------------------------------------------------------
 # Sections
 
-_TOP_KEYS = ("name", "description", "units", "manipulator", "tank", "obstacles", "targets", "planner")
+_TOP_KEYS = ("name", "description", "units", "manipulator", "tank", "obstacles", "targets", "planner", "limits")
 
 
 def _build(data: Mapping[str, Any], r: _Reader, base_dir: Optional[Path]) -> Scenario:
@@ -382,7 +386,13 @@ def _build(data: Mapping[str, Any], r: _Reader, base_dir: Optional[Path]) -> Sce
         theta_max_deg=r.number(arm_data, "theta_max_deg", "manipulator", 30.0, _theta),
         feed_limit=r.number(arm_data, "feed_limit", "manipulator", 0.0, _non_negative),
         sample_period=r.number(arm_data, "sample_period", "manipulator", 1.0, _positive),
+        module=r.choice(arm_data, "module", "manipulator", "roll-bend", MODULES),
+        bend_sign=r.choice(arm_data, "bend_sign", "manipulator", "positive", BEND_SIGNS),
     )
+    limit_data = r.table(data, "limits", "", tuple(MotionLimits.__dataclass_fields__))
+    default_limits = MotionLimits()
+    limits = MotionLimits(**{name: r.number(limit_data, name, "limits", getattr(default_limits, name), _positive)
+                             for name in MotionLimits.__dataclass_fields__})
 
     tank_data = r.table(data, "tank", "", tuple(TankSpec.__dataclass_fields__))
     default_tank = TankSpec()
@@ -426,7 +436,8 @@ def _build(data: Mapping[str, Any], r: _Reader, base_dir: Optional[Path]) -> Sce
         search_margin=r.number(planner_data, "search_margin", p, 0.0, _non_negative),
     )
     return Scenario(name=name, description=description, units=units, manipulator=arm, tank=tank,
-                    obstacles=obstacles, targets=TargetsSpec(tuple(points)), planner=planner, source=r.file)
+                    obstacles=obstacles, targets=TargetsSpec(tuple(points)), planner=planner, limits=limits,
+                    source=r.file)
 
 
 _SHAPE_KEYS = {

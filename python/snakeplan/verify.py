@@ -6,7 +6,8 @@ then the motion is replayed at a dense sampling (``substeps`` tip positions per 
 every pose is checked against the limits: theta <= theta_max, clearance of every link to every
 obstacle by brute force (spheres, capsules, boxes and meshes exactly; cylinders by a
 conservative sampled bound), the workspace, every link that crosses the floor plane inside the
-entrance hole, and the feed limit.
+entrance hole, and the feed limit. The timed commands (``timing``) are checked by
+``command_checks``: FK back to the joints, roll continuity, rates and accelerations.
 """
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from snakeplan import replay, shapes
+from snakeplan import command_checks, replay, shapes
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -91,6 +92,7 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
 
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
+    checks.extend(Check(*check) for check in command_checks.timed_command_checks(plan))
 
     # --- the dense replay ----------------------------------------------------------------
     substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))

@@ -1,6 +1,8 @@
 """The snakeplan command end to end: exit codes (0 / 1 / 2), files written, clean messages for
 bad input and no partial output on error."""
 import json
+
+import numpy as np
 import tomllib
 
 import pytest
@@ -96,7 +98,7 @@ def test_plan_end_to_end_writes_everything_and_verifies(runner, tmp_path):
         assert text in result.output
     assert plan["optimizer"]["seed"] == 3 and plan["optimizer"]["swarm_size"] == 24
     header = (out / "trajectory.csv").read_text().splitlines()[0].split(",")
-    assert header[:3] == ["time", "s", "s_dot"] and len(header) == 3 + 2 * 12
+    assert header[:3] == ["time_s", "s_cm", "s_dot_cm_s"] and len(header) == 3 + 2 * 12 + 3
     verified = _run(runner, "verify", out / "plan.json")
     assert verified.exit_code == 0 and "all checks passed" in verified.output, verified.output
 
@@ -171,12 +173,17 @@ def test_export_writes_csv_and_json(runner, tmp_path, plan_file):
     result = _run(runner, "export", plan_file, "--format", "csv")
     assert result.exit_code == 0
     lines = result.output.splitlines()
-    assert lines[0].startswith("time,s,s_dot,theta_0_deg") and len(lines) == 1 + 61
-    out = tmp_path / "traj.json"
-    result = _run(runner, "export", plan_file, "--format", "json", "--period", "0.5", "--out", out)
+    assert lines[0].startswith("time_s,s_cm,s_dot_cm_s,theta_1_deg") and lines[0].endswith("tip_x_cm,tip_y_cm,tip_z_cm")
+    rows = np.asarray([line.split(",") for line in lines[1:]], dtype=float)
+    assert np.allclose(np.diff(rows[:-1, 0]), 0.01)  # the default period, 10 ms
+    out = tmp_path / "traj.json"  # no --format: the suffix decides
+    result = _run(runner, "export", plan_file, "--period", "0.5", "--out", out)
     assert result.exit_code == 0
     data = json.loads(out.read_text())
-    assert data["period"] == 0.5 and len(data["time"]) == 121 and len(data["theta_deg"][0]) == 12
+    assert data["period_s"] == 0.5 and len(data["columns"]) == 3 + 24 + 3
+    assert np.allclose(np.diff(np.asarray(data["rows"])[:-1, 0]), 0.5)
+    result = runner.invoke(cli.main, ["export", str(plan_file), "--out", str(tmp_path / "x.txt")])
+    assert result.exit_code == 2 and "--format" in result.output
     for period in ("0", "-1", "nan"):
         result = runner.invoke(cli.main, ["export", str(plan_file), "--period", period, "--out", str(tmp_path / "x.csv")])
         assert result.exit_code == 2 and "--period" in result.output

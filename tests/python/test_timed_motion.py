@@ -80,3 +80,47 @@ def test_the_per_pose_commands_of_issue_11_jump_and_the_continuous_ones_do_not(p
     signed = np.degrees(timing.timed_motion(paper_plan, bend_sign="signed").first)
     assert big_steps(positive) < big_steps(stored)
     assert command_checks.largest_step(signed) <= 90.0 + 1e-9
+
+
+def test_verify_checks_the_timed_commands_and_catches_tampering(paper_plan):
+    import copy
+
+    from snakeplan.verify import verify_plan
+
+    names = {c.name: c for c in verify_plan(paper_plan).checks}
+    for name in ("step times", "commands reproduce the joints", "phi continuity", "command rates",
+                 "command accelerations"):
+        assert names[name].passed, names[name].detail
+    faster = copy.deepcopy(paper_plan)
+    faster["timing"]["time_s"] = (np.asarray(faster["timing"]["time_s"]) * 0.8).tolist()
+    assert {"command rates"} <= {c.name for c in verify_plan(faster).failed}
+    wrapped = copy.deepcopy(paper_plan)
+    wrapped["timing"]["phi_deg"][40][5] += 360.0  # the same pose, a wrapped command
+    assert {"phi continuity", "command rates"} <= {c.name for c in verify_plan(wrapped).failed}
+    moved = copy.deepcopy(paper_plan)
+    moved["timing"]["theta_deg"][30][7] += 1e-3
+    assert "commands reproduce the joints" in {c.name for c in verify_plan(moved).failed}
+
+
+@pytest.mark.parametrize("text,field", [
+    ("roll_rate_deg = 0", "limits.roll_rate_deg"), ("feed_speed = -2.0", "limits.feed_speed"),
+    ("bend_accel_deg = nan", "limits.bend_accel_deg"), ('feed_accel = "fast"', "limits.feed_accel"),
+    ("speed = 3.0", "limits.speed")])
+def test_bad_limits_in_a_scenario_name_the_field(text, field):
+    from snakeplan.scenario import ScenarioError, builtin_text, parse_scenario
+
+    with pytest.raises(ScenarioError, match=field.replace(".", r"\.")):
+        parse_scenario(builtin_text("paper-5.1") + f"\n[limits]\n{text}\n")
+
+
+def test_scenario_limits_module_and_bend_sign_reach_the_plan():
+    from snakeplan.scenario import builtin_text, parse_scenario
+
+    text = builtin_text("paper-5.1").replace('sample_period = 1.0', 'sample_period = 1.0\nmodule = "pitch-yaw"\nbend_sign = "signed"')
+    scenario = parse_scenario(text + "\n[limits]\nfeed_speed = 4.0\n")
+    assert scenario.limits.feed_speed == 4.0 and scenario.limits.roll_rate_deg == timing.MotionLimits().roll_rate_deg
+    plan = planning.plan_from_segments(scenario, PAPER_SEGMENTS["paper-5.1"]).to_dict()
+    assert plan["manipulator"]["module"] == "pitch-yaw" and plan["timing"]["module"] == "pitch-yaw"
+    assert "pitch_deg" in plan["timing"] and plan["limits"]["feed_speed"] == 4.0
+    slow = planning.plan_from_segments("paper-5.1", PAPER_SEGMENTS["paper-5.1"]).to_dict()
+    assert plan["metrics"]["motion_time_s"] < slow["metrics"]["motion_time_s"]

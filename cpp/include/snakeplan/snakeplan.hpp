@@ -18,3 +18,4 @@
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/planner.hpp"
 #include "snakeplan/tracker.hpp"
+#include "snakeplan/timed_tracker.hpp"

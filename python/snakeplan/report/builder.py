@@ -18,6 +18,7 @@ from snakeplan.report.html_page import EmbeddedImage, render_page
 from snakeplan.report.plan_view import PlanView, read_plan
 from snakeplan.report.rotation_figure import make_rotation_figure
 from snakeplan.report.scene_figure import make_scene_figure
+from snakeplan.report.timed_commands_figure import make_timed_commands_figure
 
 
 @dataclass(frozen=True)
@@ -43,6 +44,10 @@ FIGURES = (
     FigureSpec("base_motion.png", "Base displacement and speed",
                "Base feed s along the rail and its speed ṡ (Eq. 8) over time (paper Fig. 10, 14, 17).",
                make_base_figure),
+    FigureSpec("timed_commands.png", "Executable commands and their rates",
+               "The continuous commands (base feed, bends, unwrapped rolls) over the time-optimal timing, and the "
+               "mean rate of each between plan steps against its limit (dashed): the motion is as fast as the "
+               "modules allow and never faster.", make_timed_commands_figure),
     FigureSpec("convergence.png", "Convergence",
                "Best objective J (largest bending angle) and the constraint violation of the best particle per "
                "iteration; the dotted line marks the first feasible iteration.", make_convergence_figure),

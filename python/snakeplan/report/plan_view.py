@@ -112,6 +112,7 @@ class PlanView:
     optimizer: dict
     best_objective_deg: np.ndarray
     violation: np.ndarray
+    timing: Optional[dict] = None  # plan.json's timing table (continuous commands, step times), if any
 
     @property
     def num_steps(self) -> int:
@@ -200,4 +201,5 @@ def read_plan(plan: Mapping[str, Any]) -> PlanView:
         optimizer=dict(_get(plan, "optimizer", {})),
         best_objective_deg=_array(_get(plan, "history.best_objective_deg", []), "history.best_objective_deg").ravel(),
         violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
+        timing=dict(plan["timing"]) if isinstance(plan.get("timing"), Mapping) else None,
     )

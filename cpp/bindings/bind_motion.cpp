@@ -9,17 +9,9 @@
 namespace snakeplan::py_bind {
 namespace {
 
-ModuleModel to_model(const std::string& name) {
-  if (name == "roll-bend") return ModuleModel::RollBend;
-  if (name == "pitch-yaw") return ModuleModel::PitchYaw;
-  throw py::value_error("module must be 'roll-bend' or 'pitch-yaw' (got '" + name + "')");
-}
+ModuleModel to_model(const std::string& name) { return from_name(kModuleModelNames, name, "module"); }
 
-BendSign to_sign(const std::string& name) {
-  if (name == "positive") return BendSign::Positive;
-  if (name == "signed") return BendSign::Signed;
-  throw py::value_error("bend_sign must be 'positive' or 'signed' (got '" + name + "')");
-}
+BendSign to_sign(const std::string& name) { return from_name(kBendSignNames, name, "bend_sign"); }
 
 // A Motion holding what compute_joint_trajectory reads: joints (T, n+1, 3), tip arcs, base s.
 Motion motion_from_arrays(const Array& joints, const Array& tip_arc, const Array& base_s) {

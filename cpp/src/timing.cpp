@@ -104,19 +104,6 @@ Outcome validate(const MotionLimits& limits) {
   return Outcome::success();
 }
 
-const char* active_limit_name(ActiveLimit limit) noexcept {
-  switch (limit) {
-    case ActiveLimit::None: return "none";
-    case ActiveLimit::FeedSpeed: return "feed_speed";
-    case ActiveLimit::FeedAccel: return "feed_accel";
-    case ActiveLimit::BendRate: return "bend_rate";
-    case ActiveLimit::BendAccel: return "bend_accel";
-    case ActiveLimit::RollRate: return "roll_rate";
-    case ActiveLimit::RollAccel: return "roll_accel";
-  }
-  return "unknown";
-}
-
 Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out,
                             int substeps) {
   using detail::str;

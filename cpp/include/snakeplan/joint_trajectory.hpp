@@ -13,6 +13,7 @@
 //  - ModuleModel::PitchYaw modules (universal joints: a pitch about the frame's x axis, then a
 //    yaw about the new y axis) have no free roll; their angles are unique for bends below 90 deg.
 // forward_kinematics(model, ...) of the chosen angles reproduces the motion's joints.
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/motion.hpp"
 
 namespace snakeplan {
@@ -28,6 +29,12 @@ enum class BendSign : int {
   Positive = 0,  ///< theta >= 0 only (the paper's module).
   Signed = 1,    ///< Either way: (phi, theta) or (phi + pi, -theta), whichever rolls less.
 };
+
+/// Name tables (configuration reads 'roll-bend' or 'roll_bend'; module_model_name writes 'roll-bend').
+inline constexpr std::array<EnumName<ModuleModel>, 2> kModuleModelNames{
+    {{ModuleModel::RollBend, "roll_bend"}, {ModuleModel::PitchYaw, "pitch_yaw"}}};
+inline constexpr std::array<EnumName<BendSign>, 2> kBendSignNames{
+    {{BendSign::Positive, "positive"}, {BendSign::Signed, "signed"}}};
 
 struct JointTrajectoryOptions {
   ModuleModel model = ModuleModel::RollBend;

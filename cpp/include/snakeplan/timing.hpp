@@ -42,7 +42,15 @@ enum class ActiveLimit : int {
   RollRate = 5,
   RollAccel = 6,
 };
-const char* active_limit_name(ActiveLimit limit) noexcept;
+inline constexpr std::array<EnumName<ActiveLimit>, 7> kActiveLimitNames{
+    {{ActiveLimit::None, "none"},
+     {ActiveLimit::FeedSpeed, "feed_speed"},
+     {ActiveLimit::FeedAccel, "feed_accel"},
+     {ActiveLimit::BendRate, "bend_rate"},
+     {ActiveLimit::BendAccel, "bend_accel"},
+     {ActiveLimit::RollRate, "roll_rate"},
+     {ActiveLimit::RollAccel, "roll_accel"}}};
+inline const char* active_limit_name(ActiveLimit limit) noexcept { return name_of(kActiveLimitNames, limit); }
 
 /// The timed motion: the commands as Hermite curves over sigma and the timing of every step.
 struct TimedMotion {

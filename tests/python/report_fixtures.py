@@ -3,12 +3,16 @@ hand-made path from the entrance up, over and down to (50, 30, 0) among the pape
 spheres (§5), and variants (two targets, other obstacle types, infeasible)."""
 from __future__ import annotations
 
+import json
 import math
 from typing import Optional
 
 import numpy as np
 
 import snakeplan
+from snakeplan.limits import MotionLimits
+from snakeplan.plan_io import dumps_plan
+from snakeplan.planning import with_timing
 
 # §5 of the paper: six rows of seven spheres, r = 1 cm (rows "Obstacle 1" .. "Obstacle 6")
 PAPER_ROWS = ((30, 10), (-30, 10), (0, 10), (50, 20), (-50, 20), (0, 20))  # (x, z); y = -30 .. 30
@@ -145,7 +149,7 @@ def make_plan(segments=None, initial_segments=None, targets=None, obstacles=None
         initial_motion = _motion_dict(initial_segments, manipulator, period)[0]
         plan["initial_segments"] = [[list(map(float, p)) for p in s] for s in initial_segments]
         plan["initial_motion"] = {"theta_deg": initial_motion["theta_deg"]}
-    return plan
+    return with_timing(json.loads(dumps_plan(plan)), MotionLimits())  # the timing table, as plan() writes it
 
 
 def paper_51_plan() -> dict:

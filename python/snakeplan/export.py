@@ -21,7 +21,7 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from snakeplan import _core, timing
-from snakeplan.plan_io import atomic_write_text
+from snakeplan.atomic_files import write_text_atomic
 
 FORMATS = ("csv", "json")
 TRAJECTORY_FORMAT = "snakeplan.trajectory"
@@ -132,7 +132,7 @@ def format_for(path: Union[str, Path], fmt: Optional[str] = None) -> str:
 
 
 def write_trajectory(traj: Trajectory, path: Union[str, Path], fmt: Optional[str] = None) -> Path:
-    return atomic_write_text(path, trajectory_text(traj, format_for(path, fmt)))
+    return write_text_atomic(path, trajectory_text(traj, format_for(path, fmt)))
 
 
 def read_trajectory(path: Union[str, Path]) -> Trajectory:

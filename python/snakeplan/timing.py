@@ -12,7 +12,7 @@ from typing import Any, Mapping, Optional
 
 import numpy as np
 
-from snakeplan import _core, replay
+from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 
 RAIL = np.array([0.0, 0.0, 1.0])
@@ -44,7 +44,7 @@ def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None,
     arm = plan["manipulator"]
     n, l = int(arm["num_links"]), float(arm["link_length"])
     points = np.asarray(plan["path"]["points"], dtype=float)
-    arc = replay.cumulative_arc(points)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     entrance = int(plan["path"]["entrance_index"])
     tip_arc = arc[np.asarray(plan["path"]["stops"], dtype=int)] - arc[entrance]
     joints = np.asarray(plan["motion"]["joints"], dtype=float)

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from snakeplan.report.figure_output import new_figure
+from snakeplan.figure_output import new_figure
 from snakeplan.report.joint_series import add_joint_colorbar, plot_joint_series
-from snakeplan.report.plan_view import PlanView
+from snakeplan.plan_view import PlanView
 
 
 def _rows(view: PlanView) -> list[tuple[str, np.ndarray, float, str]]:

@@ -1,0 +1,52 @@
+"""A Scenario as a plain JSON-able dict (what a task carries to a worker), back again, and the
+single-target plan a task runs through ``snakeplan.plan``."""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from snakeplan.reach.design import Design
+    from snakeplan.scenario import Scenario
+
+
+def scenario_to_dict(scenario: "Scenario") -> dict[str, Any]:
+    """The scenario's fields as lists, numbers and strings (obstacles in the plan.json form)."""
+    return scenario.to_dict()
+
+
+def scenario_from_dict(data: Mapping[str, Any]) -> "Scenario":
+    from snakeplan.scenario import Scenario
+
+    return Scenario.from_dict(data)
+
+
+def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Design | None",
+                           seed: int) -> "Scenario":
+    """The scenario with ``target`` as its only target, the design's arm, ``seed`` and one thread."""
+    overrides: dict[str, Any] = {"seed": int(seed), "threads": 1}
+    if design is not None:
+        overrides.update(design.as_dict())
+    scenario = scenario_from_dict(data).with_overrides(**overrides)
+    return scenario.with_targets(target)
+
+
+def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Design | None", seed: int,
+                 verify: bool = False) -> dict[str, Any]:
+    """Plans to one target with ``snakeplan.plan`` (one thread) and returns its metrics with
+    ``feasible`` and ``reason``. With ``verify``, a feasible plan is re-checked by
+    ``snakeplan.verify`` (numpy, independent of the optimiser and the C++ engine) and counts as
+    feasible only if it passes (``verified`` True / False; None when not checked)."""
+    from snakeplan.planning import plan
+
+    result = plan(single_target_scenario(data, target, design, seed))
+    metrics = {**result.metrics, "feasible": bool(result.feasible), "reason": result.reason, "verified": None}
+    if verify and result.feasible:
+        from snakeplan.pipeline import verified_plan
+
+        _, report = verified_plan(result)
+        metrics["verified"] = bool(report.passed)
+        if not report.passed:
+            failed = "; ".join(f"{check.name}: {check.detail}" for check in report.checks if not check.passed)
+            metrics.update(feasible=False, reason=f"independent verification failed: {failed}")
+    return metrics

@@ -4,6 +4,8 @@
 // it with a TimedTracker: no allocation, no exception on the tick path.
 #include <snakeplan/snakeplan.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 

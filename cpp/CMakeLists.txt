@@ -7,6 +7,9 @@ add_library(snakeplan
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp
+  src/joint_trajectory.cpp
+  src/timing.cpp
+  src/timed_tracker.cpp
   src/tank.cpp
   src/obstacles.cpp
   src/paper_obstacles.cpp

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map']
+__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -890,6 +890,110 @@ class PlanResult:
     @property
     def total_time_s(self) -> float:
         ...
+class MotionLimits:
+    """
+    Actuator limits (length/s, length/s^2, rad/s, rad/s^2).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def bend_accel(self) -> float:
+        ...
+    @bend_accel.setter
+    def bend_accel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bend_rate(self) -> float:
+        ...
+    @bend_rate.setter
+    def bend_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def feed_accel(self) -> float:
+        ...
+    @feed_accel.setter
+    def feed_accel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def feed_speed(self) -> float:
+        ...
+    @feed_speed.setter
+    def feed_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roll_accel(self) -> float:
+        ...
+    @roll_accel.setter
+    def roll_accel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roll_rate(self) -> float:
+        ...
+    @roll_rate.setter
+    def roll_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TimedMotion:
+    """
+    Continuous commands and their time-optimal timing.
+    """
+    def sample(self, times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict:
+        """
+        The commands at the given times: dict of arrays time, arc, speed, base_s, base_rate, first, second, first_rate, second_rate.
+        """
+    @property
+    def active(self) -> list[str]:
+        """
+        Name of the limit that bounds each step ('none', 'feed_speed', ..., 'roll_accel').
+        """
+    @property
+    def active_module(self) -> list[int]:
+        ...
+    @property
+    def arc(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def base_s(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def bend_sign(self) -> str:
+        ...
+    @property
+    def first(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Roll phi (roll-bend) or pitch (pitch-yaw) per step, (T, n), rad, unwrapped.
+        """
+    @property
+    def grid_arc(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def grid_time(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def module(self) -> str:
+        ...
+    @property
+    def num_links(self) -> int:
+        ...
+    @property
+    def num_steps(self) -> int:
+        ...
+    @property
+    def second(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Bend theta (roll-bend) or yaw (pitch-yaw) per step, (T, n), rad.
+        """
+    @property
+    def speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def substeps(self) -> int:
+        ...
+    @property
+    def time(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def total_time(self) -> float:
+        ...
 def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.
@@ -922,6 +1026,8 @@ def forward_kinematics(base_s: typing.SupportsFloat | typing.SupportsIndex, thet
     """
     Joint positions (n+1, 3) from (s, theta, phi).
     """
+def forward_kinematics_model(module: str, base_s: typing.SupportsFloat | typing.SupportsIndex, first: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], second: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
 def guide_path_from_polyline(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> GuidePath:
     """
     A guide path from a raw polyline (k, 3); no rail is added.
@@ -949,5 +1055,9 @@ def sample_curve(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.
 def single_target_map(target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tank: Tank = ..., order: typing.SupportsInt | typing.SupportsIndex = 4, tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> AffineMap:
     """
     The default map: one segment from tank.entrance (fixed) to target (fixed), interior points free in the tank box (shrunk by wall_clearance). tangent_entry: P1 = entrance + h * rail (one number).
+    """
+def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 16) -> TimedMotion:
+    """
+    Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their time-optimal timing under `limits`.
     """
 __version__: str = '0.1.0'

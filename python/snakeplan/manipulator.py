@@ -7,6 +7,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any, Mapping
 
 from snakeplan import _core
+from snakeplan.limits import BEND_SIGNS, MODULES
 
 _CORE = _core.Manipulator()
 
@@ -24,9 +25,15 @@ class Manipulator:
     theta_max_deg: float = round(math.degrees(_CORE.theta_max), 9)
     feed_limit: float = _CORE.feed_limit
     sample_period: float = field(default=_core.PlannerOptions().period)
+    module: str = "roll-bend"    # "roll-bend" (roll then bend, the paper) or "pitch-yaw" (universal joint)
+    bend_sign: str = "positive"  # "positive" (theta >= 0, the paper) or "signed" (bends either way)
 
     def __post_init__(self) -> None:
         self.to_core()  # validates every field, raising ValueError naming the bad one
+        if self.module not in MODULES:
+            raise ValueError(f"manipulator.module must be one of {', '.join(MODULES)} (got {self.module!r})")
+        if self.bend_sign not in BEND_SIGNS:
+            raise ValueError(f"manipulator.bend_sign must be one of {', '.join(BEND_SIGNS)} (got {self.bend_sign!r})")
 
     @property
     def arm_length(self) -> float:

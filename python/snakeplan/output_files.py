@@ -4,5 +4,5 @@ what snakeplan.report.builder writes."""
 from __future__ import annotations
 
 PLAN_FILES = ("plan.json", "trajectory.csv")
-REPORT_FILES = ("scene.png", "bending_angles.png", "rotation_angles.png", "base_motion.png", "convergence.png",
-                "motion.gif", "report.html")
+REPORT_FILES = ("scene.png", "bending_angles.png", "rotation_angles.png", "base_motion.png", "timed_commands.png",
+                "convergence.png", "motion.gif", "report.html")

@@ -47,9 +47,11 @@ def draw_report(plan: dict[str, Any], folder: Path) -> list[Path]:
 
 
 def write_outputs(plan: dict[str, Any], folder: Path, draw: Optional[Draw] = draw_report) -> list[Path]:
-    """plan.json, trajectory.csv and what ``draw`` writes (None: nothing more)."""
+    """plan.json, trajectory.csv (when the motion could be timed) and what ``draw`` writes
+    (None: nothing more)."""
     written = [write_plan(plan, folder / "plan.json")]
-    written.append(write_trajectory(trajectory(plan), folder / "trajectory.csv", "csv"))
+    if plan.get("timing") is not None:  # None: metrics.timing_error says why there is no trajectory
+        written.append(write_trajectory(trajectory(plan), folder / "trajectory.csv", "csv"))
     if draw is not None:
         written.extend(draw(plan, folder))
     return written

@@ -13,6 +13,8 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
+from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+
 MAX_LINKS = 10_000  # also the cap of the scenario reader
 MAX_DENSE_SUBSTEPS = 10_000
 OBSTACLE_TYPES = ("sphere", "box", "cylinder", "capsule", "mesh")
@@ -109,8 +111,45 @@ def _check_values(plan: Mapping[str, Any]) -> None:
         _integer(dense, "metrics.dense_substeps", 1, MAX_DENSE_SUBSTEPS)
     for k, obstacle in enumerate(plan["obstacles"]):
         _check_obstacle(obstacle, f"obstacles[{k}]")
+    _check_motion_options(arm, plan.get("limits"), "manipulator", "limits")
+    if plan.get("timing") is not None:
+        _check_timing(plan["timing"])
     for section in ("manipulator", "tank", "obstacles"):  # also the fields no check reads
         _all_finite(plan[section], section)
+
+
+def _check_motion_options(options: Mapping[str, Any], limits: Any, where: str, limits_field: str) -> None:
+    """The module model, bend sign and actuator limits (plans older than them have none)."""
+    if options.get("module", MODULES[0]) not in MODULES:
+        _fail(f"{where}.module", f"must be one of {', '.join(MODULES)}, got {options.get('module')!r}")
+    if options.get("bend_sign", BEND_SIGNS[0]) not in BEND_SIGNS:
+        _fail(f"{where}.bend_sign", f"must be one of {', '.join(BEND_SIGNS)}, got {options.get('bend_sign')!r}")
+    if limits is not None and not isinstance(limits, dict):
+        _fail(limits_field, "must be a table of limits")
+    try:
+        MotionLimits.from_dict(limits)
+    except (ValueError, TypeError) as error:
+        _fail(limits_field, str(error))
+
+
+def _check_timing(timing: Any) -> None:
+    """The ``timing`` table that verify's command checks read."""
+    if not isinstance(timing, dict):
+        _fail("timing", "must be a table or null")
+    _check_motion_options(timing, timing.get("limits"), "timing", "timing.limits")
+    if "module" not in timing or "bend_sign" not in timing or "limits" not in timing:
+        _fail("timing", "needs module, bend_sign and limits")
+    _number(timing["total_time_s"], "timing.total_time_s", non_negative, ">= 0")
+    angles = ("phi", "theta") if timing["module"] == "roll-bend" else ("pitch", "yaw")
+    steps = len(steps_of := _array(timing["time_s"], "timing.time_s", ()))
+    if steps_of.ndim != 1 or steps < 1:
+        _fail("timing.time_s", "must be a list of step times")
+    for key in ("arc", "speed"):
+        if _array(timing[key], f"timing.{key}", ()).shape != (steps,):
+            _fail(f"timing.{key}", f"must have one value per step ({steps})")
+    for name in angles:
+        if _array(timing[f"{name}_deg"], f"timing.{name}_deg", ()).shape[:1] != (steps,):
+            _fail(f"timing.{name}_deg", f"must have one row per step ({steps})")
 
 
 def _all_finite(node: Any, field: str) -> None:

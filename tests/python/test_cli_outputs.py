@@ -30,7 +30,7 @@ def test_a_run_replaces_the_older_runs_files_and_lists_what_it_wrote(tmp_path):
     assert first.exit_code == 0, first.output
     assert _listing(out) == sorted(PLAN_FILES + REPORT_FILES) == _written(first.output)
     assert re.search(r"planning .*40/40 \d+\.\d s", first.output)  # elapsed in tenths, not 0:00:00
-    assert re.search(r"report .*8/8 \d+\.\d s", first.output)  # report building has its own bar
+    assert re.search(r"report .*9/9 \d+\.\d s", first.output)  # report building has its own bar
     (out / "notes.txt").write_text("mine")
     second = runner.invoke(cli.main, ["plan", "paper-5.1", "--out", str(out), "--no-report", "--quiet"] + FAST)
     assert second.exit_code == 0, second.output

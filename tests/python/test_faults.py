@@ -117,7 +117,10 @@ def test_a_signal_cleans_up_and_exits_with_its_code(tmp_path, signum, code):
     process = subprocess.Popen([sys.executable, "-m", "snakeplan", "plan", "paper-5.1", "--out", str(out), "-q",
                                 "--iterations", "100000", "--stop", "converged", "--threads", "1"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)
+    deadline = time.monotonic() + 60  # signal once planning runs (its staging folder exists), not during start-up
+    while time.monotonic() < deadline and not (out.is_dir() and any(p.name.endswith(".partial") for p in out.iterdir())):
+        time.sleep(0.05)
+    time.sleep(0.5)
     process.send_signal(signum)
     if signum == signal.SIGINT:  # the first Ctrl-C stops the search (best path written), a second aborts
         time.sleep(0.3)

@@ -6,6 +6,7 @@ verify a plan whose fields are not finite and in range.
 SNAKEPLAN_FUZZ_CASES scales the count (default 4000 scenarios + 6000 plans, 40-70 s on a shared 2-core machine)."""
 from __future__ import annotations
 
+import copy
 import dataclasses
 import json
 import math
@@ -169,7 +170,7 @@ def mutate_plan(text: str, paths: list, rng: random.Random) -> str:
             elif kind == 3 and isinstance(node[path[-1]], (int, float)) and not isinstance(node[path[-1]], bool):
                 node[path[-1]] = node[path[-1]] * rng.choice([-1, 0.5, 2, 1e6, 1 + 1e-3])
             else:
-                node[path[-1]] = rng.choice(HOSTILE_JSON)
+                node[path[-1]] = copy.deepcopy(rng.choice(HOSTILE_JSON))  # never one object in two places
         except (KeyError, IndexError, TypeError):
             continue  # an earlier mutation removed the way there
     if kind == 5 and rng.random() < 0.1:

@@ -9,6 +9,8 @@
 #include "snakeplan/joint_commands.hpp"
 #include "snakeplan/kinematics.hpp"
 #include "snakeplan/motion.hpp"
+#include "snakeplan/joint_trajectory.hpp"
+#include "snakeplan/timing.hpp"
 #include "snakeplan/distance.hpp"
 #include "snakeplan/tank.hpp"
 #include "snakeplan/obstacle.hpp"
@@ -20,3 +22,4 @@
 #include "snakeplan/planner_seeds.hpp"
 #include "snakeplan/planner.hpp"
 #include "snakeplan/tracker.hpp"
+#include "snakeplan/timed_tracker.hpp"

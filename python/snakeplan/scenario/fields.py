@@ -11,6 +11,7 @@ import numbers
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Optional, Sequence
 
+from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import INITIALIZERS, SAMPLINGS, STOP_RULES, PlannerSettings
 from snakeplan.tank import Tank
@@ -151,7 +152,11 @@ MANIPULATOR = (
     Field("theta_max_deg", "number", _ARM.theta_max_deg, check=theta),
     Field("feed_limit", "number", _ARM.feed_limit, check=non_negative),
     Field("sample_period", "number", _ARM.sample_period, check=positive),
+    Field("module", "choice", _ARM.module, options=MODULES),
+    Field("bend_sign", "choice", _ARM.bend_sign, options=BEND_SIGNS),
 )
+_LIMITS = MotionLimits()
+LIMITS = tuple(Field(name, "number", getattr(_LIMITS, name), check=positive) for name in MotionLimits.__dataclass_fields__)
 TANK = (
     Field("min", "vector", _TANK.min_corner),
     Field("max", "vector", _TANK.max_corner),

@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
+from snakeplan.limits import MotionLimits
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacle, Obstacles
 from snakeplan.planner_settings import PlannerSettings
@@ -24,6 +25,7 @@ class Scenario:
     obstacles: Obstacles = Obstacles()
     targets: Targets = Targets()
     planner: PlannerSettings = PlannerSettings()
+    limits: MotionLimits = MotionLimits()
     source: str = "<memory>"
 
     def with_overrides(self, **overrides: Any) -> "Scenario":
@@ -53,7 +55,7 @@ class Scenario:
             "manipulator": self.manipulator.to_dict(), "tank": self.tank.to_dict(),
             "safety_margin": self.obstacles.safety_margin,
             "obstacles": [{**item.to_dict(), "source": item.source} for item in self.obstacles.items],
-            "targets": self.targets.to_dict(), "planner": self.planner.to_dict(),
+            "targets": self.targets.to_dict(), "planner": self.planner.to_dict(), "limits": self.limits.to_dict(),
         }
 
     @classmethod
@@ -63,4 +65,4 @@ class Scenario:
             manipulator=Manipulator.from_dict(data["manipulator"]), tank=Tank.from_dict(data["tank"]),
             obstacles=Obstacles(float(data["safety_margin"]), tuple(Obstacle.from_dict(o) for o in data["obstacles"])),
             targets=Targets.from_dict(data["targets"]), planner=PlannerSettings.from_dict(data["planner"]),
-            source=str(data.get("source", "<memory>")))
+            limits=MotionLimits.from_dict(data.get("limits")), source=str(data.get("source", "<memory>")))

@@ -18,14 +18,15 @@ from snakeplan.input_files import InputFileError, guarded_parse
 from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import PlannerSettings
 from snakeplan.scenario.errors import ScenarioError
-from snakeplan.scenario.fields import MANIPULATOR, PLANNER, SAFETY_MARGIN, TANK, Field, Problems, kind, read_field, read_fields
+from snakeplan.limits import MotionLimits
+from snakeplan.scenario.fields import LIMITS, MANIPULATOR, PLANNER, SAFETY_MARGIN, TANK, Field, Problems, kind, read_field, read_fields
 from snakeplan.scenario.geometry_checks import check_geometry
 from snakeplan.scenario.model import Scenario
 from snakeplan.scenario.obstacles_reader import OBSTACLE_KINDS, read_obstacles, unknown_keys
 from snakeplan.tank import Tank
 from snakeplan.targets import Targets
 
-_TOP_KEYS = ("name", "description", "units", "manipulator", "tank", "obstacles", "targets", "planner")
+_TOP_KEYS = ("name", "description", "units", "manipulator", "tank", "obstacles", "targets", "planner", "limits")
 _POINT = Field("", "vector", (0.0, 0.0, 0.0))
 
 
@@ -86,6 +87,7 @@ def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Opt
     obstacles = read_obstacles(section, problems, base_dir)
     points = _targets(data, problems)
     planner = read_fields(_table(data, "planner", _names(PLANNER), problems), "planner", PLANNER, problems)
+    limits = read_fields(_table(data, "limits", _names(LIMITS), problems), "limits", LIMITS, problems)
     if problems:
         return None
     manipulator = Manipulator(**arm)
@@ -94,4 +96,4 @@ def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Opt
         return None
     return Scenario(name=top["name"], description=top["description"], units=top["units"], manipulator=manipulator,
                     tank=Tank.from_dict(tank), obstacles=obstacles, targets=Targets(tuple(points)),
-                    planner=PlannerSettings(**planner), source=file)
+                    planner=PlannerSettings(**planner), limits=MotionLimits(**limits), source=file)

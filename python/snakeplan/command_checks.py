@@ -1,0 +1,142 @@
+"""Independent (numpy, not the engine) checks of a plan's timed joint commands: forward
+kinematics of both module models written from their definitions, finite differences of the
+commands against the actuator limits, and roll continuity.
+
+Module i turns link i+1 relative to link i's frame (the rail frame for i = 0: z along the rail,
+x the world x axis): roll-bend = Rz(phi) Ry(theta); pitch-yaw = Rx(pitch) Ry(yaw).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from snakeplan.limits import MotionLimits
+
+RAIL_FRAME = np.eye(3)  # the rail is the world z axis; its frame's x is the world x axis
+ACCEL_TOLERANCE = 0.05  # relative: second differences of step commands approximate the acceleration
+
+
+def _rotation(axis: int, angle: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) rotations about the x (0), y (1) or z (2) axis."""
+    c, s = np.cos(angle), np.sin(angle)
+    r = np.zeros(np.shape(angle) + (3, 3))
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]
+    r[..., axis, axis] = 1.0
+    r[..., i, i], r[..., j, j], r[..., i, j], r[..., j, i] = c, c, -s, s
+    return r
+
+
+def forward_kinematics(module: str, base_s: np.ndarray, first: np.ndarray, second: np.ndarray,
+                       link_length: float, base_rest: np.ndarray) -> np.ndarray:
+    """Joints (T, n + 1, 3) from base rise (T,) and module angles (T, n) in radians."""
+    first, second = np.atleast_2d(first), np.atleast_2d(second)
+    steps, n = first.shape
+    frame = np.broadcast_to(RAIL_FRAME, (steps, 3, 3)).copy()
+    joints = np.empty((steps, n + 1, 3))
+    joints[:, 0] = base_rest + np.outer(base_s, [0.0, 0.0, 1.0])
+    first_axis = 2 if module == "roll-bend" else 0
+    for i in range(n):
+        frame = frame @ _rotation(first_axis, first[:, i]) @ _rotation(1, second[:, i])
+        joints[:, i + 1] = joints[:, i] + link_length * frame[:, :, 2]
+    return joints
+
+
+@dataclass(frozen=True)
+class RateCheck:
+    name: str          # e.g. "roll rate"
+    worst: float       # largest |difference| / (limit x time span)
+    where: int         # step of the worst ratio
+    tolerance: float   # allowed excess (absolute for rates, relative for accelerations)
+
+    @property
+    def passed(self) -> bool:
+        return self.worst <= 1.0 + self.tolerance
+
+
+def rate_ratio(values: np.ndarray, time: np.ndarray, limit: float, slack: float = 1e-9) -> tuple[float, int]:
+    """Largest |Δq| / (limit Δt + slack) over consecutive samples, and where."""
+    values = np.asarray(values, dtype=float).reshape(len(time), -1)
+    ratio = np.abs(np.diff(values, axis=0)).max(axis=1) / (limit * np.diff(time) + slack)
+    k = int(np.argmax(ratio))
+    return float(ratio[k]), k
+
+
+def accel_ratio(values: np.ndarray, time: np.ndarray, limit: float) -> tuple[float, int]:
+    """Largest |second difference| / limit over consecutive triples, and where."""
+    values = np.asarray(values, dtype=float).reshape(len(time), -1)
+    dt = np.diff(time)
+    velocity = np.diff(values, axis=0) / dt[:, None]
+    accel = np.diff(velocity, axis=0) / (0.5 * (dt[:-1] + dt[1:]))[:, None]
+    ratio = np.abs(accel).max(axis=1) / limit
+    k = int(np.argmax(ratio)) + 1
+    return float(ratio[k - 1]), k
+
+
+def largest_step(values: np.ndarray) -> float:
+    """Largest |Δ| between consecutive rows (a wrap at +-180 deg shows as ~360)."""
+    values = np.asarray(values, dtype=float)
+    return float(np.abs(np.diff(values, axis=0)).max()) if len(values) > 1 else 0.0
+
+
+def limits_table(limits: dict, module: str) -> Sequence[tuple[str, str, float, float]]:
+    """(column group, label, rate, accel) for the feed, the first and the second angles."""
+    first = ("roll", limits["roll_rate_deg"], limits["roll_accel_deg"]) if module == "roll-bend" else \
+        ("pitch", limits["bend_rate_deg"], limits["bend_accel_deg"])
+    second = ("bend", limits["bend_rate_deg"], limits["bend_accel_deg"]) if module == "roll-bend" else \
+        ("yaw", limits["bend_rate_deg"], limits["bend_accel_deg"])
+    return (("s", "feed", limits["feed_speed"], limits["feed_accel"]), ("first", *first), ("second", *second))
+
+
+def timed_command_checks(plan) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) checks of plan["timing"]: step times, FK of the commands back to
+    the plan's joints (1e-9), roll continuity, rates (finite differences over the step times, which
+    the mean-value theorem bounds by the largest rate) and accelerations (second differences,
+    within ACCEL_TOLERANCE)."""
+    table = plan.get("timing")
+    if not table:
+        return [("timed commands", True, "no timing table in this plan (written before timing existed): not checked")]
+    module = table["module"]
+    first_name, second_name = ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+    time = np.asarray(table["time_s"], dtype=float)
+    first = np.asarray(table[f"{first_name}_deg"], dtype=float)
+    second = np.asarray(table[f"{second_name}_deg"], dtype=float)
+    motion, arm = plan["motion"], plan["manipulator"]
+    base_s = np.asarray(motion["base_s"], dtype=float)
+    joints = np.asarray(motion["joints"], dtype=float)
+    checks: list[tuple[str, bool, str]] = []
+
+    increasing = bool(time[0] == 0.0 and (np.diff(time) > 0).all())
+    checks.append(("step times", increasing, f"{len(time)} steps from 0 to {time[-1]:.3f} s, strictly increasing"
+                   if increasing else "step times must start at 0 and increase"))
+
+    n, l = int(arm["num_links"]), float(arm["link_length"])
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    base_rest = points[int(plan["path"]["entrance_index"])] - n * l * np.array([0.0, 0.0, 1.0])
+    on_rail = base_s <= float(arm["feed_limit"]) + 1e-9
+    fk = forward_kinematics(module, base_s[on_rail], np.radians(first[on_rail]), np.radians(second[on_rail]), l, base_rest)
+    error = float(np.linalg.norm(fk - joints[on_rail], axis=-1).max()) if on_rail.any() else 0.0
+    checks.append(("commands reproduce the joints", error <= 1e-9,
+                   f"largest |FK(commands) - joint| = {error:.3g} over {int(on_rail.sum())} steps (tolerance 1e-9)"))
+
+    bound = 180.0 if (module, table["bend_sign"]) == ("roll-bend", "positive") else 90.0
+    step = largest_step(first)
+    checks.append((f"{first_name} continuity", step <= bound + 1e-9,
+                   f"largest step between plan steps {step:.3f} deg (<= {bound:g}: unwrapped, no +-180 wrap)"))
+
+    values = {"s": base_s, "first": first, "second": second}
+    rates, accels = [], []
+    for group, label, rate, accel in limits_table(MotionLimits.from_dict(table["limits"]).to_dict(), module):
+        worst, where = rate_ratio(values[group], time, rate)
+        rates.append((worst, where, label))
+        worst_a, where_a = accel_ratio(values[group], time, accel)
+        accels.append((worst_a, where_a, label))
+    worst, where, label = max(rates)
+    checks.append(("command rates", worst <= 1.0 + 1e-9,
+                   f"largest mean rate / limit {worst:.4f} ({label}, step {where}); tolerance 1e-9"))
+    worst, where, label = max(accels)
+    checks.append(("command accelerations", worst <= 1.0 + ACCEL_TOLERANCE,
+                   f"largest second difference / limit {worst:.4f} ({label}, step {where}); "
+                   f"tolerance {ACCEL_TOLERANCE:.0%}"))
+    return checks

@@ -1,0 +1,78 @@
+"""Executable motion of a plan: the engine's continuous joint commands (unwrapped rolls,
+straight modules pre-positioned, optional signed bends, roll-bend or pitch-yaw modules) and
+their time-optimal timing under the actuator limits (TOPP-RA over the tip's arc; C++
+``joint_trajectory.hpp`` and ``timing.hpp``). No copy of the algorithms lives in Python: this
+module only converts a plan dict to the engine's inputs and the results back.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any, Mapping, Optional
+
+import numpy as np
+
+from snakeplan import _core
+from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+
+RAIL = np.array([0.0, 0.0, 1.0])
+
+
+def angle_names(module: str) -> tuple[str, str]:
+    """Column stems of a module's two angles: (roll, bend) as (phi, theta), or (pitch, yaw)."""
+    return ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+
+
+def motion_options(plan: Mapping[str, Any]) -> tuple[str, str, MotionLimits]:
+    """(module, bend_sign, limits) of a plan dict; plans written before these fields existed get
+    the defaults (roll-bend, positive, default limits)."""
+    arm = plan["manipulator"]
+    module = str(arm.get("module", "roll-bend"))
+    bend_sign = str(arm.get("bend_sign", "positive"))
+    if module not in MODULES:
+        raise ValueError(f"manipulator.module: must be one of {', '.join(MODULES)}, got {module!r}")
+    if bend_sign not in BEND_SIGNS:
+        raise ValueError(f"manipulator.bend_sign: must be one of {', '.join(BEND_SIGNS)}, got {bend_sign!r}")
+    return module, bend_sign, MotionLimits.from_dict(plan.get("limits"))
+
+
+def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
+                 bend_sign: Optional[str] = None, substeps: int = 16) -> "_core.TimedMotion":
+    """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
+    module, bend sign and limits unless given)."""
+    plan_module, plan_sign, plan_limits = motion_options(plan)
+    arm = plan["manipulator"]
+    n, l = int(arm["num_links"]), float(arm["link_length"])
+    points = np.asarray(plan["path"]["points"], dtype=float)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    entrance = int(plan["path"]["entrance_index"])
+    tip_arc = arc[np.asarray(plan["path"]["stops"], dtype=int)] - arc[entrance]
+    joints = np.asarray(plan["motion"]["joints"], dtype=float)
+    base_rest = points[entrance] - n * l * RAIL
+    return _core.timed_motion(joints, tip_arc, np.asarray(plan["motion"]["base_s"], dtype=float), base_rest, RAIL, l,
+                              module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core(),
+                              substeps)
+
+
+def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, Any]:
+    """plan.json's ``timing`` table: the time of every step and the continuous commands."""
+    first, second = angle_names(timed.module)
+    return {
+        "module": timed.module, "bend_sign": timed.bend_sign, "limits": limits.to_dict(),
+        "total_time_s": float(timed.total_time),
+        "time_s": timed.time.tolist(), "arc": timed.arc.tolist(), "speed": timed.speed.tolist(),
+        f"{first}_deg": np.degrees(timed.first).tolist(), f"{second}_deg": np.degrees(timed.second).tolist(),
+        "active_limit": list(timed.active), "active_module": [int(i) for i in timed.active_module],
+    }
+
+
+def timing_metrics(timed: "_core.TimedMotion") -> dict[str, Any]:
+    """Total motion time and, per limit, the share of steps it bounds and their time span."""
+    active = list(timed.active)
+    time = timed.time
+    spans: dict[str, dict[str, float]] = {}
+    for k, name in enumerate(active[:-1]):
+        entry = spans.setdefault(name, {"steps": 0, "time_s": 0.0})
+        entry["steps"] += 1
+        entry["time_s"] += float(time[k + 1] - time[k])
+    return {"motion_time_s": float(timed.total_time), "active_limits": spans}

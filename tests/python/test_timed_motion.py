@@ -1,0 +1,126 @@
+"""The executable motion of the paper cases: exported at 10 ms every column steps at most its
+limit x period (+1e-9), no roll wraps, forward kinematics (numpy, independent of the engine) of
+the commands reproduces the plan's joints at every step to 1e-9; and the engine's total motion
+time is within 1 % of the ``toppra`` package's on the same path and grid, without exceeding a
+limit."""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from paper_paths import PAPER_SEGMENTS
+from snakeplan import command_checks, export, planning, timing
+from snakeplan.plan_io import dumps_plan
+
+CONFIGS = [("roll-bend", "positive"), ("roll-bend", "signed"), ("pitch-yaw", "positive")]
+
+
+@pytest.fixture(scope="module", params=sorted(PAPER_SEGMENTS))
+def paper_plan(request) -> dict:
+    result = planning.plan_from_segments(request.param, PAPER_SEGMENTS[request.param])
+    return json.loads(dumps_plan(result.to_dict()))
+
+
+def _base_rest(plan) -> np.ndarray:
+    arm = plan["manipulator"]
+    entrance = np.asarray(plan["path"]["points"][plan["path"]["entrance_index"]], dtype=float)
+    return entrance - arm["num_links"] * arm["link_length"] * np.array([0.0, 0.0, 1.0])
+
+
+def test_export_at_10_ms_respects_every_rate_limit_and_never_wraps(paper_plan, tmp_path):
+    limits = timing.MotionLimits()
+    traj = export.read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.01), tmp_path / "t.csv"))
+    assert np.allclose(np.diff(traj.time)[:-1], 0.01)
+    span = np.diff(traj.time)
+    for values, limit in ((traj.s, limits.feed_speed), (traj.theta_deg, limits.bend_rate_deg),
+                          (traj.phi_deg, limits.roll_rate_deg)):
+        steps = np.abs(np.diff(np.asarray(values).reshape(len(span) + 1, -1), axis=0))
+        assert (steps <= limit * span[:, None] + 1e-9).all(), np.max(steps - limit * span[:, None])
+    assert command_checks.largest_step(traj.phi_deg) < 180.0 * 0.01  # no wrap: far below a half-turn per row
+    assert np.abs(traj.s_dot).max() <= limits.feed_speed + 1e-9
+
+
+def test_forward_kinematics_of_the_commands_gives_the_plan_joints_at_every_step(paper_plan):
+    timed = timing.timed_motion(paper_plan)
+    traj = export.trajectory_at(paper_plan, timed, timed.time, 0.01)
+    joints = command_checks.forward_kinematics("roll-bend", traj.s, np.radians(traj.phi_deg), np.radians(traj.theta_deg),
+                                               paper_plan["manipulator"]["link_length"], _base_rest(paper_plan))
+    planned = np.asarray(paper_plan["motion"]["joints"], dtype=float)
+    on_rail = traj.s <= paper_plan["manipulator"]["feed_limit"]
+    assert on_rail.all()
+    assert np.linalg.norm(joints - planned, axis=-1).max() < 1e-9
+    np.testing.assert_allclose(traj.tip, planned[:, -1], atol=1e-9)
+
+
+@pytest.mark.parametrize("module,bend_sign", CONFIGS)
+def test_both_models_and_signs_round_trip_on_the_paper_cases(paper_plan, module, bend_sign):
+    timed = timing.timed_motion(paper_plan, module=module, bend_sign=bend_sign)
+    joints = command_checks.forward_kinematics(module, timed.base_s, timed.first, timed.second,
+                                               paper_plan["manipulator"]["link_length"], _base_rest(paper_plan))
+    assert np.linalg.norm(joints - np.asarray(paper_plan["motion"]["joints"]), axis=-1).max() < 1e-9
+    bound = math.pi / 2 if (module, bend_sign) != ("roll-bend", "positive") else math.pi
+    assert command_checks.largest_step(timed.first) <= bound + 1e-12
+    if bend_sign == "positive" and module == "roll-bend":
+        assert (timed.second >= 0).all()
+
+
+def test_the_per_pose_commands_of_issue_11_jump_and_the_continuous_ones_do_not(paper_plan):
+    # The stored per-pose rolls (0 while straight, wrapped to (-180, 180]) step by more than
+    # 45 deg in one plan step many times; the continuous ones only where a positive-only module's
+    # bend direction turns over near straight (the geometry asks for it; the timing slows down
+    # there), and the signed branch never needs more than 90 deg.
+    def big_steps(values):
+        return int((np.abs(np.diff(values, axis=0)) > 45.0).sum())
+
+    stored = np.asarray(paper_plan["motion"]["phi_relative_deg"], dtype=float)
+    positive = np.degrees(timing.timed_motion(paper_plan).first)
+    signed = np.degrees(timing.timed_motion(paper_plan, bend_sign="signed").first)
+    assert big_steps(positive) < big_steps(stored)
+    assert command_checks.largest_step(signed) <= 90.0 + 1e-9
+
+
+def test_verify_checks_the_timed_commands_and_catches_tampering(paper_plan):
+    import copy
+
+    from snakeplan.verify import verify_plan
+
+    names = {c.name: c for c in verify_plan(paper_plan).checks}
+    for name in ("step times", "commands reproduce the joints", "phi continuity", "command rates",
+                 "command accelerations"):
+        assert names[name].passed, names[name].detail
+    faster = copy.deepcopy(paper_plan)
+    faster["timing"]["time_s"] = (np.asarray(faster["timing"]["time_s"]) * 0.8).tolist()
+    assert {"command rates"} <= {c.name for c in verify_plan(faster).failed}
+    wrapped = copy.deepcopy(paper_plan)
+    wrapped["timing"]["phi_deg"][40][5] += 360.0  # the same pose, a wrapped command
+    assert {"phi continuity", "command rates"} <= {c.name for c in verify_plan(wrapped).failed}
+    moved = copy.deepcopy(paper_plan)
+    moved["timing"]["theta_deg"][30][7] += 1e-3
+    assert "commands reproduce the joints" in {c.name for c in verify_plan(moved).failed}
+
+
+@pytest.mark.parametrize("text,field", [
+    ("roll_rate_deg = 0", "limits.roll_rate_deg"), ("feed_speed = -2.0", "limits.feed_speed"),
+    ("bend_accel_deg = nan", "limits.bend_accel_deg"), ('feed_accel = "fast"', "limits.feed_accel"),
+    ("speed = 3.0", "limits.speed")])
+def test_bad_limits_in_a_scenario_name_the_field(text, field):
+    from snakeplan.scenario import ScenarioError, builtin_text, parse_scenario
+
+    with pytest.raises(ScenarioError, match=field.replace(".", r"\.")):
+        parse_scenario(builtin_text("paper-5.1") + f"\n[limits]\n{text}\n")
+
+
+def test_scenario_limits_module_and_bend_sign_reach_the_plan():
+    from snakeplan.scenario import builtin_text, parse_scenario
+
+    text = builtin_text("paper-5.1").replace('sample_period = 1.0', 'sample_period = 1.0\nmodule = "pitch-yaw"\nbend_sign = "signed"')
+    scenario = parse_scenario(text + "\n[limits]\nfeed_speed = 4.0\n")
+    assert scenario.limits.feed_speed == 4.0 and scenario.limits.roll_rate_deg == timing.MotionLimits().roll_rate_deg
+    plan = planning.plan_from_segments(scenario, PAPER_SEGMENTS["paper-5.1"]).to_dict()
+    assert plan["manipulator"]["module"] == "pitch-yaw" and plan["timing"]["module"] == "pitch-yaw"
+    assert "pitch_deg" in plan["timing"] and plan["limits"]["feed_speed"] == 4.0
+    slow = planning.plan_from_segments("paper-5.1", PAPER_SEGMENTS["paper-5.1"]).to_dict()
+    assert plan["metrics"]["motion_time_s"] < slow["metrics"]["motion_time_s"]

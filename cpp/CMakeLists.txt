@@ -17,6 +17,8 @@ add_library(snakeplan
   src/pso_options.cpp
   src/pso.cpp
   src/affine_map.cpp
+  src/chain_target.cpp
+  src/target_chain_map.cpp
   src/planner_seeds.cpp
   src/planner.cpp
   src/tracker.cpp

@@ -49,6 +49,8 @@ Outcome validate(const AffineMap& map) {
       return Outcome::error(Status::ErrorDiscontinuousChain, "map: segment " + str(k - 1) + " does not end where segment " +
                                                                  str(k) + " starts (their rows in A and b differ)");
   }
+  for (const ApproachConstraint& c : map.approaches)
+    if (Outcome ok = validate(c, map.num_segments); !ok.ok()) return ok;
   return Outcome::success();
 }
 

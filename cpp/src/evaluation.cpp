@@ -51,7 +51,15 @@ PathEvaluator::PathEvaluator(const Manipulator& arm, const CollisionWorld& world
 PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {
   if (!setup_.ok()) return failed(setup_);
   if (Outcome ok = build_guide_path(chain, arm_, guide_, &path_); !ok.ok()) return failed(ok);
-  return run(path_, false);
+  PathEvaluation out = run(path_, false);
+  if (!options_.approaches.empty() && out.status == Status::Ok) {
+    const ApproachExcess approach = approach_excess(chain, options_.approaches);
+    out.approach_excess = approach.excess;
+    out.approach_target = approach.segment;
+    out.approach_angle = approach.angle;
+    finish(&out);
+  }
+  return out;
 }
 
 PathEvaluation PathEvaluator::evaluate(const GuidePath& path) {
@@ -170,9 +178,10 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
 void PathEvaluator::finish(PathEvaluation* out) const {
   const double l = arm_.link_length;
   out->feasible = out->status == Status::Ok && out->max_theta < arm_.theta_max && out->min_clearance > 0.0 &&
-                  out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0;
+                  out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0 &&
+                  out->approach_excess == 0.0;
   double violation = l * std::max(0.0, out->max_theta - arm_.theta_max) + std::max(0.0, -out->min_clearance) +
-                     out->workspace_violation + out->entrance_violation + out->feed_excess;
+                     out->workspace_violation + out->entrance_violation + out->feed_excess + l * out->approach_excess;
   if (!out->feasible && !(violation > 0.0)) violation = kBoundaryViolation * l;
   out->violation = out->feasible ? 0.0 : violation;
 }

@@ -91,6 +91,9 @@ std::string infeasibility_reason(const PathEvaluation& e, const Manipulator& arm
   if (e.feed_excess > 0.0)
     add("the base would rise " + str(e.max_base_s) + ", beyond the feed limit " + str(arm.effective_feed_limit()) +
         " (the path is too long for the arm)");
+  if (e.approach_excess > 0.0)
+    add("the tip arrives at target " + str(e.approach_target) + " at " + str(rad_to_deg(e.approach_angle)) +
+        " deg from its approach direction, beyond its tolerance");
   if (reason.empty()) reason = "constraint violation " + str(e.violation);
   return reason;
 }
@@ -118,8 +121,9 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
     search_world = &inflated;
   }
   const int threads = options.pso.threads;
-  std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, EvaluationOptions{1}));
-  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, EvaluationOptions{options.dense_substeps}));
+  const EvaluationOptions at_stops{1, map.approaches}, densely{options.dense_substeps, map.approaches};
+  std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, at_stops));
+  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, densely));
   if (!search.front().setup().ok()) return search.front().setup();
   if (!dense.front().setup().ok()) return dense.front().setup();
   std::vector<BezierChain> scratch(threads);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "snakeplan/bezier.hpp"
+#include "snakeplan/chain_target.hpp"
 #include "snakeplan/status.hpp"
 
 namespace snakeplan {
@@ -19,13 +20,16 @@ struct AffineMap {
   Eigen::VectorXd b;      ///< num_segments * (order + 1) * 3
   std::vector<double> lower;  ///< Bounds of each decision variable.
   std::vector<double> upper;
+  /// Angle constraints the linear map cannot express (approach directions with a tolerance,
+  /// see target_chain_map): judged by the evaluation as a graded violation. Empty by default.
+  std::vector<ApproachConstraint> approaches;
 
   int dimension() const { return static_cast<int>(A.cols()); }
   int num_points() const { return num_segments * (order + 1); }
 };
 
 /// Checks sizes, finiteness, bounds (lower < upper) and that consecutive segments share their
-/// junction point for every x (identical rows).
+/// junction point for every x (identical rows), and the approach constraints.
 Outcome validate(const AffineMap& map);
 
 /// Writes the chain for decision vector x (dimension() values). `chain` is resized on first

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "snakeplan/chain_target.hpp"
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
 #include "snakeplan/world.hpp"
@@ -15,6 +16,9 @@ struct EvaluationOptions {
   /// Poses per portion: 1 = only the stops; k > 1 also places the tip at k - 1 evenly spaced arc
   /// positions between consecutive stops on the SAME guide polyline (the dense re-check).
   int substeps = 1;
+  /// Approach directions with a tolerance (AffineMap::approaches): judged on the chain's end
+  /// tangents by evaluate(const BezierChain&) only (a guide path has no tangents).
+  std::vector<ApproachConstraint> approaches;
 };
 
 /// Result of one evaluation. "Pose" p is time step p / substeps (p itself when substeps = 1);
@@ -39,9 +43,14 @@ struct PathEvaluation {
   int entrance_step = -1, entrance_link = -1;
   double max_base_s = 0.0;           ///< Largest base rise over the motion.
   double feed_excess = 0.0;          ///< max(0, max_base_s - feed limit).
+  /// Largest excess (rad) of an end tangent's angle to its approach over the tolerance (>= 0),
+  /// the target (chain segment) it belongs to (-1: none) and that angle (rad).
+  double approach_excess = 0.0;
+  int approach_target = -1;
+  double approach_angle = 0.0;
 
   /// Graded total >= 0, in length units: link_length * max(0, max_theta - theta_max)
-  /// + penetration + workspace + entrance + feed excess; exactly 0 iff feasible (a constraint
+  /// + penetration + workspace + entrance + feed excess + link_length * approach_excess; exactly 0 iff feasible (a constraint
   /// met with equality counts as kBoundaryViolation * link_length).
   double violation = std::numeric_limits<double>::infinity();
 

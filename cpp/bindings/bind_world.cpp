@@ -67,6 +67,9 @@ py::dict to_dict(const PathEvaluation& e) {
   d["entrance_link"] = e.entrance_link;
   d["max_base_s"] = e.max_base_s;
   d["feed_excess"] = e.feed_excess;
+  d["approach_excess"] = e.approach_excess;
+  d["approach_target"] = e.approach_target;
+  d["approach_angle"] = e.approach_angle;
   d["violation"] = e.violation;
   d["num_poses"] = e.num_poses;
   d["clearance_checks"] = e.clearance_checks;
@@ -198,6 +201,9 @@ void bind_world(py::module_& m) {
       .def_readonly("entrance_link", &PathEvaluation::entrance_link)
       .def_readonly("max_base_s", &PathEvaluation::max_base_s)
       .def_readonly("feed_excess", &PathEvaluation::feed_excess)
+      .def_readonly("approach_excess", &PathEvaluation::approach_excess, "rad beyond the approach tolerance")
+      .def_readonly("approach_target", &PathEvaluation::approach_target)
+      .def_readonly("approach_angle", &PathEvaluation::approach_angle, "rad")
       .def_readonly("violation", &PathEvaluation::violation)
       .def_readonly("num_poses", &PathEvaluation::num_poses)
       .def_readonly("clearance_checks", &PathEvaluation::clearance_checks)

@@ -70,7 +70,7 @@ class PlanResult:
         """The plan.json dict (see the README's table of fields)."""
         s = self.scenario
         arm, tank = s.manipulator, s.tank
-        return {
+        out = {
             "format": FORMAT,
             "version": VERSION,
             "snakeplan_version": _core.__version__,
@@ -96,6 +96,9 @@ class PlanResult:
             "optimizer": self.optimizer,
             "history": {"best_objective_deg": self.history_objective_deg, "violation": self.history_violation},
         }
+        if "target_details" in self.extra:  # inspection targets (approach, tolerance, stand-off)
+            out["target_details"] = self.extra["target_details"]
+        return out
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""

@@ -6,7 +6,8 @@ then the motion is replayed at a dense sampling (``substeps`` tip positions per 
 every pose is checked against the limits: theta <= theta_max, clearance of every link to every
 obstacle by brute force (spheres, capsules, boxes and meshes exactly; cylinders by a
 conservative sampled bound), the workspace, every link that crosses the floor plane inside the
-entrance hole, and the feed limit.
+entrance hole, and the feed limit. Targets with an approach direction (``target_details``) are
+checked for the tip's direction of travel on arrival and the stand-off (``verify_approach``).
 """
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from snakeplan import replay, shapes
+from snakeplan.verify_approach import approach_checks
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -91,6 +93,8 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
 
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
+    if plan.get("target_details"):
+        checks.extend(approach_checks(plan, joints, tol))
 
     # --- the dense replay ----------------------------------------------------------------
     substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))

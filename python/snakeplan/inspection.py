@@ -1,0 +1,150 @@
+"""Planning inspection tasks: targets with approach directions, visited in the given order by
+one insertion, or grouped and ordered by the search (``order = "best"``) into as many
+insertions as needed, each checked by the planner.
+
+The cost the search minimises is the total feed (a lower bound of each insertion's tip path
+length; see ``inspection_order``). The motion time of the current timing model is
+``steps * period`` per insertion (fixed portions per segment), the same for every order of the
+same targets, so it is reported but cannot rank orders; retraction doubles both.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from snakeplan import _core
+from snakeplan.inspection_order import CheckedOrder, Group, OrderProblem, checked_order, terminal_targets
+from snakeplan.inspection_targets import InspectionTarget
+from snakeplan.planning import PlanResult, _result, core_options, core_problem
+from snakeplan.scenario import Scenario, TargetsSpec
+
+ORDERS = ("given", "best")
+
+
+@dataclass(frozen=True)
+class InspectionResult:
+    """Insertions in the order they run; ``groups[i]`` are the target indices insertion i visits."""
+
+    targets: tuple[InspectionTarget, ...]
+    insertions: tuple[PlanResult, ...]
+    groups: tuple[Group, ...]
+    unreachable: tuple[int, ...]
+    failed: tuple[Group, ...]
+    order: str
+    exact: bool
+    complete: bool
+    planning_time_s: float
+
+    @property
+    def feasible(self) -> bool:
+        return bool(self.insertions) and all(p.feasible for p in self.insertions) and not self.unreachable
+
+    @property
+    def reached(self) -> int:
+        return sum(len(g) for g, p in zip(self.groups, self.insertions) if p.feasible)
+
+    @property
+    def total_feed(self) -> float:
+        """Base travel in and out (retraction) over all insertions."""
+        return 2.0 * sum(float(p.metrics["max_base_s"]) for p in self.insertions)
+
+    @property
+    def total_motion_time_s(self) -> float:
+        """Insertion and retraction time over all insertions (steps * period each way)."""
+        return 2.0 * sum((len(p.stops) - 1) * p.period for p in self.insertions)
+
+    def summary(self) -> dict[str, Any]:
+        """The inspection.json dict."""
+        return {"order": self.order, "exact": self.exact, "complete": self.complete,
+                "targets": [t.to_dict() for t in self.targets],
+                "insertions": [{"targets": list(g), "feasible": bool(p.feasible), "reason": p.reason,
+                                "max_theta_deg": p.max_theta_deg, "feed": float(p.metrics["max_base_s"])}
+                               for g, p in zip(self.groups, self.insertions)],
+                "unreachable": list(self.unreachable), "failed": [list(g) for g in self.failed],
+                "reached": self.reached, "total_feed": self.total_feed,
+                "total_motion_time_s": self.total_motion_time_s, "planning_time_s": self.planning_time_s}
+
+
+def insertion_scenario(s: Scenario, targets: Sequence[InspectionTarget]) -> Scenario:
+    """The scenario of one insertion: its targets' tip points in order."""
+    return replace(s, targets=TargetsSpec(tuple(t.tip for t in targets)))
+
+
+def insertion_map(s: Scenario, targets: Sequence[InspectionTarget]):
+    """The C++ chain map through ``targets`` (approach lines, tolerances as constraints)."""
+    return _core.target_chain_map([t.to_core() for t in targets], core_problem_tank(s), s.planner.bezier_order,
+                                  s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
+
+
+def core_problem_tank(s: Scenario):
+    return _core.Tank(min_corner=np.asarray(s.tank.min, dtype=float), max_corner=np.asarray(s.tank.max, dtype=float),
+                      entrance=np.asarray(s.tank.entrance, dtype=float), entrance_diameter=s.tank.entrance_diameter,
+                      wall_clearance=s.tank.wall_clearance)
+
+
+def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResult:
+    """Plans one insertion through ``targets`` in order."""
+    sub = insertion_scenario(s, targets)
+    base = core_problem(sub)
+    problem = _core.PlanProblem(manipulator=base.manipulator, tank=base.tank, obstacles=list(base.obstacles),
+                                map=insertion_map(s, targets), safety_margin=base.safety_margin,
+                                portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
+    options = core_options(sub)
+    result = _result(sub, options, _core.plan(problem, options, None))
+    result.extra["target_details"] = [t.to_dict() for t in targets]
+    result.extra["approach_angles_deg"] = approach_angles_deg(result.segments, targets)
+    return result
+
+
+def approach_angles_deg(segments: np.ndarray, targets: Sequence[InspectionTarget]) -> list[Optional[float]]:
+    """Angle between the exact end tangent of each segment and its target's approach."""
+    out: list[Optional[float]] = []
+    for segment, target in zip(np.asarray(segments, dtype=float), targets):
+        if target.approach is None:
+            out.append(None)
+            continue
+        d = _core.end_direction(segment)
+        out.append(math.degrees(math.acos(max(-1.0, min(1.0, float(np.dot(d, target.approach)))))))
+    return out
+
+
+def order_problem(s: Scenario, targets: Sequence[InspectionTarget]) -> OrderProblem:
+    arm = s.manipulator
+    shrink = s.tank.wall_clearance
+    low = np.asarray(s.tank.min, dtype=float) + np.array([shrink, shrink, 0.0])
+    high = np.asarray(s.tank.max, dtype=float) - shrink
+    turn_room = arm.link_length / (2.0 * math.sin(math.radians(arm.theta_max_deg) / 2.0))
+    tips = tuple(t.tip for t in targets)
+    terminal = terminal_targets(tips, [t.approach for t in targets], low, high, turn_room)
+    return OrderProblem(tuple(float(v) for v in s.tank.entrance), tips, terminal,  # type: ignore[arg-type]
+                        arm.feed_limit or arm.arm_length)
+
+
+def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str = "given",
+                    time_budget_s: float = 600.0, exact_limit: int = 7) -> InspectionResult:
+    """Plans the targets: ``order="given"`` one insertion in the given order (as ``plan``);
+    ``"best"`` the grouping and order of least total feed whose insertions the planner finds
+    feasible, leaving out (and naming) targets no insertion reaches."""
+    if order not in ORDERS:
+        raise ValueError(f"order must be one of {', '.join(ORDERS)} (got {order!r})")
+    targets = tuple(targets)
+    start = time.monotonic()
+    if order == "given":
+        result = plan_insertion(s, targets)
+        group = tuple(range(len(targets)))
+        return InspectionResult(targets, (result,), (group,), () if result.feasible else group,
+                                () if result.feasible else (group,), order, True, True, time.monotonic() - start)
+    plans: dict[Group, PlanResult] = {}
+
+    def check(group: Group) -> bool:
+        plans[group] = plan_insertion(s, [targets[k] for k in group])
+        return plans[group].feasible
+
+    found: CheckedOrder = checked_order(order_problem(s, targets), check, exact_limit, time_budget_s)
+    insertions = tuple(plans[g] for g in found.groups)
+    return InspectionResult(targets, insertions, found.groups, found.unreachable, found.failed, order, found.exact,
+                            found.complete, time.monotonic() - start)

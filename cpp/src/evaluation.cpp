@@ -53,13 +53,36 @@ PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {
   if (Outcome ok = build_guide_path(chain, arm_, guide_, &path_); !ok.ok()) return failed(ok);
   PathEvaluation out = run(path_, false);
   if (!options_.approaches.empty() && out.status == Status::Ok) {
-    const ApproachExcess approach = approach_excess(chain, options_.approaches);
-    out.approach_excess = approach.excess;
-    out.approach_target = approach.segment;
-    out.approach_angle = approach.angle;
+    measure_approach(chain, &out);
     finish(&out);
   }
   return out;
+}
+
+void PathEvaluator::measure_approach(const BezierChain& chain, PathEvaluation* out) const {
+  // Both the path's end tangent and the tip link (the last link when the tip stops at the end
+  // of the segment) must point along the approach: the tangent alone could turn onto it within
+  // the last link, leaving the tip link across it.
+  const int n = arm_.num_links;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  for (const ApproachConstraint& c : options_.approaches) {
+    const ApproachExcess tangent = approach_excess(chain, {c});
+    const long pose = static_cast<long>(c.segment + 1) * guide_.portions_per_segment * options_.substeps;
+    double angle = tangent.angle;
+    if (pose < out->num_poses) {
+      const Vec3* joint = &joints_[pose * stride];
+      angle = std::max(angle, angle_between(joint[n] - joint[n - 1], c.direction));
+    } else {
+      angle = kPi;
+    }
+    const double excess = std::max(0.0, angle - c.tolerance);
+    if (out->approach_target < 0 || excess > out->approach_excess ||
+        (out->approach_excess == 0.0 && excess == 0.0 && angle > out->approach_angle)) {
+      out->approach_excess = excess;
+      out->approach_target = c.segment;
+      out->approach_angle = angle;
+    }
+  }
 }
 
 PathEvaluation PathEvaluator::evaluate(const GuidePath& path) {

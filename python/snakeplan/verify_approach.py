@@ -2,7 +2,8 @@
 stored motion alone: the tip's direction of travel on arrival at each target, estimated by the
 second-order backward difference of the tip positions at the three steps before and at the
 target (exact for a locally quadratic path), is within the target's tolerance plus
-``DIRECTION_SLACK_DEG`` (the estimate's own error on a sampled curve); and the tip stops at the
+``DIRECTION_SLACK_DEG`` (the estimate's own error on a sampled curve), and with a tolerance > 0
+the tip link (the last link, where a camera looks) is within it exactly; and the tip stops at the
 stand-off: |at - tip| = standoff, on the approach line.
 """
 from __future__ import annotations
@@ -51,10 +52,15 @@ def approach_checks(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> 
         a = a / np.linalg.norm(a)
         angle = math.degrees(math.acos(max(-1.0, min(1.0, float(direction @ a)))))
         tolerance = float(detail.get("approach_tolerance_deg") or 0.0)
+        link = joints[steps[k], -1] - joints[steps[k], -2]
+        link_angle = math.degrees(math.acos(max(-1.0, min(1.0, float(link @ a) / float(np.linalg.norm(link))))))
         excess = angle - tolerance - DIRECTION_SLACK_DEG
+        if tolerance > 0.0:  # with a tolerance the tip link itself must be within it, exactly
+            excess = max(excess, link_angle - tolerance - 1e-9)
         if excess > worst_excess:
             worst_excess = excess
-            worst_text = f"target {k}: arrives {angle:.3f} deg from its approach (tolerance {tolerance:g} deg)"
+            worst_text = (f"target {k}: arrives {angle:.3f} deg from its approach, tip link {link_angle:.3f} deg "
+                          f"(tolerance {tolerance:g} deg)")
         at = np.asarray(detail["at"], dtype=float)
         offset = at - tips[steps[k]]
         along = float(offset @ a)

@@ -209,7 +209,11 @@ TEST(InspectionPlanner, FloorTargetApproachedStraightDown) {
   ASSERT_TRUE(r.feasible) << r.reason;
   EXPECT_LT(rad_to_deg(r.evaluation.max_theta), 26.0);
   EXPECT_LE(r.evaluation.approach_angle, deg_to_rad(5.0));
-  EXPECT_NEAR(angle_between(end_direction(r.chain.segments[0]), Vec3(0, 0, -1)), r.evaluation.approach_angle, 1e-12);
+  // The evaluated angle is the larger of the end tangent's and the tip link's.
+  const double tangent = angle_between(end_direction(r.chain.segments[0]), Vec3(0, 0, -1));
+  const double tip_link = angle_between(r.motion.joint(60, 12) - r.motion.joint(60, 11), Vec3(0, 0, -1));
+  EXPECT_NEAR(std::max(tangent, tip_link), r.evaluation.approach_angle, 1e-12);
+  EXPECT_LE(tip_link, deg_to_rad(5.0));
   EXPECT_LT((r.motion.joint(60, 12) - Vec3(40, 30, 0)).norm(), 1e-9);
 }
 

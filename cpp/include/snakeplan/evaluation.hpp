@@ -16,8 +16,9 @@ struct EvaluationOptions {
   /// Poses per portion: 1 = only the stops; k > 1 also places the tip at k - 1 evenly spaced arc
   /// positions between consecutive stops on the SAME guide polyline (the dense re-check).
   int substeps = 1;
-  /// Approach directions with a tolerance (AffineMap::approaches): judged on the chain's end
-  /// tangents by evaluate(const BezierChain&) only (a guide path has no tangents).
+  /// Approach directions with a tolerance (AffineMap::approaches), judged by
+  /// evaluate(const BezierChain&) only: the larger of the angles of the segment's end tangent
+  /// and of the tip link (when the tip stops at the segment's end) to the approach counts.
   std::vector<ApproachConstraint> approaches;
 };
 
@@ -43,7 +44,8 @@ struct PathEvaluation {
   int entrance_step = -1, entrance_link = -1;
   double max_base_s = 0.0;           ///< Largest base rise over the motion.
   double feed_excess = 0.0;          ///< max(0, max_base_s - feed limit).
-  /// Largest excess (rad) of an end tangent's angle to its approach over the tolerance (>= 0),
+  /// Largest excess (rad) of an arrival angle (end tangent or tip link, see
+  /// EvaluationOptions::approaches) to its approach over the tolerance (>= 0),
   /// the target (chain segment) it belongs to (-1: none) and that angle (rad).
   double approach_excess = 0.0;
   int approach_target = -1;
@@ -101,6 +103,7 @@ class PathEvaluator {
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, PathEvaluation* out);
+  void measure_approach(const BezierChain& chain, PathEvaluation* out) const;
   void finish(PathEvaluation* out) const;
 
   Manipulator arm_;

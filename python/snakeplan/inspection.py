@@ -96,8 +96,31 @@ def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResu
     options = core_options(sub)
     result = _result(sub, options, _core.plan(problem, options, None))
     result.extra["target_details"] = [t.to_dict() for t in targets]
-    result.extra["approach_angles_deg"] = approach_angles_deg(result.segments, targets)
+    result.extra["approach_tangent_angles_deg"] = approach_angles_deg(result.segments, targets)
+    if not result.feasible:
+        blocked = blocked_approaches(s, targets, problem)
+        if blocked:
+            result = replace(result, reason="; ".join(blocked) + "; " + result.reason)
     return result
+
+
+def blocked_approaches(s: Scenario, targets: Sequence[InspectionTarget], problem) -> list[str]:
+    """Targets whose approach line (one link length back from the tip point) runs into an
+    obstacle's envelope (link radius + safety margin): the tip link cannot arrive along it."""
+    arm = problem.manipulator
+    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    found = []
+    for k, target in enumerate(targets):
+        if target.approach is None:
+            continue
+        tip = np.asarray(target.tip, dtype=float)
+        back = tip - s.manipulator.link_length * np.asarray(target.approach, dtype=float)
+        for index in range(world.num_obstacles):
+            depth = -world.link_clearance(back, tip, index)
+            if depth > 0.0:
+                found.append(f"the approach to target {k} {list(target.at)} runs into obstacle "
+                             f"{world.obstacles[index].id} (by {depth:.3g})")
+    return found
 
 
 def approach_angles_deg(segments: np.ndarray, targets: Sequence[InspectionTarget]) -> list[Optional[float]]:

@@ -1,0 +1,129 @@
+"""Inspection targets end to end: approach directions and stand-offs planned by the C++ planner
+and re-checked by ``verify``; infeasible approaches named; several insertions when needed."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from snakeplan import _core
+from snakeplan.inspection import plan_inspection, plan_insertion
+from snakeplan.inspection_targets import make_target, parse_entry
+from snakeplan.plan_io import read_plan
+from snakeplan.planning import scenario_map
+from snakeplan.scenario import ObstacleSpec, ObstaclesSpec, load_scenario
+from snakeplan.verify import verify_plan
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_scenario("paper-5.1").with_overrides(threads=2)
+
+
+def target(*args, **kwargs):
+    t, errors = make_target(*args, **kwargs)
+    assert not errors, errors
+    return t
+
+
+def verified(result, tmp_path, name="plan.json"):
+    path = result.save(tmp_path / name)
+    report = verify_plan(read_plan(path))
+    assert report.passed, [c for c in report.failed]
+    return report
+
+
+@pytest.mark.parametrize("name", ["paper-5.1", "paper-5.2", "paper-5.3"])
+def test_paper_maps_are_unchanged_without_approaches(name):
+    s = load_scenario(name)
+    plain = scenario_map(s)
+    targets = [_core.ChainTarget(np.asarray(p, dtype=float)) for p in s.targets.points]
+    tank = _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
+                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
+                      wall_clearance=s.tank.wall_clearance)
+    core = _core.target_chain_map(targets, tank, s.planner.bezier_order, s.planner.tangent_entry)
+    np.testing.assert_array_equal(core.A, plain.A)
+    np.testing.assert_array_equal(core.b, plain.b)
+    np.testing.assert_array_equal(core.lower, plain.lower)
+    np.testing.assert_array_equal(core.upper, plain.upper)
+    assert core.approaches == []
+
+
+def test_floor_target_approached_straight_down_plans_under_26_deg_and_verifies(paper, tmp_path):
+    down = target((40, 30, 0), (0, 0, -1), 5.0)
+    result = plan_insertion(paper.with_overrides(theta_max_deg=30.0), [down])
+    assert result.feasible, result.reason
+    assert result.max_theta_deg < 26.0
+    report = verified(result, tmp_path)
+    names = [c.name for c in report.checks]
+    assert "approach directions" in names and "stand-off" in names
+    plan = read_plan(tmp_path / "plan.json")
+    assert plan["target_details"][0]["approach"] == [0.0, 0.0, -1.0]
+    # The tip link at the target (the last step) points down within the tolerance.
+    joints = np.asarray(plan["motion"]["joints"])
+    link = joints[-1, -1] - joints[-1, -2]
+    assert np.degrees(np.arccos(-link[2] / np.linalg.norm(link))) <= 5.0
+
+
+def test_wall_target_approached_along_its_normal_with_a_standoff_verifies(paper, tmp_path):
+    # The wall x = 60: its inward normal is -x; the tip travels against it, into the wall, and
+    # stops 4 before it.
+    wall = target((60, 0, 15), (1, 0, 0), 5.0, standoff=4.0)
+    result = plan_insertion(paper, [wall])
+    assert result.feasible, result.reason
+    assert np.allclose(result.joints[-1, -1], (56, 0, 15))
+    verified(result, tmp_path)
+
+
+def test_standoff_check_fails_when_the_tip_stops_elsewhere(paper, tmp_path):
+    result = plan_insertion(paper, [target((40, 30, 0), (0, 0, -1), 5.0, standoff=2.0)])
+    path = result.save(tmp_path / "plan.json")
+    plan = read_plan(path)
+    plan["target_details"][0]["standoff"] = 3.0  # claims another stand-off than the motion has
+    failed = [c.name for c in verify_plan(plan).failed]
+    assert failed == ["stand-off"]
+
+
+def test_approach_into_an_obstacle_is_infeasible_and_names_it(paper):
+    lid = ObstacleSpec(id=99, type="box", center=(40.0, 30.0, 12.0), half_extents=(8.0, 8.0, 3.0))
+    s = replace(paper, obstacles=ObstaclesSpec(paper.obstacles.safety_margin, paper.obstacles.items + (lid,)))
+    result = plan_insertion(s, [target((40, 30, 0), (0, 0, -1), 5.0)])
+    assert not result.feasible
+    assert "approach to target 0" in result.reason and "obstacle 99" in result.reason
+
+
+def test_two_floor_targets_approached_downwards_need_two_insertions_that_both_verify(paper, tmp_path):
+    targets = [target((40, 30, 0), (0, 0, -1), 5.0), target((-40, 30, 0), (0, 0, -1), 5.0)]
+    given = plan_inspection(paper, targets, order="given")
+    assert not given.feasible  # one C1 insertion cannot leave a floor target downwards
+    best = plan_inspection(paper, targets, order="best")
+    assert best.feasible and best.complete and best.exact
+    assert sorted(best.groups) == [(0,), (1,)]
+    assert best.reached == 2 and best.unreachable == ()
+    for i, insertion in enumerate(best.insertions):
+        verified(insertion, tmp_path, f"plan-{i}.json")
+    summary = best.summary()
+    assert [g["targets"] for g in summary["insertions"]] == [list(g) for g in best.groups]
+    assert summary["total_feed"] == pytest.approx(2 * sum(p.metrics["max_base_s"] for p in best.insertions))
+
+
+def test_entries_are_validated_naming_the_field():
+    assert parse_entry([1, 2, 3], "targets.points[0]")[0].approach is None
+    t, errors = parse_entry({"at": [1, 2, 3], "approach": [0, 0, -2], "standoff": 1.5}, "targets.points[1]")
+    assert not errors and t.approach == (0.0, 0.0, -1.0) and t.tip == (1.0, 2.0, 4.5)
+    assert t.approach_tolerance_deg == 5.0
+    cases = {
+        "targets.points[2].approach": {"at": [1, 2, 3], "approach": [0, 0, 0]},
+        "targets.points[2].approach_tolerance_deg": {"at": [1, 2, 3], "approach": [0, 0, 1], "approach_tolerance_deg": 95},
+        "targets.points[2].standoff": {"at": [1, 2, 3], "standoff": 2.0},
+        "targets.points[2].tolerance": {"at": [1, 2, 3], "tolerance": 2.0},
+        "targets.points[2].at": {"approach": [0, 0, 1]},
+    }
+    for field, entry in cases.items():
+        t, errors = parse_entry(entry, "targets.points[2]")
+        assert t is None and any(name == field for name, _ in errors), (field, errors)
+    t, errors = parse_entry({"at": [1, 2, 3], "approach": [float("nan"), 0, 1]}, "targets.points[2]")
+    assert t is None and errors[0][0] == "targets.points[2].approach" and "finite" in errors[0][1]
+    t, errors = parse_entry({"at": [1, 2, 3], "approach": [0, 0, 1], "approach_tolerance_deg": -1}, "p")
+    assert errors and "[0, 90]" in errors[0][1]

@@ -148,15 +148,16 @@ def order_problem(s: Scenario, targets: Sequence[InspectionTarget]) -> OrderProb
 
 
 def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str = "given",
-                    time_budget_s: float = 600.0, exact_limit: int = 7) -> InspectionResult:
-    """Plans the targets: ``order="given"`` one insertion in the given order (as ``plan``);
+                    time_budget_s: float = 600.0, exact_limit: int = 7, split_given: bool = False) -> InspectionResult:
+    """Plans the targets: ``order="given"`` one insertion in the given order (as ``plan``; with
+    ``split_given`` the given order cut into as many insertions as it needs, each checked);
     ``"best"`` the grouping and order of least total feed whose insertions the planner finds
     feasible, leaving out (and naming) targets no insertion reaches."""
     if order not in ORDERS:
         raise ValueError(f"order must be one of {', '.join(ORDERS)} (got {order!r})")
     targets = tuple(targets)
     start = time.monotonic()
-    if order == "given":
+    if order == "given" and not split_given:
         result = plan_insertion(s, targets)
         group = tuple(range(len(targets)))
         return InspectionResult(targets, (result,), (group,), () if result.feasible else group,
@@ -167,7 +168,8 @@ def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str
         plans[group] = plan_insertion(s, [targets[k] for k in group])
         return plans[group].feasible
 
-    found: CheckedOrder = checked_order(order_problem(s, targets), check, exact_limit, time_budget_s)
+    found: CheckedOrder = checked_order(order_problem(s, targets), check, exact_limit, time_budget_s,
+                                        fixed_order=range(len(targets)) if order == "given" else None)
     insertions = tuple(plans[g] for g in found.groups)
     return InspectionResult(targets, insertions, found.groups, found.unreachable, found.failed, order, found.exact,
                             found.complete, time.monotonic() - start)

@@ -218,10 +218,13 @@ class CheckedOrder:
 
 def checked_order(problem: OrderProblem, check: Callable[[Group], bool], exact_limit: int = 7,
                   time_budget_s: float = 300.0, search_budget_s: float = 5.0,
-                  clock: Callable[[], float] = time.monotonic) -> CheckedOrder:
+                  clock: Callable[[], float] = time.monotonic,
+                  fixed_order: Optional[Sequence[int]] = None) -> CheckedOrder:
     """Searches a grouping, asks ``check`` (the planner) about each insertion it has not seen,
     forbids those that fail and searches again, until every insertion of the best grouping is
-    feasible. A target that fails alone (or is too far even alone) is unreachable and left out."""
+    feasible. A target that fails alone (or is too far even alone) is unreachable and left out.
+    With ``fixed_order`` the visiting order is kept and only the cuts into insertions are
+    searched (the "given" order split into as many insertions as it needs)."""
     start = clock()
     verdicts: dict[Group, bool] = {}
     targets = list(range(problem.size))
@@ -234,7 +237,12 @@ def checked_order(problem: OrderProblem, check: Callable[[Group], bool], exact_l
             result = OrderResult(0.0, (), True, 0)
             break
         rounds += 1
-        result = search_order(problem, reachable, exact_limit, search_budget_s)
+        if fixed_order is not None:
+            kept = [k for k in fixed_order if k in reachable]
+            cost, groups = best_split(problem, kept)
+            result = OrderResult(cost, groups, True, 1)
+        else:
+            result = search_order(problem, reachable, exact_limit, search_budget_s)
         if not result.groups:  # cannot happen while singletons are admissible; be safe
             break
         fresh = [g for g in result.groups if g not in verdicts]

@@ -127,3 +127,22 @@ def test_entries_are_validated_naming_the_field():
     assert t is None and errors[0][0] == "targets.points[2].approach" and "finite" in errors[0][1]
     t, errors = parse_entry({"at": [1, 2, 3], "approach": [0, 0, 1], "approach_tolerance_deg": -1}, "p")
     assert errors and "[0, 90]" in errors[0][1]
+
+
+def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):
+    from snakeplan.export import read_trajectory
+    from snakeplan.inspection_output import write_inspection
+
+    targets = [target((40, 30, 0), (0, 0, -1), 5.0), target((-40, 30, 0), (0, 0, -1), 5.0)]
+    best = plan_inspection(paper, targets, order="best")
+    files = write_inspection(best, tmp_path)
+    assert (tmp_path / "inspection.json").exists() and (tmp_path / "inspection.png").exists()
+    for i, insertion in enumerate(best.insertions, start=1):
+        traj = read_trajectory(tmp_path / f"insertion-{i}" / "trajectory.csv")
+        steps = len(insertion.stops)
+        assert len(traj.s) == 2 * steps - 1
+        np.testing.assert_allclose(traj.s[:steps], insertion.base_s, atol=1e-12)
+        np.testing.assert_allclose(traj.s[steps - 1:], insertion.base_s[::-1], atol=1e-12)  # out the way it came
+        np.testing.assert_allclose(traj.theta_deg[-1], insertion.theta_deg[0], atol=1e-12)
+        assert traj.s[-1] == pytest.approx(0.0, abs=1e-12)
+    assert len(files) == 2 * len(best.insertions) + 2

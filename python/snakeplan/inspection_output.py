@@ -1,0 +1,55 @@
+"""Writing an inspection result: one directory per insertion (``insertion-1/`` ...) holding its
+plan.json and its trajectory (insertion, then retraction along the same path back to the rest
+pose), and at the top ``inspection.json`` (the order, the groups, unreachable targets, totals)
+and ``inspection.png`` (every insertion drawn, targets numbered, approach arrows)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from snakeplan.export import Trajectory, trajectory, write_trajectory
+from snakeplan.plan_io import atomic_write_bytes, atomic_write_text
+
+
+def with_retraction(traj: Trajectory) -> Trajectory:
+    """The trajectory followed by its reverse: follow-the-leader backwards, so every pose of the
+    way out is a pose of the way in; ends at the rest pose (s = 0)."""
+    back = slice(len(traj.s) - 2, None, -1)  # the final pose is not repeated
+    s = np.concatenate([traj.s, traj.s[back]])
+    time = np.arange(len(s)) * traj.period
+    s_dot = np.concatenate([[0.0], np.diff(s) / traj.period])
+    return Trajectory(traj.period, time, s, s_dot, np.concatenate([traj.theta_deg, traj.theta_deg[back]]),
+                      np.concatenate([traj.phi_deg, traj.phi_deg[back]]))
+
+
+def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[float] = None,
+                     figure: bool = True) -> list[Path]:
+    """Writes ``result`` (an ``InspectionResult``) into ``out_dir``; returns the files."""
+    out_dir = Path(out_dir)
+    written = []
+    plans = []
+    for i, insertion in enumerate(result.insertions, start=1):
+        folder = out_dir / f"insertion-{i}"
+        folder.mkdir(parents=True, exist_ok=True)
+        plan = json.loads(json.dumps(insertion.to_dict(), default=_plain))
+        plans.append(plan)
+        written.append(insertion.save(folder / "plan.json"))
+        written.append(write_trajectory(with_retraction(trajectory(plan, period)), folder / f"trajectory.{fmt}", fmt))
+    summary = result.summary()
+    written.append(atomic_write_text(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))
+    if figure and plans:
+        from snakeplan.report.inspection_figure import inspection_png
+
+        written.append(atomic_write_bytes(out_dir / "inspection.png", inspection_png(summary, plans)))
+    return written
+
+
+def _plain(value):
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

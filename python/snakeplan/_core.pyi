@@ -146,6 +146,9 @@ class PathEvaluation:
     entrance_link: int
     max_base_s: float
     feed_excess: float
+    approach_excess: float  # rad
+    approach_target: int
+    approach_angle: float  # rad
     violation: float
     num_poses: int
     clearance_checks: int
@@ -220,6 +223,26 @@ class AffineMap:
                  upper: Sequence[float], num_segments: int = 1, order: int = 4) -> None: ...
     def segments(self, x: NDArray[np.float64]) -> NDArray[np.float64]: ...  # (S, m + 1, 3)
     def fit(self, segments: NDArray[np.float64] | Sequence[NDArray[np.float64]]) -> NDArray[np.float64]: ...
+    approaches: list[ApproachConstraint]
+
+class ChainTarget:
+    at: NDArray[np.float64]
+    approach: NDArray[np.float64]
+    tolerance: float  # rad
+    standoff: float
+    has_approach: bool
+    tip_point: NDArray[np.float64]
+    def __init__(self, at: NDArray[np.float64], approach: NDArray[np.float64] = ..., tolerance: float = 0.0,
+                 standoff: float = 0.0) -> None: ...
+
+class ApproachConstraint:
+    segment: int
+    direction: NDArray[np.float64]
+    tolerance: float  # rad
+
+def target_chain_map(targets: Sequence[ChainTarget], tank: Tank, order: int = 4, tangent_entry: bool = False,
+                     rail_direction: NDArray[np.float64] = ..., min_approach_length: float = 0.0) -> AffineMap: ...
+def end_direction(control_points: NDArray[np.float64]) -> NDArray[np.float64]: ...
 
 def single_target_map(target: NDArray[np.float64], tank: Tank = ..., order: int = 4, tangent_entry: bool = False,
                       rail_direction: NDArray[np.float64] = ...) -> AffineMap: ...

@@ -5,7 +5,7 @@
 
 #include "common.hpp"
 #include "snakeplan/target_chain_map.hpp"
-#include "snakeplan/world.hpp"
+#include "snakeplan/tank.hpp"
 
 namespace snakeplan::py_bind {
 
@@ -46,8 +46,8 @@ void bind_inspection(py::module_& m) {
         raise_if_error(validate(tank));
         TargetChainOptions o;
         o.order = order;
-        o.box_min = tank.min_corner + Vec3(tank.wall_clearance, tank.wall_clearance, 0.0);  // the floor is exempt
-        o.box_max = tank.max_corner - Vec3::Constant(tank.wall_clearance);
+        o.box_min = tank.interior().min_corner;
+        o.box_max = tank.interior().max_corner;
         o.tangent_entry = tangent_entry;
         o.rail_direction = to_vec3(rail, "rail_direction");
         o.min_approach_length = min_approach_length;
@@ -56,8 +56,7 @@ void bind_inspection(py::module_& m) {
         return map;
       }, py::arg("targets"), py::arg("tank"), py::arg("order") = 4, py::arg("tangent_entry") = false,
       py::arg("rail_direction") = from_vec3(Vec3::UnitZ()), py::arg("min_approach_length") = 0.0,
-      "The C1 chain from tank.entrance through the targets' tip points, free points in the tank box (shrunk by "
-      "wall_clearance); an approach fixes each segment's last inner point to its approach line (see "
+      "The C1 chain from tank.entrance through the targets' tip points, free points in tank.interior(); an approach fixes each segment's last inner point to its approach line (see "
       "target_chain_map.hpp).");
 
   m.def("end_direction", [](const Array& control_points) {

@@ -14,38 +14,6 @@
 namespace snakeplan::py_bind {
 namespace {
 
-template <class E>
-struct Names {
-  E value;
-  const char* name;
-};
-
-constexpr Names<PsoVariant> kVariants[] = {{PsoVariant::ConstantInertia, "constant_inertia"},
-                                           {PsoVariant::LinearInertia, "linear_inertia"},
-                                           {PsoVariant::Constriction, "constriction"}};
-constexpr Names<BoundHandling> kBounds[] = {
-    {BoundHandling::Reflect, "reflect"}, {BoundHandling::RandomReinit, "random"}, {BoundHandling::Absorb, "absorb"}};
-constexpr Names<StopRule> kStops[] = {{StopRule::Converged, "converged"}, {StopRule::FirstFeasible, "first_feasible"}};
-constexpr Names<Initializer> kInits[] = {{Initializer::Arches, "arches"}, {Initializer::Uniform, "uniform"}};
-
-template <class E, size_t N>
-E from_name(const Names<E> (&table)[N], std::string name, const char* field) {
-  std::replace(name.begin(), name.end(), '-', '_');
-  std::string known;
-  for (const auto& entry : table) {
-    if (name == entry.name) return entry.value;
-    known += (known.empty() ? "'" : ", '") + std::string(entry.name) + "'";
-  }
-  throw py::value_error(std::string(field) + " must be one of " + known + " (got '" + name + "')");
-}
-
-template <class E, size_t N>
-std::string to_name(const Names<E> (&table)[N], E value) {
-  for (const auto& entry : table)
-    if (entry.value == value) return entry.name;
-  return "unknown";
-}
-
 // 0 threads means every core the machine has.
 int resolve_threads(int threads) {
   if (threads != 0) return threads;
@@ -66,8 +34,9 @@ int chain_order(const BezierChain& chain) { return chain.segments.empty() ? 0 : 
 Array doubles(const std::vector<double>& values) { return from_vector(values, {static_cast<py::ssize_t>(values.size())}); }
 
 AffineMap make_map(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std::vector<double>& lower,
-                   const std::vector<double>& upper, int num_segments, int order) {
-  AffineMap map{num_segments, order, A, b, lower, upper};
+                   const std::vector<double>& upper, int num_segments, int order,
+                   const std::vector<std::string>& variable_names) {
+  AffineMap map{num_segments, order, A, b, lower, upper, variable_names};
   raise_if_error(validate(map));
   return map;
 }
@@ -143,19 +112,19 @@ void bind_pso(py::module_& m) {
       .def_readwrite("swarm_size", &PsoOptions::swarm_size)
       .def_readwrite("max_iterations", &PsoOptions::max_iterations, "Iteration budget over all restarts.")
       .def_readwrite("max_evaluations", &PsoOptions::max_evaluations, "Evaluation budget; 0 = none.")
-      .def_property("variant", [](const PsoOptions& o) { return to_name(kVariants, o.variant); },
-                    [](PsoOptions& o, const std::string& v) { o.variant = from_name(kVariants, v, "variant"); },
+      .def_property("variant", [](const PsoOptions& o) { return name_of(kPsoVariantNames, o.variant); },
+                    [](PsoOptions& o, const std::string& v) { o.variant = from_name(kPsoVariantNames, v, "variant"); },
                     "'constant_inertia' (paper), 'linear_inertia' (inertia -> inertia_final) or 'constriction'.")
       .def_readwrite("inertia", &PsoOptions::inertia)
       .def_readwrite("inertia_final", &PsoOptions::inertia_final)
       .def_readwrite("c1", &PsoOptions::c1)
       .def_readwrite("c2", &PsoOptions::c2)
       .def_readwrite("velocity_clamp", &PsoOptions::velocity_clamp, "|v_j| <= clamp * bound width; 0 = none.")
-      .def_property("bound_handling", [](const PsoOptions& o) { return to_name(kBounds, o.bound_handling); },
-                    [](PsoOptions& o, const std::string& v) { o.bound_handling = from_name(kBounds, v, "bound_handling"); },
+      .def_property("bound_handling", [](const PsoOptions& o) { return name_of(kBoundHandlingNames, o.bound_handling); },
+                    [](PsoOptions& o, const std::string& v) { o.bound_handling = from_name(kBoundHandlingNames, v, "bound_handling"); },
                     "'reflect', 'random' (re-draw inside) or 'absorb' (clamp; piles particles on walls).")
-      .def_property("stop_rule", [](const PsoOptions& o) { return to_name(kStops, o.stop_rule); },
-                    [](PsoOptions& o, const std::string& v) { o.stop_rule = from_name(kStops, v, "stop_rule"); },
+      .def_property("stop_rule", [](const PsoOptions& o) { return name_of(kStopRuleNames, o.stop_rule); },
+                    [](PsoOptions& o, const std::string& v) { o.stop_rule = from_name(kStopRuleNames, v, "stop_rule"); },
                     "'converged' (stagnation or budget) or 'first_feasible' (the paper's Steps 2 and 6).")
       .def_readwrite("stagnation_iterations", &PsoOptions::stagnation_iterations)
       .def_readwrite("stagnation_tolerance", &PsoOptions::stagnation_tolerance)
@@ -166,7 +135,7 @@ void bind_pso(py::module_& m) {
       .def("validate", [](const PsoOptions& o) { raise_if_error(validate(o)); }, "Raises ValueError naming a bad field.")
       .def("__repr__", [](const PsoOptions& o) {
         return "PsoOptions(swarm_size=" + std::to_string(o.swarm_size) + ", max_iterations=" +
-               std::to_string(o.max_iterations) + ", variant='" + to_name(kVariants, o.variant) + "', seed=" +
+               std::to_string(o.max_iterations) + ", variant='" + name_of(kPsoVariantNames, o.variant) + "', seed=" +
                std::to_string(o.seed) + ", threads=" + std::to_string(o.threads) + ")";
       });
 
@@ -196,7 +165,8 @@ void bind_pso(py::module_& m) {
         return doubles(v);
       });
 
-  m.def("minimize_test_function", &run_test_function, py::arg("function"), py::arg("lower"), py::arg("upper"),
+  py::module_ testing = m.def_submodule("_testing", "Test objectives for the generic swarm (not part of the API).");
+  testing.def("minimize_test_function", &run_test_function, py::arg("function"), py::arg("lower"), py::arg("upper"),
         py::arg("options") = PsoOptions{},
         "Runs the C++ swarm on a built-in test function ('sphere', optimum 0 at the origin, or "
         "'rosenbrock', optimum 0 at (1, ..., 1)) within [lower, upper] (GIL released).");
@@ -207,7 +177,7 @@ void bind_plan(py::module_& m) {
                         "Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A "
                         "are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).")
       .def(py::init(&make_map), py::arg("A"), py::arg("b"), py::arg("lower"), py::arg("upper"),
-           py::arg("num_segments") = 1, py::arg("order") = 4)
+           py::arg("num_segments") = 1, py::arg("order") = 4, py::arg("variable_names") = std::vector<std::string>{})
       .def_readonly("A", &AffineMap::A)
       .def_readonly("b", &AffineMap::b)
       .def_property_readonly("lower", [](const AffineMap& a) { return doubles(a.lower); })
@@ -215,6 +185,11 @@ void bind_plan(py::module_& m) {
       .def_readonly("num_segments", &AffineMap::num_segments)
       .def_readonly("order", &AffineMap::order)
       .def_property_readonly("dimension", &AffineMap::dimension)
+      .def_property_readonly("variable_names", [](const AffineMap& a) {
+            py::tuple names(a.variable_names.size());
+            for (size_t j = 0; j < a.variable_names.size(); ++j) names[j] = a.variable_names[j];
+            return names;
+          }, "Names of the decision variables, e.g. 'P2,3.x' ('P1,1.h': tangent-entry height); empty if unnamed.")
       .def("segments", [](const AffineMap& a, const Array& x) {
             const std::vector<double> v = to_vector(x, "x");
             if (static_cast<int>(v.size()) != a.dimension())
@@ -226,13 +201,46 @@ void bind_plan(py::module_& m) {
       .def("fit", [](const AffineMap& a, const py::object& segments) { return doubles(fit_decision_vector(a, to_chain(segments))); },
            py::arg("segments"), "The x in the bounds whose chain best matches `segments` (least squares).");
 
+  py::class_<ChainSpec>(m, "ChainSpec",
+                        "A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one "
+                        "segment of `order` per target; free control points in the box [lower, upper].")
+      .def(py::init([](const Array& entrance, const Array& targets, int order, const Array& lower, const Array& upper,
+                       bool tangent_entry, const Array& rail) {
+             ChainSpec spec;
+             spec.entrance = to_vec3(entrance, "entrance");
+             spec.targets = to_points(targets, "targets");
+             spec.order = order;
+             spec.lower = to_vec3(lower, "lower");
+             spec.upper = to_vec3(upper, "upper");
+             spec.tangent_entry = tangent_entry;
+             spec.rail_direction = to_vec3(rail, "rail_direction");
+             return spec;
+           }),
+           py::arg("entrance"), py::arg("targets"), py::arg("order") = ChainSpec{}.order,
+           py::arg("lower") = from_vec3(ChainSpec{}.lower), py::arg("upper") = from_vec3(ChainSpec{}.upper),
+           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+      .def_property_readonly("entrance", [](const ChainSpec& s) { return from_vec3(s.entrance); })
+      .def_property_readonly("targets", [](const ChainSpec& s) { return from_points(s.targets); })
+      .def_readonly("order", &ChainSpec::order)
+      .def_property_readonly("lower", [](const ChainSpec& s) { return from_vec3(s.lower); })
+      .def_property_readonly("upper", [](const ChainSpec& s) { return from_vec3(s.upper); })
+      .def_readonly("tangent_entry", &ChainSpec::tangent_entry)
+      .def_property_readonly("rail_direction", [](const ChainSpec& s) { return from_vec3(s.rail_direction); });
+
+  m.def("chain_map", [](const ChainSpec& spec) {
+        AffineMap map;
+        raise_if_error(chain_map(spec, &map));
+        return map;
+      }, py::arg("spec"),
+      "The affine map of the C1 chain: P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} at each junction (Eq. 18); free "
+      "P_{1,1..m-1} and P_{k,2..m-1} (k >= 2), or h for P_{1,1} = entrance + h * rail with tangent_entry.");
+
   m.def("single_target_map", [](const Array& target, const Tank& tank, int order, bool tangent_entry, const Array& rail) {
         raise_if_error(validate(tank));
-        const Vec3 shrink(tank.wall_clearance, tank.wall_clearance, 0.0);  // the floor is exempt
+        const AxisBox interior = tank.interior();
         AffineMap map;
-        raise_if_error(single_target_map(tank.entrance, to_vec3(target, "target"), tank.min_corner + shrink,
-                                         tank.max_corner - Vec3::Constant(tank.wall_clearance), order, tangent_entry,
-                                         to_vec3(rail, "rail_direction"), &map));
+        raise_if_error(single_target_map(tank.entrance, to_vec3(target, "target"), interior.min_corner,
+                                         interior.max_corner, order, tangent_entry, to_vec3(rail, "rail_direction"), &map));
         return map;
       }, py::arg("target"), py::arg("tank") = Tank{}, py::arg("order") = 4, py::arg("tangent_entry") = false,
       py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),
@@ -249,29 +257,25 @@ void bind_plan(py::module_& m) {
 
   py::class_<PlanProblem>(m, "PlanProblem", "One planning task: arm, tank, obstacles, margin, affine map, guide sampling.")
       .def(py::init([](const Manipulator& arm, const Tank& tank, std::vector<Obstacle> obstacles, const AffineMap& map,
-                       double safety_margin, int portions_per_segment, const std::string& sampling, double max_spacing,
-                       const Array& rail) {
+                       double safety_margin, const GuideOptions& guide) {
              PlanProblem p;
              p.manipulator = arm;
              p.tank = tank;
              p.obstacles = std::move(obstacles);
              p.safety_margin = safety_margin;
              p.map = map;
-             p.guide.portions_per_segment = portions_per_segment;
-             p.guide.sampling = to_sampling(sampling);
-             p.guide.max_spacing = max_spacing;
-             p.guide.rail_direction = to_vec3(rail, "rail_direction");
+             p.guide = guide;
              raise_if_error(validate(p));
              return p;
            }),
-           py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"), py::arg("safety_margin") = 1.0,
-           py::arg("portions_per_segment") = 60, py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
-           py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+           py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"),
+           py::arg("safety_margin") = PlanProblem{}.safety_margin, py::arg("guide") = GuideOptions{})
       .def_readonly("manipulator", &PlanProblem::manipulator)
       .def_readonly("tank", &PlanProblem::tank)
       .def_readonly("obstacles", &PlanProblem::obstacles)
       .def_readonly("safety_margin", &PlanProblem::safety_margin)
       .def_readonly("map", &PlanProblem::map)
+      .def_readonly("guide", &PlanProblem::guide)
       .def_property_readonly("portions_per_segment", [](const PlanProblem& p) { return p.guide.portions_per_segment; });
 
   py::class_<PlannerOptions>(m, "PlannerOptions",
@@ -279,8 +283,8 @@ void bind_plan(py::module_& m) {
                              "threads, stop), the initialiser and the dense re-check.")
       .def(py::init<>())
       .def_readwrite("pso", &PlannerOptions::pso)
-      .def_property("initializer", [](const PlannerOptions& o) { return to_name(kInits, o.initializer); },
-                    [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInits, v, "initializer"); },
+      .def_property("initializer", [](const PlannerOptions& o) { return name_of(kInitializerNames, o.initializer); },
+                    [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInitializerNames, v, "initializer"); },
                     "'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).")
       .def_readwrite("seeded_fraction", &PlannerOptions::seeded_fraction)
       .def_readwrite("dense_substeps", &PlannerOptions::dense_substeps, "Poses per portion of the feasibility re-check.")
@@ -298,8 +302,8 @@ void bind_plan(py::module_& m) {
                     [](PlannerOptions& o, std::uint64_t v) { o.pso.seed = v; })
       .def_property("threads", [](const PlannerOptions& o) { return o.pso.threads; },
                     [](PlannerOptions& o, int v) { o.pso.threads = resolve_threads(v); }, "0 = all cores.")
-      .def_property("stop", [](const PlannerOptions& o) { return to_name(kStops, o.pso.stop_rule); },
-                    [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStops, v, "stop"); },
+      .def_property("stop", [](const PlannerOptions& o) { return name_of(kStopRuleNames, o.pso.stop_rule); },
+                    [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStopRuleNames, v, "stop"); },
                     "'converged' or 'first_feasible' ('first-feasible' accepted).")
       .def("validate", [](const PlannerOptions& o) { raise_if_error(validate(o)); });
 

@@ -38,14 +38,6 @@ Obstacle checked(Obstacle o) {
   return o;
 }
 
-GuideOptions guide_options(int portions_per_segment, const std::string& sampling, double max_spacing) {
-  GuideOptions options;
-  options.portions_per_segment = portions_per_segment;
-  options.sampling = to_sampling(sampling);
-  options.max_spacing = max_spacing;
-  return options;
-}
-
 py::dict to_dict(const PathEvaluation& e) {
   py::dict d;
   d["status"] = status_name(e.status);
@@ -107,7 +99,12 @@ void bind_world(py::module_& m) {
       .def_property_readonly("max_corner", [](const Tank& t) { return from_vec3(t.max_corner); })
       .def_property_readonly("entrance", [](const Tank& t) { return from_vec3(t.entrance); })
       .def_readonly("entrance_diameter", &Tank::entrance_diameter)
-      .def_readonly("wall_clearance", &Tank::wall_clearance);
+      .def_readonly("wall_clearance", &Tank::wall_clearance)
+      .def("interior", [](const Tank& t) {
+            const AxisBox box = t.interior();
+            return py::make_tuple(from_vec3(box.min_corner), from_vec3(box.max_corner));
+          }, "(min_corner, max_corner) of the region the link axes may occupy above the floor: the box shrunk "
+             "by wall_clearance at the sides and ceiling, the floor exempt.");
 
   py::class_<Obstacle>(m, "Obstacle", "An obstacle shape with an id; build it with the static constructors.")
       .def_static("sphere", [](int id, const Array& center, double radius) {
@@ -208,6 +205,8 @@ void bind_world(py::module_& m) {
       .def_readonly("num_poses", &PathEvaluation::num_poses)
       .def_readonly("clearance_checks", &PathEvaluation::clearance_checks)
       .def("to_dict", &to_dict)
+      .def("reason", &infeasibility_reason, py::arg("manipulator"), py::arg("substeps") = 1,
+           "Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.")
       .def("__repr__", [](const PathEvaluation& e) {
         return "PathEvaluation(feasible=" + std::string(e.feasible ? "True" : "False") +
                ", max_theta_deg=" + std::to_string(rad_to_deg(e.max_theta)) +
@@ -215,18 +214,16 @@ void bind_world(py::module_& m) {
       });
 
   py::class_<PyEvaluator>(m, "PathEvaluator", "Reusable evaluator (scratch buffers); one per thread.")
-      .def(py::init([](const Manipulator& arm, py::object world, int portions_per_segment, int substeps,
-                       const std::string& sampling, double max_spacing) {
+      .def(py::init([](const Manipulator& arm, py::object world, const GuideOptions& guide, int substeps) {
              const CollisionWorld& w = world.cast<const CollisionWorld&>();
              EvaluationOptions options;
              options.substeps = substeps;
              std::unique_ptr<PyEvaluator> out(
-                 new PyEvaluator{world, PathEvaluator(arm, w, guide_options(portions_per_segment, sampling, max_spacing), options), {}});
+                 new PyEvaluator{world, PathEvaluator(arm, w, guide, options), {}});
              raise_if_error(out->evaluator.setup());
              return out;
            }),
-           py::arg("manipulator"), py::arg("world"), py::arg("portions_per_segment") = 60, py::arg("substeps") = 1,
-           py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0)
+           py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{}, py::arg("substeps") = 1)
       .def("evaluate", [](PyEvaluator& self, const py::object& segments) {
             const BezierChain chain = to_chain(segments);
             PathEvaluation result;
@@ -259,9 +256,8 @@ void bind_world(py::module_& m) {
           }, "Joints of the last evaluated motion (poses, n+1, 3).");
 
   m.def("evaluate_path", [](const py::object& segments, const Manipulator& arm, const CollisionWorld& world,
-                            int portions_per_segment, int substeps, const std::string& sampling, double max_spacing) {
+                            const GuideOptions& options, int substeps) {
         const BezierChain chain = to_chain(segments);
-        const GuideOptions options = guide_options(portions_per_segment, sampling, max_spacing);
         EvaluationOptions evaluation;
         evaluation.substeps = substeps;
         PathEvaluation result;
@@ -271,8 +267,8 @@ void bind_world(py::module_& m) {
           result = evaluator.evaluate(chain);
         }
         return raise_if_invalid(std::move(result));
-      }, py::arg("segments"), py::arg("manipulator"), py::arg("world"), py::arg("portions_per_segment") = 60,
-      py::arg("substeps") = 1, py::arg("sampling") = "uniform_t", py::arg("max_spacing") = 0.0,
+      }, py::arg("segments"), py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{},
+      py::arg("substeps") = 1,
       "Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).");
 }
 

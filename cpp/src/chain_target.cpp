@@ -8,20 +8,24 @@
 
 namespace snakeplan {
 
-Outcome validate(const ChainTarget& t, const std::string& name) {
+Outcome validate(const TargetApproach& t, const std::string& name) {
   using detail::str;
-  if (!detail::finite(t.at)) return Outcome::error(Status::ErrorNonFinite, name + ".at is not finite: " + str(t.at));
-  if (!detail::finite(t.approach))
-    return Outcome::error(Status::ErrorNonFinite, name + ".approach is not finite: " + str(t.approach));
+  if (!detail::finite(t.direction))
+    return Outcome::error(Status::ErrorNonFinite, name + ".approach is not finite: " + str(t.direction));
   if (!std::isfinite(t.tolerance) || t.tolerance < 0.0 || t.tolerance > 0.5 * kPi)
     return Outcome::error(Status::ErrorInvalidParameter, name + ".tolerance must be in [0, 90] deg (got " +
                                                              str(rad_to_deg(t.tolerance)) + " deg)");
   if (!std::isfinite(t.standoff) || t.standoff < 0.0)
     return Outcome::error(Status::ErrorInvalidParameter, name + ".standoff must be finite and >= 0 (got " +
                                                              str(t.standoff) + ")");
-  if (t.standoff > 0.0 && !t.has_approach())
+  if (t.standoff > 0.0 && !t.has_direction())
     return Outcome::error(Status::ErrorInvalidParameter, name + ".standoff needs an approach direction");
   return Outcome::success();
+}
+
+Outcome validate(const ChainTarget& t, const std::string& name) {
+  if (!detail::finite(t.at)) return Outcome::error(Status::ErrorNonFinite, name + ".at is not finite: " + detail::str(t.at));
+  return validate(t.how(), name);
 }
 
 Outcome validate(const ApproachConstraint& c, int num_segments) {

@@ -19,7 +19,7 @@ import numpy as np
 from snakeplan import _core
 from snakeplan.inspection_order import CheckedOrder, Group, OrderProblem, checked_order, terminal_targets
 from snakeplan.inspection_targets import InspectionTarget
-from snakeplan.planning import PlanResult, _result, core_options, core_problem
+from snakeplan.planning import PlanResult, _core_tank, _result, core_options, core_problem
 from snakeplan.scenario import Scenario, TargetsSpec
 
 ORDERS = ("given", "best")
@@ -76,14 +76,8 @@ def insertion_scenario(s: Scenario, targets: Sequence[InspectionTarget]) -> Scen
 
 def insertion_map(s: Scenario, targets: Sequence[InspectionTarget]):
     """The C++ chain map through ``targets`` (approach lines, tolerances as constraints)."""
-    return _core.target_chain_map([t.to_core() for t in targets], core_problem_tank(s), s.planner.bezier_order,
+    return _core.target_chain_map([t.to_core() for t in targets], _core_tank(s), s.planner.bezier_order,
                                   s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
-
-
-def core_problem_tank(s: Scenario):
-    return _core.Tank(min_corner=np.asarray(s.tank.min, dtype=float), max_corner=np.asarray(s.tank.max, dtype=float),
-                      entrance=np.asarray(s.tank.entrance, dtype=float), entrance_diameter=s.tank.entrance_diameter,
-                      wall_clearance=s.tank.wall_clearance)
 
 
 def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResult:
@@ -91,8 +85,7 @@ def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResu
     sub = insertion_scenario(s, targets)
     base = core_problem(sub)
     problem = _core.PlanProblem(manipulator=base.manipulator, tank=base.tank, obstacles=list(base.obstacles),
-                                map=insertion_map(s, targets), safety_margin=base.safety_margin,
-                                portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
+                                map=insertion_map(s, targets), safety_margin=base.safety_margin, guide=base.guide)
     options = core_options(sub)
     result = _result(sub, options, _core.plan(problem, options, None))
     result.extra["target_details"] = [t.to_dict() for t in targets]

@@ -10,21 +10,38 @@
 
 namespace snakeplan {
 
+/// How the tip must arrive at a target: along `direction` (zero = free), within `tolerance`,
+/// stopping `standoff` before the point (ChainSpec::approaches).
+struct TargetApproach {
+  Vec3 direction = Vec3::Zero();  ///< Direction the tip travels when it arrives; zero = free.
+  double tolerance = 0.0;         ///< Allowed angle (rad, [0, pi/2]); 0 = exactly along it.
+  double standoff = 0.0;          ///< >= 0; needs a direction.
+
+  bool has_direction() const { return direction.squaredNorm() > 0.0; }
+  /// The unit direction a (zero when there is none).
+  Vec3 unit() const { return has_direction() ? Vec3(direction.normalized()) : Vec3(Vec3::Zero()); }
+  /// Where the tip stops for the point `at`: at - standoff * a.
+  Vec3 tip_point(const Vec3& at) const { return at - standoff * unit(); }
+};
+
+/// Checks finiteness, the tolerance range and that a stand-off has a direction; the message
+/// starts with `name` (e.g. "targets[2]") and names the field (".approach", ".tolerance", ".standoff").
+Outcome validate(const TargetApproach& approach, const std::string& name = "target");
+
+/// A target point with its approach, as one value (target_chain_map).
 struct ChainTarget {
   Vec3 at = Vec3::Zero();        ///< The point inspected.
   Vec3 approach = Vec3::Zero();  ///< Direction the tip travels when it arrives; zero = free.
   double tolerance = 0.0;        ///< Allowed angle (rad, [0, pi/2]) between the arrival and `approach`.
   double standoff = 0.0;         ///< >= 0; needs an approach. The tip stops at at - standoff * a.
 
-  bool has_approach() const { return approach.squaredNorm() > 0.0; }
-  /// The unit approach direction a (zero when there is none).
-  Vec3 direction() const { return has_approach() ? Vec3(approach.normalized()) : Vec3(Vec3::Zero()); }
-  /// Where the tip stops: T' = at - standoff * a.
-  Vec3 tip_point() const { return at - standoff * direction(); }
+  TargetApproach how() const { return TargetApproach{approach, tolerance, standoff}; }
+  bool has_approach() const { return how().has_direction(); }
+  Vec3 direction() const { return how().unit(); }
+  Vec3 tip_point() const { return how().tip_point(at); }
 };
 
-/// Checks finiteness, the tolerance range and that a stand-off has an approach; the message
-/// starts with `name` (e.g. "targets[2]").
+/// validate(TargetApproach) and a finite `at`.
 Outcome validate(const ChainTarget& target, const std::string& name = "target");
 
 /// The angle constraint of an approach with a tolerance: the end tangent of chain segment

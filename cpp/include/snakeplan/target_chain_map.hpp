@@ -1,6 +1,7 @@
 #pragma once
 // The C1 chain through any number of targets, each optionally with an approach direction, as an
-// affine map (extends the chain of paper Sec. 5.2, Eq. 14-18).
+// affine map: chain_map (affine_map.hpp) with ChainSpec::approaches, from one list of
+// ChainTarget values (extends the chain of paper Sec. 5.2, Eq. 14-18).
 //
 // One Bezier segment of order m per target; segment k starts where segment k - 1 ends (the first
 // at the entrance) and ends at target k's tip point T'_k = at_k - standoff_k * a_k. C1 at each

@@ -19,10 +19,10 @@ import numpy as np
 from snakeplan import _core
 from snakeplan.inspection_order import CheckedOrder, Group, OrderProblem, checked_order, terminal_targets
 from snakeplan.inspection_targets import InspectionTarget
-from snakeplan.planning import PlanResult, _core_tank, _result, core_options, core_problem
-from snakeplan.scenario import Scenario, TargetsSpec
+from snakeplan.planning import PlanResult, _result, core_options, core_problem
+from snakeplan.scenario import Scenario
+from snakeplan.targets import ORDERS, Targets
 
-ORDERS = ("given", "best")
 
 
 @dataclass(frozen=True)
@@ -70,22 +70,14 @@ class InspectionResult:
 
 
 def insertion_scenario(s: Scenario, targets: Sequence[InspectionTarget]) -> Scenario:
-    """The scenario of one insertion: its targets' tip points in order."""
-    return replace(s, targets=TargetsSpec(tuple(t.tip for t in targets)))
-
-
-def insertion_map(s: Scenario, targets: Sequence[InspectionTarget]):
-    """The C++ chain map through ``targets`` (approach lines, tolerances as constraints)."""
-    return _core.target_chain_map([t.to_core() for t in targets], _core_tank(s), s.planner.bezier_order,
-                                  s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
+    """The scenario of one insertion: its targets in order, visited as given."""
+    return replace(s, targets=Targets(tuple(t.at for t in targets), tuple(targets), "given"))
 
 
 def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResult:
     """Plans one insertion through ``targets`` in order."""
     sub = insertion_scenario(s, targets)
-    base = core_problem(sub)
-    problem = _core.PlanProblem(manipulator=base.manipulator, tank=base.tank, obstacles=list(base.obstacles),
-                                map=insertion_map(s, targets), safety_margin=base.safety_margin, guide=base.guide)
+    problem = core_problem(sub)
     options = core_options(sub)
     result = _result(sub, options, _core.plan(problem, options, None))
     result.extra["target_details"] = [t.to_dict() for t in targets]
@@ -130,14 +122,17 @@ def approach_angles_deg(segments: np.ndarray, targets: Sequence[InspectionTarget
 
 def order_problem(s: Scenario, targets: Sequence[InspectionTarget]) -> OrderProblem:
     arm = s.manipulator
-    shrink = s.tank.wall_clearance
-    low = np.asarray(s.tank.min, dtype=float) + np.array([shrink, shrink, 0.0])
-    high = np.asarray(s.tank.max, dtype=float) - shrink
+    low, high = s.tank.to_core().interior()
     turn_room = arm.link_length / (2.0 * math.sin(math.radians(arm.theta_max_deg) / 2.0))
     tips = tuple(t.tip for t in targets)
     terminal = terminal_targets(tips, [t.approach for t in targets], low, high, turn_room)
     return OrderProblem(tuple(float(v) for v in s.tank.entrance), tips, terminal,  # type: ignore[arg-type]
                         arm.feed_limit or arm.arm_length)
+
+
+def plan_scenario_inspection(s: Scenario, time_budget_s: float = 600.0) -> InspectionResult:
+    """The scenario's targets in its ``[targets] order``."""
+    return plan_inspection(s, s.targets.inspection(), s.targets.order, time_budget_s)
 
 
 def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str = "given",

@@ -11,7 +11,7 @@ from typing import Optional
 import numpy as np
 
 from snakeplan.export import Trajectory, trajectory, write_trajectory
-from snakeplan.plan_io import atomic_write_bytes, atomic_write_text
+from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
 
 
 def with_retraction(traj: Trajectory) -> Trajectory:
@@ -39,11 +39,11 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
         written.append(insertion.save(folder / "plan.json"))
         written.append(write_trajectory(with_retraction(trajectory(plan, period)), folder / f"trajectory.{fmt}", fmt))
     summary = result.summary()
-    written.append(atomic_write_text(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))
+    written.append(write_text_atomic(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))
     if figure and plans:
         from snakeplan.report.inspection_figure import inspection_png
 
-        written.append(atomic_write_bytes(out_dir / "inspection.png", inspection_png(summary, plans)))
+        written.append(write_bytes_atomic(out_dir / "inspection.png", inspection_png(summary, plans)))
     return written
 
 

@@ -51,9 +51,12 @@ class InspectionTarget:
     @staticmethod
     def from_dict(data: Mapping[str, Any]) -> "InspectionTarget":
         approach = data.get("approach")
+        if approach is not None:
+            approach = np.asarray(approach, dtype=float) / np.linalg.norm(approach)
         return InspectionTarget(at=tuple(float(v) for v in data["at"]),  # type: ignore[arg-type]
                                 approach=None if approach is None else tuple(float(v) for v in approach),  # type: ignore[arg-type]
-                                approach_tolerance_deg=float(data.get("approach_tolerance_deg") or DEFAULT_TOLERANCE_DEG),
+                                approach_tolerance_deg=float(DEFAULT_TOLERANCE_DEG if data.get("approach_tolerance_deg") is None
+                                                             else data["approach_tolerance_deg"]),
                                 standoff=float(data.get("standoff") or 0.0))
 
 

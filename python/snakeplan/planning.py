@@ -69,21 +69,20 @@ class PlanResult:
     def to_dict(self) -> dict[str, Any]:
         """The plan.json dict (see the README's table of fields)."""
         s = self.scenario
-        arm, tank = s.manipulator, s.tank
+        arm = s.manipulator
         out = {
             "format": FORMAT,
             "version": VERSION,
             "snakeplan_version": _core.__version__,
             "scenario": {"name": s.name, "description": s.description, "source": s.source, "units": s.units,
-                         "planner": _planner_dict(s)},
+                         "planner": s.planner.to_dict()},
             "manipulator": {"num_links": arm.num_links, "link_length": arm.link_length, "diameter": arm.diameter,
                             "theta_max_deg": arm.theta_max_deg, "feed_limit": arm.feed_limit or arm.arm_length,
                             "sample_period": arm.sample_period},
-            "tank": {"min": list(tank.min), "max": list(tank.max), "entrance": list(tank.entrance),
-                     "entrance_diameter": tank.entrance_diameter, "wall_clearance": tank.wall_clearance},
+            "tank": s.tank.to_dict(),
             "safety_margin": s.obstacles.safety_margin,
-            "obstacles": [o.as_dict() for o in s.obstacles.items],
-            "targets": [list(t) for t in s.targets.points],
+            "obstacles": [o.to_dict() for o in s.obstacles.items],
+            "targets": [list(t) for t in s.targets.tips()],
             "segments": self.segments,
             "initial_segments": self.initial_segments,
             "path": {"points": self.path_points, "stops": [int(k) for k in self.stops],
@@ -105,52 +104,32 @@ class PlanResult:
         return write_plan(self.to_dict(), path)
 
 
-def _planner_dict(s: Scenario) -> dict[str, Any]:
-    return {name: getattr(s.planner, name) for name in s.planner.__dataclass_fields__}
-
-
 def scenario_map(s: Scenario) -> ChainMap:
     """The scenario's chain as an affine map; free points bounded by the tank box (shrunk by
     the wall clearance at the sides and ceiling)."""
-    low, high = _core_tank(s).interior()
+    low, high = s.tank.to_core().interior()
     return chain_map(s.tank.entrance, s.targets.points, s.planner.bezier_order, low, high,
                      tangent_entry=s.planner.tangent_entry)
 
 
-def _core_tank(s: Scenario) -> "_core.Tank":
-    return _core.Tank(min_corner=np.asarray(s.tank.min), max_corner=np.asarray(s.tank.max),
-                      entrance=np.asarray(s.tank.entrance), entrance_diameter=s.tank.entrance_diameter,
-                      wall_clearance=s.tank.wall_clearance)
+def scenario_core_map(s: Scenario) -> "_core.AffineMap":
+    """The C++ map: the plain chain, or with approach directions (``target_chain_map``; the
+    approach length is at least one link)."""
+    if not s.targets.has_approaches:
+        return scenario_map(s).to_core()
+    return _core.target_chain_map([t.to_core() for t in s.targets.inspection()], s.tank.to_core(), s.planner.bezier_order,
+                                  s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
 
 
 def core_problem(s: Scenario) -> "_core.PlanProblem":
     """The C++ PlanProblem of a scenario."""
-    arm = s.manipulator
-    manipulator = _core.Manipulator(num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
-                                    theta_max=math.radians(arm.theta_max_deg), feed_limit=arm.feed_limit)
-    obstacles = [core_obstacle(o) for o in s.obstacles.items]
-    return _core.PlanProblem(manipulator=manipulator, tank=_core_tank(s), obstacles=obstacles,
-                             safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
+    return _core.PlanProblem(manipulator=s.manipulator.to_core(), tank=s.tank.to_core(), obstacles=s.obstacles.to_core(),
+                             safety_margin=s.obstacles.safety_margin, map=scenario_core_map(s),
                              guide=_guide(s))
 
 
 def _guide(s: Scenario) -> "_core.GuideOptions":
     return _core.GuideOptions(portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
-
-
-def core_obstacle(o) -> "_core.Obstacle":
-    rotation = np.asarray(o.rotation, dtype=float)
-    center = np.asarray(o.center, dtype=float)
-    if o.type == "sphere":
-        return _core.Obstacle.sphere(o.id, center, o.radius)
-    if o.type == "box":
-        return _core.Obstacle.box(o.id, center, np.asarray(o.half_extents), rotation)
-    if o.type == "cylinder":
-        return _core.Obstacle.cylinder(o.id, center, o.radius, o.length, rotation)
-    if o.type == "capsule":
-        return _core.Obstacle.capsule(o.id, center, o.radius, o.length, rotation)
-    triangles = [tuple(int(v) for v in t) for t in np.asarray(o.triangles)]
-    return _core.Obstacle.mesh(o.id, np.asarray(o.vertices, dtype=float), triangles, center, rotation)
 
 
 def core_options(s: Scenario) -> "_core.PlannerOptions":
@@ -282,4 +261,5 @@ def _result(s: Scenario, options, r) -> PlanResult:
         phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
         base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
         history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),
-        initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision))
+        initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision),
+        extra={"target_details": [t.to_dict() for t in s.targets.inspection()]} if s.targets.has_approaches else {})

@@ -7,8 +7,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from snakeplan.report.figure_output import new_figure, png_bytes
-from snakeplan.report.style import HOLE_COLOR, LIMIT_COLOR, TANK_COLOR
+from snakeplan.figure_output import new_figure, png_bytes
+from snakeplan.figure_style import HOLE_COLOR, LIMIT_COLOR, TANK_COLOR
 
 VIEWS = ((0, 1, "top view (x, y)"), (0, 2, "side view (x, z)"))
 

@@ -93,6 +93,9 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
         raise BadInput(f"--out {out_dir}: exists and is not a directory")
 
     out, err = _out(), _err()
+    if loaded.targets.order == "best":
+        _plan_inspection(loaded, out_dir, out)
+        return
     stop_requested = {"flag": False}
 
     def on_interrupt(signum, frame) -> None:
@@ -118,6 +121,34 @@ def plan_command(scenario: str, out_dir: Path, seed: Optional[int], threads: Opt
     plan, report = outcome.plan, outcome.verification
     _print_summary(out, plan, report, out_dir)
     if not (plan["metrics"]["feasible"] and report.passed):
+        sys.exit(EXIT_FAILED)
+
+
+def _plan_inspection(scenario, out_dir: Path, out: Console) -> None:
+    """``[targets] order = "best"``: group and order the targets into insertions, write one
+    directory per insertion plus inspection.json/.png, verify every insertion."""
+    from snakeplan.atomic_files import staged_folder
+    from snakeplan.inspection import plan_scenario_inspection
+    from snakeplan.inspection_output import write_inspection
+    from snakeplan.plan_io import read_plan
+    from snakeplan.verify import verify_plan
+
+    try:
+        result = plan_scenario_inspection(scenario)
+    except (ScenarioError, ValueError) as error:
+        raise BadInput(str(error)) from None
+    with staged_folder(out_dir) as folder:
+        write_inspection(result, folder)
+    passed = True
+    for i, group in enumerate(result.groups, start=1):
+        report = verify_plan(read_plan(out_dir / f"insertion-{i}" / "plan.json"))
+        passed &= report.passed
+        out.print(f"insertion {i}: targets {list(group)}, max theta {result.insertions[i - 1].max_theta_deg:.2f} deg, "
+                  f"verify {'passed' if report.passed else 'FAILED'}")
+    if result.unreachable:
+        out.print(f"not reached by any insertion: targets {list(result.unreachable)}")
+    out.print(f"total feed {result.total_feed:.1f}, planning {result.planning_time_s:.1f} s; wrote {out_dir}")
+    if not (passed and result.feasible):
         sys.exit(EXIT_FAILED)
 
 

@@ -94,7 +94,7 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
     if plan.get("target_details"):
-        checks.extend(approach_checks(plan, joints, tol))
+        checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 
     # --- the dense replay ----------------------------------------------------------------
     substeps = substeps or max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))

@@ -31,9 +31,8 @@ def arrival_directions(tips: np.ndarray, steps: list[int]) -> list[np.ndarray]:
     return out
 
 
-def approach_checks(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> list:
-    from snakeplan.verify import Check
-
+def approach_checks(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) of the "approach directions" and "stand-off" checks."""
     details = plan["target_details"]
     tips = joints[:, -1]
     targets = np.asarray(plan["targets"], dtype=float)
@@ -71,6 +70,6 @@ def approach_checks(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> 
                              f"{float(detail.get('standoff') or 0.0):g}")
     if checked == 0:
         return []
-    return [Check("approach directions", worst_excess <= 0.0,
+    return [("approach directions", bool(worst_excess <= 0.0),
                   f"{checked} approach(es); worst {worst_text} (+{DIRECTION_SLACK_DEG} deg for the sampled estimate)"),
-            Check("stand-off", standoff_error <= tol, f"largest error {standoff_error:.3g}; {standoff_text}")]
+            ("stand-off", bool(standoff_error <= tol), f"largest error {standoff_error:.3g}; {standoff_text}")]

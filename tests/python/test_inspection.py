@@ -146,3 +146,55 @@ def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):
         np.testing.assert_allclose(traj.theta_deg[-1], insertion.theta_deg[0], atol=1e-12)
         assert traj.s[-1] == pytest.approx(0.0, abs=1e-12)
     assert len(files) == 2 * len(best.insertions) + 2
+
+
+def test_scenario_entries_order_and_validation_through_the_field_table(tmp_path):
+    from snakeplan.scenario import ScenarioError
+
+    good = tmp_path / "good.toml"
+    good.write_text('name = "g"\n[targets]\npoints = [[20.0, 15.0, 15.0], '
+                    '{ at = [40.0, 30.0, 0.0], approach = [0.0, 0.0, -2.0], standoff = 1.0 }]\norder = "best"\n')
+    s = load_scenario(good)
+    assert s.targets.order == "best" and s.targets.has_approaches
+    assert s.targets.tips() == ((20.0, 15.0, 15.0), (40.0, 30.0, 1.0))
+    assert s.targets.details[1].approach == (0.0, 0.0, -1.0) and s.targets.details[1].approach_tolerance_deg == 5.0
+    assert load_scenario("paper-5.2").targets.to_dict() == [[20.0, 15.0, 15.0], [50.0, 40.0, 0.0]]  # unchanged form
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "b"\n[targets]\norder = "fast"\npoints = ['
+                   '{ at = [40.0, 30.0, 0.0], approach = [0.0, 0.0, 0.0] }, '
+                   '{ at = [4.0, 3.0, 0.0], approach = [0.0, nan, 1.0], approach_tolerance_deg = 95 }]\n')
+    with pytest.raises(ScenarioError) as error:
+        load_scenario(bad)
+    fields = [name for name, _ in error.value.errors]
+    assert fields == ["targets.order", "targets.points[0].approach", "targets.points[1].approach[1]",
+                      "targets.points[1].approach_tolerance_deg"]
+    assert "zero-length" in error.value.errors[1][1] and "[0, 90]" in error.value.errors[3][1]
+
+
+def test_plan_of_a_scenario_with_an_approach_carries_the_details(tmp_path):
+    from snakeplan.planning import plan
+
+    path = tmp_path / "floor.toml"
+    path.write_text('name = "f"\n[targets]\npoints = [{ at = [40.0, 30.0, 0.0], approach = [0.0, 0.0, -1.0] }]\n'
+                    '[planner]\nthreads = 2\n')
+    result = plan(path)
+    assert result.feasible, result.reason
+    verified(result, tmp_path)
+    assert result.to_dict()["target_details"][0]["approach"] == [0.0, 0.0, -1.0]
+
+
+def test_cli_plans_best_order_into_one_directory_per_insertion(tmp_path):
+    from click.testing import CliRunner
+
+    from snakeplan.cli import main
+
+    path = tmp_path / "two.toml"
+    path.write_text('name = "two"\n[targets]\norder = "best"\npoints = ['
+                    '{ at = [-40.0, 30.0, 0.0], approach = [0.0, 0.0, -1.0] }, '
+                    '{ at = [40.0, 30.0, 0.0], approach = [0.0, 0.0, -1.0] }]\n[planner]\nthreads = 2\n')
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["plan", str(path), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "insertion 2" in result.output and "verify passed" in result.output
+    assert (out / "insertion-1" / "plan.json").exists() and (out / "insertion-2" / "trajectory.csv").exists()
+    assert (out / "inspection.json").exists() and (out / "inspection.png").exists()

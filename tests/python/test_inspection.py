@@ -198,3 +198,15 @@ def test_cli_plans_best_order_into_one_directory_per_insertion(tmp_path):
     assert "insertion 2" in result.output and "verify passed" in result.output
     assert (out / "insertion-1" / "plan.json").exists() and (out / "insertion-2" / "trajectory.csv").exists()
     assert (out / "inspection.json").exists() and (out / "inspection.png").exists()
+
+
+def test_coverage_with_normal_approach_plans_into_each_surface(tmp_path):
+    from snakeplan.reach.api import coverage
+    from snakeplan.reach.grid import SURFACE_APPROACH
+
+    result = coverage("paper-5.1", spacing=40.0, surface=["floor", "wall_xmax"], workers=1, approach="normal",
+                      stop="first-feasible")
+    approaches = result.grid.target_approaches()
+    assert set(approaches) == {SURFACE_APPROACH["floor"], SURFACE_APPROACH["wall_xmax"]}
+    assert result.metadata["approach"] == "normal"
+    assert len(result.table) == len(approaches) > 0

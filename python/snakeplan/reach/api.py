@@ -44,14 +44,15 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
              standoff: float = 0.0, seed: int | None = None, design: Design | None = None,
              swarm_size: int | None = None, iterations: int | None = None, stop: str | None = None,
              verify: bool = False, workers: int | None = None, scheduler: str | None = None,
-             out: str | Path | None = None, progress: bool = False) -> CoverageResult:
+             out: str | Path | None = None, progress: bool = False, approach: str = "free") -> CoverageResult:
     """Plans to the centre of every ``spacing`` cell of ``surface`` ("floor", "walls",
     "ceiling", "all" or surface names) and returns the table and the share reached.
 
     Each plan uses one thread and a seed derived from ``seed`` (default: the scenario's) and the
     target's coordinates. With ``verify``, a feasible plan counts as reached only if
     ``snakeplan.verify`` also passes it (about 0.4 s more per reached target). ``workers`` local processes (default: all cores), or the Dask cluster at
-    ``scheduler``. With ``out``, results are checkpointed there as they complete (a rerun resumes)
+    ``scheduler``. ``approach="normal"``: each target is approached along its surface normal
+    (the tip travels into the surface, within 5 deg). With ``out``, results are checkpointed there as they complete (a rerun resumes)
     and coverage.json, coverage.csv and coverage_map.png are written."""
     chosen = prepare_scenario(scenario, swarm_size=swarm_size, iterations=iterations, stop=stop)
     if design is not None:
@@ -61,12 +62,16 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     base_seed = chosen.planner.seed if seed is None else int(seed)
     plain = task_scenario(chosen)
     grid = target_grid(plain, spacing, surface, standoff)
-    tasks = build_tasks(plain, grid.targets, [design], base_seed, verify=verify)
+    if approach not in ("free", "normal"):
+        raise ValueError(f"approach must be 'free' or 'normal' (got {approach!r})")
+    tasks = build_tasks(plain, grid.targets, [design], base_seed, verify=verify,
+                        approaches=grid.target_approaches() if approach == "normal" else None)
     out_dir = Path(out) if out is not None else None
     rows = run_tasks(tasks, workers=workers, scheduler=scheduler, progress=progress, label="coverage",
                      checkpoint=out_dir / CHECKPOINT_NAME if out_dir else None)
     table = coverage_table(grid, rows)
-    metadata = {**scenario_metadata(plain), "seed": base_seed, "standoff": float(standoff), "verify": verify}
+    metadata = {**scenario_metadata(plain), "seed": base_seed, "standoff": float(standoff), "verify": verify,
+                **({"approach": approach} if approach != "free" else {})}
     result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata)
     if out_dir is not None:
         from snakeplan.reach.plots import draw_coverage_map  # matplotlib only when drawing

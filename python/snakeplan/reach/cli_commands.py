@@ -50,12 +50,14 @@ def _interrupted(out: Path) -> None:
 @click.option("--grid", "spacing", type=float, default=5.0, show_default=True, help="Grid spacing (scenario units): one target per cell of this side.")
 @click.option("--surface", default="floor", show_default=True, help=SURFACE_HELP)
 @click.option("--standoff", type=float, default=0.0, show_default=True, help="Targets this far inside the surfaces.")
+@click.option("--approach", type=click.Choice(["free", "normal"]), default="free", show_default=True,
+              help="normal: the tip arrives along each surface's normal, travelling into it, within 5 deg.")
 @click.option("--links", "num_links", type=click.IntRange(min=1), default=None, help="Override manipulator.num_links.")
 @click.option("--length", "link_length", type=float, default=None, help="Override manipulator.link_length.")
 @click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
 @_execution_options
-def coverage_command(scenario, spacing, surface, standoff, num_links, link_length, theta_max_deg, seed, workers,
-                     scheduler, swarm_size, iterations, stop, verify, progress, out):
+def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg, seed,
+                     workers, scheduler, swarm_size, iterations, stop, verify, progress, out):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
@@ -68,7 +70,7 @@ def coverage_command(scenario, spacing, surface, standoff, num_links, link_lengt
                         theta_max_deg if theta_max_deg is not None else arm.theta_max_deg)
         result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
                           swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
-                          scheduler=scheduler, out=out, progress=progress)
+                          scheduler=scheduler, out=out, progress=progress, approach=approach)
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:

@@ -22,6 +22,11 @@ SURFACES = ("floor", "wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax", "ceilin
 WALLS = ("wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax")
 SURFACE_GROUPS = {"floor": ("floor",), "walls": WALLS, "ceiling": ("ceiling",), "all": SURFACES}
 
+# The approach of a target on each surface with ``--approach normal``: the tip travels into the
+# surface, against its inward normal.
+SURFACE_APPROACH = {"floor": (0.0, 0.0, -1.0), "ceiling": (0.0, 0.0, 1.0), "wall_xmin": (-1.0, 0.0, 0.0),
+                    "wall_xmax": (1.0, 0.0, 0.0), "wall_ymin": (0.0, -1.0, 0.0), "wall_ymax": (0.0, 1.0, 0.0)}
+
 EXCLUDED_OBSTACLE = "obstacle"
 EXCLUDED_ENTRANCE = "entrance"
 
@@ -65,6 +70,10 @@ class TargetGrid:
     def targets(self) -> np.ndarray:
         """The points to plan to, (M, 3), in grid order."""
         return self.points[self.is_target]
+
+    def target_approaches(self) -> list[tuple[float, float, float]]:
+        """The normal approach of each target (``targets`` order): into its surface."""
+        return [SURFACE_APPROACH[str(name)] for name in self.surface[self.is_target]]
 
 
 def resolve_surfaces(surface: str | Sequence[str]) -> tuple[str, ...]:

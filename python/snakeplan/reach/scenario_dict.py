@@ -22,24 +22,35 @@ def scenario_from_dict(data: Mapping[str, Any]) -> "Scenario":
 
 
 def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Design | None",
-                           seed: int) -> "Scenario":
-    """The scenario with ``target`` as its only target, the design's arm, ``seed`` and one thread."""
+                           seed: int, approach: Sequence[float] | None = None) -> "Scenario":
+    """The scenario with ``target`` as its only target (arriving along ``approach`` within the
+    default 5 deg, if given), the design's arm, ``seed`` and one thread."""
     overrides: dict[str, Any] = {"seed": int(seed), "threads": 1}
     if design is not None:
         overrides.update(design.as_dict())
     scenario = scenario_from_dict(data).with_overrides(**overrides)
-    return scenario.with_targets(target)
+    if approach is None:
+        return scenario.with_targets(target)
+    from dataclasses import replace
+
+    from snakeplan.inspection_targets import make_target
+    from snakeplan.targets import Targets
+
+    inspected, problems = make_target(target, approach)
+    if inspected is None:
+        raise ValueError("; ".join(f"{name}: {problem}" for name, problem in problems))
+    return replace(scenario, targets=Targets((inspected.at,), (inspected,)))
 
 
 def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Design | None", seed: int,
-                 verify: bool = False) -> dict[str, Any]:
+                 verify: bool = False, approach: Sequence[float] | None = None) -> dict[str, Any]:
     """Plans to one target with ``snakeplan.plan`` (one thread) and returns its metrics with
     ``feasible`` and ``reason``. With ``verify``, a feasible plan is re-checked by
     ``snakeplan.verify`` (numpy, independent of the optimiser and the C++ engine) and counts as
     feasible only if it passes (``verified`` True / False; None when not checked)."""
     from snakeplan.planning import plan
 
-    result = plan(single_target_scenario(data, target, design, seed))
+    result = plan(single_target_scenario(data, target, design, seed, approach))
     metrics = {**result.metrics, "feasible": bool(result.feasible), "reason": result.reason, "verified": None}
     if verify and result.feasible:
         from snakeplan.pipeline import verified_plan

@@ -32,6 +32,7 @@ class PlanTask:
     seed: int
     key: str  # identifies the task's inputs across runs (resume matches on it)
     verify: bool = False  # re-check a feasible plan with snakeplan.verify before counting it reached
+    approach: tuple[float, float, float] | None = None  # the tip's direction of arrival (None: free)
 
 
 def _quantised(value: float) -> str:
@@ -51,17 +52,21 @@ def fingerprint(data: Any) -> str:
 
 
 def build_tasks(scenario: Mapping[str, Any], targets: Iterable[Sequence[float]],
-                designs: Sequence[Design | None], base_seed: int, verify: bool = False) -> list[PlanTask]:
-    """Tasks for every design x target, design-major, indexed in that order."""
+                designs: Sequence[Design | None], base_seed: int, verify: bool = False,
+                approaches: Sequence[Sequence[float]] | None = None) -> list[PlanTask]:
+    """Tasks for every design x target, design-major, indexed in that order; ``approaches``
+    (one per target) fixes each target's direction of arrival."""
     scenario_print = fingerprint(scenario)
     points = [tuple(float(c) for c in target) for target in targets]
     seeds = [target_seed(base_seed, target) for target in points]
     tasks = []
     for design in designs:
         design_dict = design.as_dict() if design else None
-        for target, seed in zip(points, seeds):
-            key = fingerprint([scenario_print, [_quantised(c) for c in target], design_dict, seed, verify])
-            tasks.append(PlanTask(len(tasks), scenario, target, design, seed, key, verify))
+        for k, (target, seed) in enumerate(zip(points, seeds)):
+            approach = None if approaches is None else tuple(float(c) for c in approaches[k])
+            inputs = [scenario_print, [_quantised(c) for c in target], design_dict, seed, verify]
+            key = fingerprint(inputs if approach is None else inputs + [list(approach)])
+            tasks.append(PlanTask(len(tasks), scenario, target, design, seed, key, verify, approach))
     return tasks
 
 
@@ -77,7 +82,7 @@ def run_task(task: PlanTask) -> dict[str, Any]:
     if task.design is not None:
         row.update(task.design.as_dict())
     try:
-        metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify)
+        metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach)
         row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,
                    feasible=bool(metrics["feasible"]),
                    max_theta_deg=_finite_or_none(metrics["max_theta_deg"]),

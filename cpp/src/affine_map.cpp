@@ -1,5 +1,6 @@
 #include "snakeplan/affine_map.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -52,6 +53,8 @@ Outcome validate(const AffineMap& map) {
       return Outcome::error(Status::ErrorDiscontinuousChain, "map: segment " + str(k - 1) + " does not end where segment " +
                                                                  str(k) + " starts (their rows in A and b differ)");
   }
+  for (const ApproachConstraint& c : map.approaches)
+    if (Outcome ok = validate(c, map.num_segments); !ok.ok()) return ok;
   return Outcome::success();
 }
 
@@ -106,46 +109,85 @@ Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
                                                              "] (an interior control point is needed; got " + str(m) + ")");
   if (spec.tangent_entry && (!detail::finite(spec.rail_direction) || spec.rail_direction.norm() < 1e-12))
     return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
-
   const int segments = static_cast<int>(spec.targets.size());
-  const int dim = (spec.tangent_entry ? 1 : 3) + 3 * (m - 2) * segments;
+  if (!spec.approaches.empty() && static_cast<int>(spec.approaches.size()) != segments)
+    return Outcome::error(Status::ErrorDimensionMismatch, "approaches must be empty or one per target (got " +
+                                                              str(spec.approaches.size()) + " for " + str(segments) + ")");
+  if (!std::isfinite(spec.min_approach_length) || spec.min_approach_length < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "min_approach_length must be finite and >= 0 (got " +
+                                                             str(spec.min_approach_length) + ")");
+  const TargetApproach none;
+  auto approach = [&](int k) -> const TargetApproach& { return spec.approaches.empty() ? none : spec.approaches[k]; };
+  for (int k = 0; k < segments; ++k) {
+    const std::string name = "targets[" + str(k) + "]";
+    if (Outcome ok = validate(approach(k), name); !ok.ok()) return ok;
+    // The last inner point P_{k,m-1} must be free: with m = 2 it is fixed by C1 (k > 0) or by
+    // the tangent entry (k = 0).
+    if (approach(k).has_direction() && m == 2 && (k > 0 || spec.tangent_entry))
+      return Outcome::error(Status::ErrorInvalidParameter, name + ": an approach direction needs order >= 3 here " +
+                                                               "(with order 2 the segment's only inner point is fixed " +
+                                                               (k > 0 ? "by the C1 junction)" : "by the tangent entry)"));
+  }
+
   AffineMap map;
   map.num_segments = segments;
   map.order = m;
-  map.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(segments) * (m + 1) * 3, dim);
+  map.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(segments) * (m + 1) * 3, 3 * (m - 1) * segments);
   map.b = Eigen::VectorXd::Zero(map.A.rows());
   auto row = [m](int k, int i) { return static_cast<Eigen::Index>((k * (m + 1) + i) * 3); };
   int column = 0;
+  auto add_variable = [&](const std::string& name, double lower, double upper) {
+    map.variable_names.push_back(name);
+    map.lower.push_back(lower);
+    map.upper.push_back(upper);
+    return column++;
+  };
+  auto point_name = [](int k, int i) { return "P" + str(k + 1) + "," + str(i); };
   auto free_point = [&](int k, int i) {
     map.A.block(row(k, i), column, 3, 3).setIdentity();
-    for (int a = 0; a < 3; ++a) {
-      map.variable_names.push_back("P" + str(k + 1) + "," + str(i) + "." + "xyz"[a]);
-      map.lower.push_back(spec.lower[a]);
-      map.upper.push_back(spec.upper[a]);
-    }
-    column += 3;
+    for (int a = 0; a < 3; ++a) add_variable(point_name(k, i) + "." + "xyz"[a], spec.lower[a], spec.upper[a]);
   };
+  auto tip = [&](int k) { return approach(k).tip_point(spec.targets[k]); };
   for (int k = 0; k < segments; ++k) {
-    map.b.segment(row(k, 0), 3) = k == 0 ? spec.entrance : spec.targets[k - 1];
-    if (k > 0) {  // C1 at the junction (Eq. 18)
-      map.A.middleRows(row(k, 1), 3) = 2.0 * map.A.middleRows(row(k - 1, m), 3) - map.A.middleRows(row(k - 1, m - 1), 3);
-      map.b.segment(row(k, 1), 3) = 2.0 * map.b.segment(row(k - 1, m), 3) - map.b.segment(row(k - 1, m - 1), 3);
-    } else if (spec.tangent_entry) {
-      const Vec3 rail = spec.rail_direction.normalized();
-      const double reach = ((spec.upper - spec.entrance).cwiseProduct(rail.cwiseAbs())).maxCoeff();
-      if (!(reach > 0.0))
-        return Outcome::error(Status::ErrorInvalidWorkspace, "the box does not extend from the entrance along rail_direction");
-      map.A.block(row(0, 1), column++, 3, 1) = rail;
-      map.b.segment(row(0, 1), 3) = spec.entrance;
-      map.variable_names.push_back("P1,1.h");
-      map.lower.push_back(0.0);
-      map.upper.push_back(reach);
-    } else {
-      free_point(0, 1);
+    map.b.segment(row(k, 0), 3) = k == 0 ? spec.entrance : tip(k - 1);
+    for (int i = 1; i < m; ++i) {
+      if (i == 1 && k > 0) {  // C1 at the junction (Eq. 18)
+        map.A.middleRows(row(k, 1), 3) = 2.0 * map.A.middleRows(row(k - 1, m), 3) - map.A.middleRows(row(k - 1, m - 1), 3);
+        map.b.segment(row(k, 1), 3) = 2.0 * map.b.segment(row(k - 1, m), 3) - map.b.segment(row(k - 1, m - 1), 3);
+      } else if (i == 1 && spec.tangent_entry) {
+        const Vec3 rail = spec.rail_direction.normalized();
+        const double reach = ((spec.upper - spec.entrance).cwiseProduct(rail.cwiseAbs())).maxCoeff();
+        if (!(reach > 0.0))
+          return Outcome::error(Status::ErrorInvalidWorkspace, "the box does not extend from the entrance along rail_direction");
+        map.A.block(row(0, 1), add_variable("P1,1.h", 0.0, reach), 3, 1) = rail;
+        map.b.segment(row(0, 1), 3) = spec.entrance;
+      } else if (i == m - 1 && approach(k).has_direction()) {
+        const TargetApproach& how = approach(k);
+        const Vec3 a = how.unit(), end = tip(k);
+        double reach = 0.0;  // how far the box extends behind the tip point, against a
+        for (int axis = 0; axis < 3; ++axis)
+          reach += std::max((spec.upper[axis] - end[axis]) * -a[axis], (spec.lower[axis] - end[axis]) * -a[axis]);
+        if (!(reach > 0.0))
+          return Outcome::error(Status::ErrorInvalidWorkspace, "targets[" + str(k) + "]: the box does not extend behind "
+                                                               "the tip point " + str(end) + " against the approach " + str(a));
+        map.b.segment(row(k, i), 3) = end;
+        map.A.block(row(k, i), add_variable(point_name(k, i) + ".h", std::min(spec.min_approach_length, 0.5 * reach), reach),
+                    3, 1) = -a;
+        if (how.tolerance > 0.0) {
+          const Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+          const Vec3 e1 = a.cross(helper).normalized(), e2 = a.cross(e1);
+          const double side = reach * std::min(std::tan(how.tolerance), 10.0);
+          map.A.block(row(k, i), add_variable(point_name(k, i) + ".u", -side, side), 3, 1) = e1;
+          map.A.block(row(k, i), add_variable(point_name(k, i) + ".v", -side, side), 3, 1) = e2;
+          map.approaches.push_back(ApproachConstraint{k, a, how.tolerance});
+        }
+      } else {
+        free_point(k, i);
+      }
     }
-    for (int i = 2; i < m; ++i) free_point(k, i);
-    map.b.segment(row(k, m), 3) = spec.targets[k];
+    map.b.segment(row(k, m), 3) = tip(k);
   }
+  map.A.conservativeResize(Eigen::NoChange, column);
   *out = std::move(map);
   return Outcome::success();
 }

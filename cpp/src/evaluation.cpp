@@ -51,7 +51,38 @@ PathEvaluator::PathEvaluator(const Manipulator& arm, const CollisionWorld& world
 PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {
   if (!setup_.ok()) return failed(setup_);
   if (Outcome ok = build_guide_path(chain, arm_, guide_, &path_); !ok.ok()) return failed(ok);
-  return run(path_, false);
+  PathEvaluation out = run(path_, false);
+  if (!options_.approaches.empty() && out.status == Status::Ok) {
+    measure_approach(chain, &out);
+    finish(&out);
+  }
+  return out;
+}
+
+void PathEvaluator::measure_approach(const BezierChain& chain, PathEvaluation* out) const {
+  // Both the path's end tangent and the tip link (the last link when the tip stops at the end
+  // of the segment) must point along the approach: the tangent alone could turn onto it within
+  // the last link, leaving the tip link across it.
+  const int n = arm_.num_links;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  for (const ApproachConstraint& c : options_.approaches) {
+    const ApproachExcess tangent = approach_excess(chain, {c});
+    const long pose = static_cast<long>(c.segment + 1) * guide_.portions_per_segment * options_.substeps;
+    double angle = tangent.angle;
+    if (pose < out->num_poses) {
+      const Vec3* joint = &joints_[pose * stride];
+      angle = std::max(angle, angle_between(joint[n] - joint[n - 1], c.direction));
+    } else {
+      angle = kPi;
+    }
+    const double excess = std::max(0.0, angle - c.tolerance);
+    if (out->approach_target < 0 || excess > out->approach_excess ||
+        (out->approach_excess == 0.0 && excess == 0.0 && angle > out->approach_angle)) {
+      out->approach_excess = excess;
+      out->approach_target = c.segment;
+      out->approach_angle = angle;
+    }
+  }
 }
 
 PathEvaluation PathEvaluator::evaluate(const GuidePath& path) {
@@ -171,9 +202,10 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
 void PathEvaluator::finish(PathEvaluation* out) const {
   const double l = arm_.link_length;
   out->feasible = out->status == Status::Ok && out->max_theta < arm_.theta_max && out->min_clearance > 0.0 &&
-                  out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0;
+                  out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0 &&
+                  out->approach_excess == 0.0;
   double violation = l * std::max(0.0, out->max_theta - arm_.theta_max) + std::max(0.0, -out->min_clearance) +
-                     out->workspace_violation + out->entrance_violation + out->feed_excess;
+                     out->workspace_violation + out->entrance_violation + out->feed_excess + l * out->approach_excess;
   if (!out->feasible && !(violation > 0.0)) violation = kBoundaryViolation * l;
   out->violation = out->feasible ? 0.0 : violation;
 }

@@ -38,6 +38,9 @@ std::string infeasibility_reason(const PathEvaluation& e, const Manipulator& arm
   if (e.feed_excess > 0.0)
     add("the base would rise " + str(e.max_base_s) + ", beyond the feed limit " + str(arm.effective_feed_limit()) +
         " (the path is too long for the arm)");
+  if (e.approach_excess > 0.0)
+    add("the tip arrives at target " + str(e.approach_target) + " at " + str(rad_to_deg(e.approach_angle)) +
+        " deg from its approach direction, beyond its tolerance");
   if (reason.empty()) reason = "constraint violation " + str(e.violation);
   return reason;
 }

@@ -86,8 +86,9 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
     search_world = &inflated;
   }
   const int threads = options.pso.threads;
-  std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, EvaluationOptions{1}));
-  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, EvaluationOptions{options.dense_substeps}));
+  const EvaluationOptions at_stops{1, map.approaches}, densely{options.dense_substeps, map.approaches};
+  std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, at_stops));
+  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, densely));
   if (!search.front().setup().ok()) return search.front().setup();
   if (!dense.front().setup().ok()) return dense.front().setup();
   std::vector<BezierChain> scratch(threads);

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -275,6 +275,19 @@ class PathEvaluation:
         Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.
         """
     def to_dict(self) -> dict:
+        ...
+    @property
+    def approach_angle(self) -> float:
+        """
+        rad
+        """
+    @property
+    def approach_excess(self) -> float:
+        """
+        rad beyond the approach tolerance
+        """
+    @property
+    def approach_target(self) -> int:
         ...
     @property
     def clearance_checks(self) -> int:
@@ -630,6 +643,11 @@ class AffineMap:
     @property
     def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...
+    @property
+    def approaches(self) -> list[ApproachConstraint]:
+        """
+        Approach constraints (judged by the evaluation).
+        """
     @property
     def b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
@@ -994,6 +1012,45 @@ class TimedMotion:
     @property
     def total_time(self) -> float:
         ...
+class ChainTarget:
+    """
+    A target: `at`, optional `approach` (direction of travel on arrival; zero = free), `tolerance` (rad, [0, pi/2]; 0 = exactly along the approach) and `standoff` (the tip stops that far before `at`, on the approach line).
+    """
+    def __init__(self, at: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], approach: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.0, standoff: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def approach(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def at(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def has_approach(self) -> bool:
+        ...
+    @property
+    def standoff(self) -> float:
+        ...
+    @property
+    def tip_point(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Where the tip stops: at - standoff * unit(approach).
+        """
+    @property
+    def tolerance(self) -> float:
+        ...
+class ApproachConstraint:
+    """
+    The end tangent of chain segment `segment` within `tolerance` (rad) of `direction`.
+    """
+    @property
+    def direction(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def segment(self) -> int:
+        ...
+    @property
+    def tolerance(self) -> float:
+        ...
 def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.
@@ -1018,6 +1075,10 @@ def chain_map(spec: ChainSpec) -> AffineMap:
     """
 def compute_motion(path: GuidePath, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Motion:
     ...
+def end_direction(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Unit direction of travel at the end of one Bezier segment (m+1, 3).
+    """
 def evaluate_path(segments: typing.Any, manipulator: Manipulator, world: CollisionWorld, guide: GuideOptions = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> PathEvaluation:
     """
     Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).
@@ -1055,6 +1116,10 @@ def sample_curve(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.
 def single_target_map(target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tank: Tank = ..., order: typing.SupportsInt | typing.SupportsIndex = 4, tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> AffineMap:
     """
     The default map: one segment from tank.entrance (fixed) to target (fixed), interior points free in the tank box (shrunk by wall_clearance). tangent_entry: P1 = entrance + h * rail (one number).
+    """
+def target_chain_map(targets: collections.abc.Sequence[ChainTarget], tank: Tank, order: typing.SupportsInt | typing.SupportsIndex = 4, tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., min_approach_length: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> AffineMap:
+    """
+    The C1 chain from tank.entrance through the targets' tip points, free points in tank.interior(); an approach fixes each segment's last inner point to its approach line (see target_chain_map.hpp).
     """
 def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 16) -> TimedMotion:
     """

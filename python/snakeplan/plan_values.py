@@ -114,6 +114,8 @@ def _check_values(plan: Mapping[str, Any]) -> None:
     _check_motion_options(arm, plan.get("limits"), "manipulator", "limits")
     if plan.get("timing") is not None:
         _check_timing(plan["timing"])
+    if plan.get("target_details"):
+        _check_target_details(plan["target_details"], len(plan["targets"]))
     for section in ("manipulator", "tank", "obstacles"):  # also the fields no check reads
         _all_finite(plan[section], section)
 
@@ -150,6 +152,27 @@ def _check_timing(timing: Any) -> None:
     for name in angles:
         if _array(timing[f"{name}_deg"], f"timing.{name}_deg", ()).shape[:1] != (steps,):
             _fail(f"timing.{name}_deg", f"must have one row per step ({steps})")
+
+
+def _check_target_details(details: Any, count: int) -> None:
+    """Inspection targets: one entry per target; approach a non-zero direction, tolerance in
+    [0, 90] degrees, stand-off >= 0."""
+    if not isinstance(details, list) or len(details) != count:
+        _fail("target_details", f"must be a list with one entry per target ({count})")
+    for k, detail in enumerate(details):
+        where = f"target_details[{k}]"
+        if not isinstance(detail, dict):
+            _fail(where, "must be a table")
+        if _array(detail.get("at"), f"{where}.at").shape != (3,):
+            _fail(f"{where}.at", "must be three numbers")
+        if detail.get("approach") is not None:
+            approach = _array(detail["approach"], f"{where}.approach")
+            if approach.shape != (3,) or not np.linalg.norm(approach) > 0:
+                _fail(f"{where}.approach", "must be a non-zero direction of three numbers")
+        if detail.get("approach_tolerance_deg") is not None:
+            _number(detail["approach_tolerance_deg"], f"{where}.approach_tolerance_deg", lambda x: 0 <= x <= 90, "in [0, 90]")
+        if detail.get("standoff") is not None:
+            _number(detail["standoff"], f"{where}.standoff", non_negative, ">= 0")
 
 
 def _all_finite(node: Any, field: str) -> None:

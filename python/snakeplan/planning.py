@@ -84,7 +84,7 @@ class PlanResult:
             "tank": s.tank.to_dict(),
             "safety_margin": s.obstacles.safety_margin,
             "obstacles": [o.to_dict() for o in s.obstacles.items],
-            "targets": [list(t) for t in s.targets.points],
+            "targets": [list(t) for t in s.targets.tips()],
             "segments": self.segments,
             "initial_segments": self.initial_segments,
             "path": {"points": self.path_points, "stops": [int(k) for k in self.stops],
@@ -97,6 +97,8 @@ class PlanResult:
             "optimizer": self.optimizer,
             "history": {"best_objective_deg": self.history_objective_deg, "violation": self.history_violation},
         }
+        if "target_details" in self.extra:  # inspection targets (approach, tolerance, stand-off)
+            plan["target_details"] = self.extra["target_details"]
         return with_timing(plan, s.limits)
 
     def save(self, path: Union[str, Path]) -> Path:
@@ -129,10 +131,19 @@ def scenario_map(s: Scenario) -> ChainMap:
                      tangent_entry=s.planner.tangent_entry)
 
 
+def scenario_core_map(s: Scenario) -> "_core.AffineMap":
+    """The C++ map: the plain chain, or with approach directions (``target_chain_map``; the
+    approach length is at least one link)."""
+    if not s.targets.has_approaches:
+        return scenario_map(s).to_core()
+    return _core.target_chain_map([t.to_core() for t in s.targets.inspection()], s.tank.to_core(), s.planner.bezier_order,
+                                  s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
+
+
 def core_problem(s: Scenario) -> "_core.PlanProblem":
     """The C++ PlanProblem of a scenario."""
     return _core.PlanProblem(manipulator=s.manipulator.to_core(), tank=s.tank.to_core(), obstacles=s.obstacles.to_core(),
-                             safety_margin=s.obstacles.safety_margin, map=scenario_map(s).to_core(),
+                             safety_margin=s.obstacles.safety_margin, map=scenario_core_map(s),
                              guide=_guide(s))
 
 
@@ -269,4 +280,5 @@ def _result(s: Scenario, options, r) -> PlanResult:
         phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
         base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
         history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),
-        initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision))
+        initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision),
+        extra={"target_details": [t.to_dict() for t in s.targets.inspection()]} if s.targets.has_approaches else {})

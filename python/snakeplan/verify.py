@@ -7,7 +7,9 @@ every pose is checked against the limits: theta <= theta_max, clearance of every
 obstacle by brute force (spheres, capsules, boxes and meshes exactly; cylinders by a
 conservative sampled bound), the workspace, every link that crosses the floor plane inside the
 entrance hole, and the feed limit. The timed commands (``timing``) are checked by
-``command_checks``: FK back to the joints, roll continuity, rates and accelerations.
+``command_checks``: FK back to the joints, roll continuity, rates and accelerations. Targets with
+an approach direction (``target_details``) are checked for the tip's direction of travel on
+arrival and the stand-off (``verify_approach``).
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ from snakeplan import command_checks, replay, shapes
 from snakeplan.plan_values import check_plan_values
 from snakeplan.polyline_distance import distance_to_polyline
 from snakeplan.sizes import MAX_JOINT_POSITIONS, check_count
+from snakeplan.verify_approach import approach_checks
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -106,6 +109,8 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
     checks.extend(Check(*check) for check in command_checks.timed_command_checks(plan))
+    if plan.get("target_details"):
+        checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 
     # --- the dense replay ----------------------------------------------------------------
     substeps = int(substeps) if substeps else max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))

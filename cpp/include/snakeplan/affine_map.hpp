@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "snakeplan/bezier.hpp"
+#include "snakeplan/chain_target.hpp"
 #include "snakeplan/status.hpp"
 
 namespace snakeplan {
@@ -23,13 +24,16 @@ struct AffineMap {
   /// Optional names of the decision variables (empty, or one per column), e.g. "P2,3.x" for
   /// the x coordinate of control point 3 of segment 2, "P1,1.h" for a tangent-entry height.
   std::vector<std::string> variable_names;
+  /// Angle constraints the linear map cannot express (approach directions with a tolerance,
+  /// see ChainSpec::approaches): judged by the evaluation as a graded violation. Empty by default.
+  std::vector<ApproachConstraint> approaches;
 
   int dimension() const { return static_cast<int>(A.cols()); }
   int num_points() const { return num_segments * (order + 1); }
 };
 
 /// Checks sizes, finiteness, bounds (lower < upper) and that consecutive segments share their
-/// junction point for every x (identical rows).
+/// junction point for every x (identical rows), and the approach constraints.
 Outcome validate(const AffineMap& map);
 
 /// Writes the chain for decision vector x (dimension() values). `chain` is resized on first
@@ -48,6 +52,14 @@ std::vector<double> fit_decision_vector(const AffineMap& map, const BezierChain&
 /// `tangent_entry`, P_{1,1} = entrance + h * rail_direction (unit), one number h in
 /// [0, max_a (upper_a - entrance_a) |rail_a|]: the path leaves the hole tangent to the rail.
 /// Plain values, so later fields (via points, per-target approach directions) default to "none".
+///
+/// Approach directions (issue 15): with `approaches` (empty, or one per target) target k with a
+/// non-zero direction a ends its segment at the tip point T' = targets[k] - standoff * a, and
+/// its last inner point lies on the approach line: P_{k,m-1} = T' - h a, h in
+/// [min(min_approach_length, reach / 2), reach] (reach: how far the box extends behind T'
+/// against a), named "Pk,m-1.h"; with a tolerance > 0 also + u e1 + v e2 sideways (|u|, |v| <=
+/// reach * tan(tolerance), "Pk,m-1.u/.v") and the angle becomes an ApproachConstraint of the
+/// map. The C1 junction after an inner target then leaves along a as well.
 struct ChainSpec {
   Vec3 entrance = Vec3::Zero();
   Points targets;               ///< At least one; one segment per target, in order.
@@ -56,10 +68,14 @@ struct ChainSpec {
   Vec3 upper{60, 40, 30};
   bool tangent_entry = false;
   Vec3 rail_direction = Vec3::UnitZ();  ///< Non-zero; normalised here. Used with tangent_entry.
+  std::vector<TargetApproach> approaches;  ///< Empty (none) or one per target.
+  /// Lower bound of each approach length h (clipped to half the reach), so the tip runs along
+  /// the approach for a while instead of turning onto it at the last instant (a link length).
+  double min_approach_length = 0.0;
 };
 
 /// Builds the chain's map with named variables (layout: columns in the order the free points
-/// are met, segment by segment). `out` is untouched on error.
+/// are met, segment by segment). `out` is untouched on error; errors name the target at fault.
 Outcome chain_map(const ChainSpec& spec, AffineMap* out);
 
 /// The default single-target map (Sec. 4.2), chain_map with one target: one Bezier segment of

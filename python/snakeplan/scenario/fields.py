@@ -179,6 +179,18 @@ PLANNER = (
     Field("initializer", "choice", _PLANNER.initializer, options=INITIALIZERS),
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),
 )
+def tolerance_deg(value: float) -> Optional[str]:
+    return None if 0.0 <= value <= 90.0 else "must be in [0, 90] degrees"
+
+
+TARGET_ENTRY = (  # a [targets] points entry written as a table
+    Field("at", "vector", (0.0, 0.0, 0.0), required="the point [x, y, z]"),
+    Field("approach", "vector", (0.0, 0.0, 0.0), optional=True),
+    Field("approach_tolerance_deg", "number", 5.0, check=tolerance_deg),
+    Field("standoff", "number", 0.0, check=non_negative),
+)
+TARGET_ORDER = Field("order", "choice", "given", options=("given", "best"))
+
 OVERRIDABLE = {**{f.name: ("manipulator", f) for f in MANIPULATOR}, **{f.name: ("planner", f) for f in PLANNER}}
 
 

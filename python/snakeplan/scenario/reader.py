@@ -19,11 +19,13 @@ from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import PlannerSettings
 from snakeplan.scenario.errors import ScenarioError
 from snakeplan.limits import MotionLimits
-from snakeplan.scenario.fields import LIMITS, MANIPULATOR, PLANNER, SAFETY_MARGIN, TANK, Field, Problems, kind, read_field, read_fields
+from snakeplan.scenario.fields import (LIMITS, MANIPULATOR, PLANNER, SAFETY_MARGIN, TANK, TARGET_ENTRY, TARGET_ORDER, Field,
+                                      Problems, kind, read_field, read_fields)
 from snakeplan.scenario.geometry_checks import check_geometry
 from snakeplan.scenario.model import Scenario
 from snakeplan.scenario.obstacles_reader import OBSTACLE_KINDS, read_obstacles, unknown_keys
 from snakeplan.tank import Tank
+from snakeplan.inspection_targets import InspectionTarget, make_target
 from snakeplan.targets import Targets
 
 _TOP_KEYS = ("name", "description", "units", "manipulator", "tank", "obstacles", "targets", "planner", "limits")
@@ -61,20 +63,36 @@ def _names(fields: tuple[Field, ...]) -> tuple[str, ...]:
     return tuple(f.name for f in fields)
 
 
-def _targets(data: Mapping[str, Any], problems: Problems) -> list[tuple[float, ...]]:
+def _targets(data: Mapping[str, Any], problems: Problems) -> Targets:
     if "targets" not in data:
         problems.append(("targets", "missing (required): a [targets] table with points = [[x, y, z], ...]"))
-    section = _table(data, "targets", ("points",), problems)
+    section = _table(data, "targets", ("points", TARGET_ORDER.name), problems)
     if "targets" not in data or not isinstance(data["targets"], dict):
-        return []
+        return Targets()
+    order = read_field(section, "targets", TARGET_ORDER, problems)
     raw = section.get("points")
     if raw is None:
         problems.append(("targets.points", "missing (required): a list of [x, y, z] points"))
     elif not isinstance(raw, list) or not raw:
         problems.append(("targets.points", f"must be a non-empty list of [x, y, z] points, got {kind(raw)}"))
     else:
-        return [_POINT.read(p, f"targets.points[{k}]", problems) for k, p in enumerate(raw)]
-    return []
+        entries = [_target_entry(p, f"targets.points[{k}]", problems) for k, p in enumerate(raw)]
+        details = tuple(entries) if any(t.approach is not None for t in entries) else ()
+        return Targets(tuple(t.at for t in entries), details, order)
+    return Targets()
+
+
+def _target_entry(value: Any, name: str, problems: Problems) -> InspectionTarget:
+    """``[x, y, z]`` or ``{ at, approach, approach_tolerance_deg, standoff }`` (TARGET_ENTRY)."""
+    if not isinstance(value, dict):
+        return InspectionTarget(_POINT.read(value, name, problems))
+    unknown_keys(value, name, tuple(f.name for f in TARGET_ENTRY), problems)
+    fields = read_fields(value, name, TARGET_ENTRY, problems)
+    target, more = make_target(fields["at"], fields["approach"] if "approach" in value else None,
+                               fields["approach_tolerance_deg"], fields["standoff"], name)
+    seen = {field for field, _ in problems}  # a value the table rejected is not judged again
+    problems.extend(p for p in more if not any(p[0] == f or f.startswith(p[0] + "[") for f in seen))
+    return target or InspectionTarget(fields["at"])
 
 
 def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Optional[Path]) -> Optional[Scenario]:
@@ -85,7 +103,8 @@ def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Opt
     tank = read_fields(_table(data, "tank", _names(TANK), problems), "tank", TANK, problems)
     section = _table(data, "obstacles", (SAFETY_MARGIN.name,) + tuple(OBSTACLE_KINDS), problems)
     obstacles = read_obstacles(section, problems, base_dir)
-    points = _targets(data, problems)
+    targets = _targets(data, problems)
+    points = list(targets.points)
     planner = read_fields(_table(data, "planner", _names(PLANNER), problems), "planner", PLANNER, problems)
     limits = read_fields(_table(data, "limits", _names(LIMITS), problems), "limits", LIMITS, problems)
     if problems:
@@ -95,5 +114,5 @@ def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Opt
     if problems:
         return None
     return Scenario(name=top["name"], description=top["description"], units=top["units"], manipulator=manipulator,
-                    tank=Tank.from_dict(tank), obstacles=obstacles, targets=Targets(tuple(points)),
+                    tank=Tank.from_dict(tank), obstacles=obstacles, targets=targets,
                     planner=PlannerSettings(**planner), limits=MotionLimits(**limits), source=file)

@@ -1,0 +1,163 @@
+"""Planning inspection tasks: targets with approach directions, visited in the given order by
+one insertion, or grouped and ordered by the search (``order = "best"``) into as many
+insertions as needed, each checked by the planner.
+
+The cost the search minimises is the total feed (a lower bound of each insertion's tip path
+length; see ``inspection_order``). The motion time of the current timing model is
+``steps * period`` per insertion (fixed portions per segment), the same for every order of the
+same targets, so it is reported but cannot rank orders; retraction doubles both.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from snakeplan import _core
+from snakeplan.inspection_order import CheckedOrder, Group, OrderProblem, checked_order, terminal_targets
+from snakeplan.inspection_targets import InspectionTarget
+from snakeplan.planning import PlanResult, _result, core_options, core_problem
+from snakeplan.scenario import Scenario
+from snakeplan.targets import ORDERS, Targets
+
+
+
+@dataclass(frozen=True)
+class InspectionResult:
+    """Insertions in the order they run; ``groups[i]`` are the target indices insertion i visits."""
+
+    targets: tuple[InspectionTarget, ...]
+    insertions: tuple[PlanResult, ...]
+    groups: tuple[Group, ...]
+    unreachable: tuple[int, ...]
+    failed: tuple[Group, ...]
+    order: str
+    exact: bool
+    complete: bool
+    planning_time_s: float
+
+    @property
+    def feasible(self) -> bool:
+        return bool(self.insertions) and all(p.feasible for p in self.insertions) and not self.unreachable
+
+    @property
+    def reached(self) -> int:
+        return sum(len(g) for g, p in zip(self.groups, self.insertions) if p.feasible)
+
+    @property
+    def total_feed(self) -> float:
+        """Base travel in and out (retraction) over all insertions."""
+        return 2.0 * sum(float(p.metrics["max_base_s"]) for p in self.insertions)
+
+    @property
+    def total_motion_time_s(self) -> float:
+        """Insertion and retraction time over all insertions (steps * period each way)."""
+        return 2.0 * sum((len(p.stops) - 1) * p.period for p in self.insertions)
+
+    def summary(self) -> dict[str, Any]:
+        """The inspection.json dict."""
+        return {"order": self.order, "exact": self.exact, "complete": self.complete,
+                "targets": [t.to_dict() for t in self.targets],
+                "insertions": [{"targets": list(g), "feasible": bool(p.feasible), "reason": p.reason,
+                                "max_theta_deg": p.max_theta_deg, "feed": float(p.metrics["max_base_s"])}
+                               for g, p in zip(self.groups, self.insertions)],
+                "unreachable": list(self.unreachable), "failed": [list(g) for g in self.failed],
+                "reached": self.reached, "total_feed": self.total_feed,
+                "total_motion_time_s": self.total_motion_time_s, "planning_time_s": self.planning_time_s}
+
+
+def insertion_scenario(s: Scenario, targets: Sequence[InspectionTarget]) -> Scenario:
+    """The scenario of one insertion: its targets in order, visited as given."""
+    return replace(s, targets=Targets(tuple(t.at for t in targets), tuple(targets), "given"))
+
+
+def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResult:
+    """Plans one insertion through ``targets`` in order."""
+    sub = insertion_scenario(s, targets)
+    problem = core_problem(sub)
+    options = core_options(sub)
+    result = _result(sub, options, _core.plan(problem, options, None))
+    result.extra["target_details"] = [t.to_dict() for t in targets]
+    result.extra["approach_tangent_angles_deg"] = approach_angles_deg(result.segments, targets)
+    if not result.feasible:
+        blocked = blocked_approaches(s, targets, problem)
+        if blocked:
+            result = replace(result, reason="; ".join(blocked) + "; " + result.reason)
+    return result
+
+
+def blocked_approaches(s: Scenario, targets: Sequence[InspectionTarget], problem) -> list[str]:
+    """Targets whose approach line (one link length back from the tip point) runs into an
+    obstacle's envelope (link radius + safety margin): the tip link cannot arrive along it."""
+    arm = problem.manipulator
+    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    found = []
+    for k, target in enumerate(targets):
+        if target.approach is None:
+            continue
+        tip = np.asarray(target.tip, dtype=float)
+        back = tip - s.manipulator.link_length * np.asarray(target.approach, dtype=float)
+        for index in range(world.num_obstacles):
+            depth = -world.link_clearance(back, tip, index)
+            if depth > 0.0:
+                found.append(f"the approach to target {k} {list(target.at)} runs into obstacle "
+                             f"{world.obstacles[index].id} (by {depth:.3g})")
+    return found
+
+
+def approach_angles_deg(segments: np.ndarray, targets: Sequence[InspectionTarget]) -> list[Optional[float]]:
+    """Angle between the exact end tangent of each segment and its target's approach."""
+    out: list[Optional[float]] = []
+    for segment, target in zip(np.asarray(segments, dtype=float), targets):
+        if target.approach is None:
+            out.append(None)
+            continue
+        d = _core.end_direction(segment)
+        out.append(math.degrees(math.acos(max(-1.0, min(1.0, float(np.dot(d, target.approach)))))))
+    return out
+
+
+def order_problem(s: Scenario, targets: Sequence[InspectionTarget]) -> OrderProblem:
+    arm = s.manipulator
+    low, high = s.tank.to_core().interior()
+    turn_room = arm.link_length / (2.0 * math.sin(math.radians(arm.theta_max_deg) / 2.0))
+    tips = tuple(t.tip for t in targets)
+    terminal = terminal_targets(tips, [t.approach for t in targets], low, high, turn_room)
+    return OrderProblem(tuple(float(v) for v in s.tank.entrance), tips, terminal,  # type: ignore[arg-type]
+                        arm.feed_limit or arm.arm_length)
+
+
+def plan_scenario_inspection(s: Scenario, time_budget_s: float = 600.0) -> InspectionResult:
+    """The scenario's targets in its ``[targets] order``."""
+    return plan_inspection(s, s.targets.inspection(), s.targets.order, time_budget_s)
+
+
+def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str = "given",
+                    time_budget_s: float = 600.0, exact_limit: int = 7, split_given: bool = False) -> InspectionResult:
+    """Plans the targets: ``order="given"`` one insertion in the given order (as ``plan``; with
+    ``split_given`` the given order cut into as many insertions as it needs, each checked);
+    ``"best"`` the grouping and order of least total feed whose insertions the planner finds
+    feasible, leaving out (and naming) targets no insertion reaches."""
+    if order not in ORDERS:
+        raise ValueError(f"order must be one of {', '.join(ORDERS)} (got {order!r})")
+    targets = tuple(targets)
+    start = time.monotonic()
+    if order == "given" and not split_given:
+        result = plan_insertion(s, targets)
+        group = tuple(range(len(targets)))
+        return InspectionResult(targets, (result,), (group,), () if result.feasible else group,
+                                () if result.feasible else (group,), order, True, True, time.monotonic() - start)
+    plans: dict[Group, PlanResult] = {}
+
+    def check(group: Group) -> bool:
+        plans[group] = plan_insertion(s, [targets[k] for k in group])
+        return plans[group].feasible
+
+    found: CheckedOrder = checked_order(order_problem(s, targets), check, exact_limit, time_budget_s,
+                                        fixed_order=range(len(targets)) if order == "given" else None)
+    insertions = tuple(plans[g] for g in found.groups)
+    return InspectionResult(targets, insertions, found.groups, found.unreachable, found.failed, order, found.exact,
+                            found.complete, time.monotonic() - start)

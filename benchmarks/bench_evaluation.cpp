@@ -96,6 +96,16 @@ int main(int argc, char** argv) {
       place_arm(path, locate_point(path, path.stops[k]), arm.num_links, arm.link_length, joints.data(), arcs.data());
     sink += joints[0].x();
   }, per_batch, batches);
+  std::vector<PathLocation> tips;
+  for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
+  Points motion_joints(tips.size() * (arm.num_links + 1));
+  std::vector<double> motion_arcs(motion_joints.size());
+  std::vector<int> motion_segments(motion_joints.size());
+  const double t_motion = median_us([&] {
+    place_motion(path, tips.data(), static_cast<int>(tips.size()), arm.num_links, arm.link_length, motion_joints.data(),
+                 motion_arcs.data(), motion_segments.data());
+    sink += motion_joints[0].x();
+  }, per_batch, batches);
   const double t_empty = median_us([&] { sink += in_empty.evaluate(path).max_theta; }, per_batch, batches);
   const double t_path = median_us([&] { sink += evaluator.evaluate(path).max_theta; }, per_batch, batches);
   const double t_chain = median_us([&] { sink += evaluator.evaluate(chain).max_theta; }, per_batch, batches);
@@ -105,6 +115,7 @@ int main(int argc, char** argv) {
   std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
   std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
   std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
+  std::printf("%-58s %9.2f\n", "  of which core place_motion, 61 poses (what evaluate uses)", t_motion);
   std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
   std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
 

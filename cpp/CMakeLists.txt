@@ -4,6 +4,7 @@ add_library(snakeplan
   src/bezier.cpp
   src/guide_path.cpp
   src/placement.cpp
+  src/placement_motion.cpp
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp

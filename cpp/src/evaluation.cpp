@@ -84,21 +84,24 @@ bool PathEvaluator::place_poses(const GuidePath& path, PathEvaluation* out) {
   const size_t stride = static_cast<size_t>(n) + 1;
   joints_.resize(poses * stride);
   arcs_.resize(poses * stride);
+  segments_.resize(poses * stride);
+  tips_.resize(poses);
   out->num_poses = poses;
   for (int p = 0; p < poses; ++p) {
     const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k
-    PathLocation tip;
     if (p == 0 || q == sub) {
-      tip = locate_point(path, path.stops[k]);
+      tips_[p] = locate_point(path, path.stops[k]);
     } else {
       const double from = path.arc[path.stops[k - 1]], to = path.arc[path.stops[k]];
-      tip = locate_arc(path, from + (to - from) * q / sub);
+      tips_[p] = locate_arc(path, from + (to - from) * q / sub);
     }
-    const Status placed = place_arm(path, tip, n, arm_.link_length, &joints_[p * stride], &arcs_[p * stride]);
-    if (placed != Status::Ok) {
-      *out = failed(Outcome::error(placed, "pose " + str(p) + ": the path behind the tip is shorter than the arm"));
-      return false;
-    }
+  }
+  int failed_pose = -1;
+  const Status placed = place_motion(path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
+                                     segments_.data(), &failed_pose);
+  if (placed != Status::Ok) {
+    *out = failed(Outcome::error(placed, "pose " + str(failed_pose) + ": the path behind the tip is shorter than the arm"));
+    return false;
   }
   return true;
 }

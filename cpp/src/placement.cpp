@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "placement_step.hpp"
+
 namespace snakeplan {
-namespace {
-constexpr double kNodeTolerance = 1e-12;
-}  // namespace
 
 PathLocation locate_arc(const GuidePath& path, double s) noexcept {
   int j = 0;
@@ -34,54 +33,14 @@ Vec3 point_of(const GuidePath& path, const PathLocation& where) noexcept {
 Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
                  double link_length, Vec3* joints, double* joint_arcs) noexcept {
   const double l2 = link_length * link_length;
-  int j = tip.segment;
-  double limit = tip.fraction;  // the next joint lies on segment j at fraction <= limit
-  Vec3 next = point_of(path, tip);
-  double next_arc = arc_of(path, tip);
-  joints[num_links] = next;
-  if (joint_arcs) joint_arcs[num_links] = next_arc;
-
+  detail::PlacementCursor c{tip.segment, tip.fraction, point_of(path, tip), arc_of(path, tip)};
+  joints[num_links] = c.next;
+  if (joint_arcs) joint_arcs[num_links] = c.next_arc;
   for (int i = num_links - 1; i >= 0; --i) {
-    // A chord is never longer than its arc: polyline points less than one link length of arc
-    // behind `next` are closer than l to it and cannot hold the joint. Skip their segments.
-    const double window = next_arc - link_length * (1.0 - 1e-9);
-    while (j > 0 && path.arc[j] > window) {
-      --j;
-      limit = 1.0;
-    }
-    // Nearest point behind `next` at distance l: the smaller root of |a + f w - next|^2 = l^2
-    // on segment j (restricted to f <= limit), else on the segments before it.
-    bool found = false;
-    while (j >= 0) {
-      const Vec3& a = path.points[j];
-      const Vec3 w = path.points[j + 1] - a;
-      const double ww = w.squaredNorm();
-      if (ww > 0.0) {
-        const Vec3 d = a - next;
-        const double half_b = w.dot(d), c = d.squaredNorm() - l2;
-        const double disc = half_b * half_b - ww * c;
-        if (disc >= 0.0) {
-          // Stable smaller root: (-b - sqrt(disc)) / a written to avoid cancellation.
-          const double root_disc = std::sqrt(disc);
-          const double denom = -half_b + root_disc;
-          double f = (half_b <= 0.0) ? (denom > 0.0 ? c / denom : 0.0) : (-half_b - root_disc) / ww;
-          // A crossing exactly at a polyline node may round to either side of it.
-          if (f >= -kNodeTolerance && f <= limit + kNodeTolerance) {
-            f = std::clamp(f, 0.0, limit);
-            next = a + f * w;
-            joints[i] = next;
-            next_arc = path.arc[j] + f * (path.arc[j + 1] - path.arc[j]);
-            if (joint_arcs) joint_arcs[i] = next_arc;
-            limit = f;
-            found = true;
-            break;
-          }
-        }
-      }
-      --j;
-      limit = 1.0;
-    }
-    if (!found) return Status::ErrorPathTooShort;
+    detail::skip_to_window(path, detail::placement_window(c.next_arc, link_length), &c);
+    if (!detail::solve_joint(path, l2, &c)) return Status::ErrorPathTooShort;
+    joints[i] = c.next;
+    if (joint_arcs) joint_arcs[i] = c.next_arc;
   }
   return Status::Ok;
 }

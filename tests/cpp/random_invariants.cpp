@@ -211,6 +211,9 @@ void run_placements(const Args& a, Tally* t) {
       joints.resize(n + 1);
       arcs.resize(n + 1);
       const int placements = uniform_int(rng, 16, 48);
+      std::vector<PathLocation> tips;
+      Points expected_joints;
+      std::vector<double> expected_arcs;
       for (int k = 0; k < placements; ++k) {
         PathLocation tip;
         const int kind = uniform_int(rng, 0, 3);
@@ -224,8 +227,25 @@ void run_placements(const Args& a, Tally* t) {
         if (!what.empty()) {
           fail(t, a, "path", index, what + fmt(" (tip at arc %.17g of %.17g)", arc_of(path, tip), path.total_length()),
                describe(sample));
+          tips.clear();
           break;
         }
+        tips.push_back(tip);
+        expected_joints.insert(expected_joints.end(), joints.begin(), joints.end());
+        expected_arcs.insert(expected_arcs.end(), arcs.begin(), arcs.end());
+      }
+      // The whole-motion placement (random tip order: its hints come from unrelated poses) must
+      // give place_arm's joints bit for bit.
+      if (!tips.empty()) {
+        const int poses = static_cast<int>(tips.size());
+        Points motion_joints(expected_joints.size());
+        std::vector<double> motion_arcs(expected_arcs.size());
+        std::vector<int> segments(expected_arcs.size());
+        const Status placed = place_motion(path, tips.data(), poses, n, sample.arm.link_length, motion_joints.data(),
+                                           motion_arcs.data(), segments.data());
+        if (placed != Status::Ok || motion_joints != expected_joints || motion_arcs != expected_arcs)
+          fail(t, a, "path", index, std::string("place_motion differs from place_arm (") + status_name(placed) + ")",
+               describe(sample));
       }
     }
     if (a.only >= 0) break;

@@ -135,3 +135,77 @@ TEST(Placement, TipBetweenStopsStaysOnThePath) {
     for (int j = 0; j < arm.num_links; ++j) EXPECT_NEAR((joints[j + 1] - joints[j]).norm(), arm.link_length, 1e-9);
   }
 }
+
+namespace {
+
+// place_motion against place_arm pose by pose: the same joints and arcs bit for bit, the same
+// first failing pose.
+void expect_motion_matches_per_pose(const GuidePath& path, const std::vector<PathLocation>& tips, int n, double l,
+                                    const std::string& what) {
+  const size_t stride = static_cast<size_t>(n) + 1;
+  Points joints(tips.size() * stride), expected(tips.size() * stride);
+  std::vector<double> arcs(joints.size()), expected_arcs(joints.size());
+  std::vector<int> segments(joints.size());
+  int expected_failure = -1;
+  for (size_t p = 0; p < tips.size() && expected_failure < 0; ++p)
+    if (place_arm(path, tips[p], n, l, &expected[p * stride], &expected_arcs[p * stride]) != Status::Ok)
+      expected_failure = static_cast<int>(p);
+  int failed = -1;
+  const Status placed = place_motion(path, tips.data(), static_cast<int>(tips.size()), n, l, joints.data(), arcs.data(),
+                                     segments.data(), &failed);
+  ASSERT_EQ(placed == Status::Ok, expected_failure < 0) << what;
+  ASSERT_EQ(failed, expected_failure) << what;
+  const size_t compared = (expected_failure < 0 ? tips.size() : static_cast<size_t>(expected_failure)) * stride;
+  for (size_t k = 0; k < compared; ++k) {
+    ASSERT_EQ(joints[k], expected[k]) << what << " value " << k;  // exact, not near
+    ASSERT_EQ(arcs[k], expected_arcs[k]) << what << " value " << k;
+    const PathLocation at{segments[k], 0.0};
+    ASSERT_LE(path.arc[at.segment], arcs[k]) << what;
+    ASSERT_GE(path.arc[at.segment + 1], arcs[k]) << what;
+  }
+}
+
+// A zig-zag with hairpins (the arm folds back on itself), repeated points (zero-length segments)
+// and random steps: placement is not monotone along such paths.
+Points random_rough_polyline(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> step(-6.0, 6.0), unit(0.0, 1.0);
+  Points out{Vec3(0, 0, -120), Vec3(0, 0, 0)};
+  for (int i = 0; i < 80; ++i) {
+    const double kind = unit(rng);
+    if (kind < 0.1) out.push_back(out.back());                              // zero-length segment
+    else if (kind < 0.2 && out.size() > 3) out.push_back(out[out.size() - 3]);  // hairpin
+    else out.push_back(out.back() + Vec3(step(rng), step(rng), step(rng)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Placement, WholeMotionPlacementIsBitIdenticalToPerPosePlacement) {
+  std::mt19937_64 rng(314);
+  for (int trial = 0; trial < 40; ++trial) {
+    Manipulator arm;
+    arm.num_links = std::uniform_int_distribution<int>(1, 30)(rng);
+    arm.link_length = std::uniform_real_distribution<double>(0.5, 12.0)(rng);
+    GuidePath path;
+    std::string what;
+    if (trial % 2 == 0) {
+      const BezierCurve curve = test_support::random_tank_curve(rng);
+      ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, arm, GuideOptions{}, &path).ok());
+      what = test_support::describe(curve);
+    } else {
+      ASSERT_TRUE(guide_path_from_polyline(random_rough_polyline(rng), &path).ok());
+      what = "rough polyline, trial " + std::to_string(trial);
+    }
+    const int n = arm.num_links;
+    // The stops in order (the evaluator's motion), dense tips between them, random tips.
+    std::vector<PathLocation> stops, dense, shuffled;
+    for (int k = 0; k < path.num_steps(); ++k) stops.push_back(locate_point(path, path.stops[k]));
+    for (double s = path.entrance_arc(); s <= path.total_length(); s += 0.173) dense.push_back(locate_arc(path, s));
+    std::uniform_real_distribution<double> anywhere(0.0, path.total_length());
+    for (int k = 0; k < 50; ++k) shuffled.push_back(locate_arc(path, anywhere(rng)));
+    expect_motion_matches_per_pose(path, stops, n, arm.link_length, what + " (stops)");
+    expect_motion_matches_per_pose(path, dense, n, arm.link_length, what + " (dense)");
+    expect_motion_matches_per_pose(path, shuffled, n, arm.link_length, what + " (random order)");
+  }
+}

@@ -7,6 +7,7 @@
 
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
+#include "snakeplan/placement.hpp"
 #include "snakeplan/world.hpp"
 
 namespace snakeplan {
@@ -103,6 +104,8 @@ class PathEvaluator {
   GuidePath path_;
   Points joints_;
   std::vector<double> arcs_;
+  std::vector<int> segments_;     // polyline segment of each joint (pose-major, like joints_)
+  std::vector<PathLocation> tips_;
   double max_chord_deviation_ = 0.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;
   std::vector<int> candidates_;

@@ -6,3 +6,5 @@ endfunction()
 
 snakeplan_add_benchmark(bench_evaluation bench_evaluation.cpp)
 snakeplan_add_benchmark(bench_tracker bench_tracker.cpp)
+snakeplan_add_benchmark(bench_threads bench_threads.cpp)
+target_include_directories(bench_threads PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp)

@@ -15,6 +15,7 @@ add_library(snakeplan
   src/collision_world.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp
+  src/evaluation_split.cpp
   src/pso_options.cpp
   src/pso.cpp
   src/affine_map.cpp

@@ -65,42 +65,68 @@ PathEvaluation PathEvaluator::evaluate_brute_force(const GuidePath& path) {
 }
 
 PathEvaluation PathEvaluator::run(const GuidePath& path, bool brute_force) {
-  PathEvaluation out;
   if (path.points.size() < 2 || path.stops.empty())
     return failed(Outcome::error(Status::ErrorDegeneratePath, "the guide path is empty"));
-  if (!place_poses(path, &out)) return out;
+  return run_range(path, 0, total_poses(path), brute_force);
+}
+
+int PathEvaluator::total_poses(const GuidePath& path) const { return (path.num_steps() - 1) * options_.substeps + 1; }
+
+PathEvaluation PathEvaluator::run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force) {
+  PathEvaluation out;
+  if (!place_poses(path, first_pose, end_pose, &out)) return out;
   measure_angles_and_containment(path, &out);
   if (brute_force)
     measure_clearance_brute_force(&out);
   else
     measure_clearance(path, &out);
+  // Pose indices of the range -> of the whole motion.
+  for (int* step : {&out.max_theta_step, &out.clearance_step, &out.workspace_step, &out.entrance_step})
+    if (*step >= 0) *step += first_pose;
   finish(&out);
   return out;
 }
 
-bool PathEvaluator::place_poses(const GuidePath& path, PathEvaluation* out) {
-  const int n = arm_.num_links, steps = path.num_steps(), sub = options_.substeps;
-  const int poses = (steps - 1) * sub + 1;
+PathEvaluation PathEvaluator::evaluate_poses(const GuidePath& path, int first_pose, int end_pose) {
+  if (!setup_.ok()) return failed(setup_);
+  if (path.points.size() < 2 || path.stops.empty())
+    return failed(Outcome::error(Status::ErrorDegeneratePath, "the guide path is empty"));
+  const int total = total_poses(path);
+  first_pose = std::clamp(first_pose, 0, total);
+  end_pose = std::clamp(end_pose, first_pose, total);
+  if (first_pose == end_pose) {
+    PathEvaluation none;
+    worst_bend_ = -1.0;
+    finish(&none);
+    return none;
+  }
+  return run_range(path, first_pose, end_pose, false);
+}
+
+bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out) {
+  const int n = arm_.num_links, sub = options_.substeps;
+  const int poses = end_pose - first_pose;
   const size_t stride = static_cast<size_t>(n) + 1;
   joints_.resize(poses * stride);
   arcs_.resize(poses * stride);
   segments_.resize(poses * stride);
   tips_.resize(poses);
   out->num_poses = poses;
-  for (int p = 0; p < poses; ++p) {
+  for (int p = first_pose; p < end_pose; ++p) {
     const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k
+    PathLocation& tip = tips_[p - first_pose];
     if (p == 0 || q == sub) {
-      tips_[p] = locate_point(path, path.stops[k]);
+      tip = locate_point(path, path.stops[k]);
     } else {
       const double from = path.arc[path.stops[k - 1]], to = path.arc[path.stops[k]];
-      tips_[p] = locate_arc(path, from + (to - from) * q / sub);
+      tip = locate_arc(path, from + (to - from) * q / sub);
     }
   }
   int failed_pose = -1;
   const Status placed = place_motion(path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
                                      segments_.data(), &failed_pose);
   if (placed != Status::Ok) {
-    *out = failed(Outcome::error(placed, "pose " + str(failed_pose) + ": the path behind the tip is shorter than the arm"));
+    *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;
   }
   return true;
@@ -163,6 +189,7 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   // Every chord of length l spanning arc length L lies within sqrt(L^2 - l^2) / 2 of the
   // polyline between its ends (see measure_clearance).
   max_chord_deviation_ = 0.5 * std::sqrt(std::max(0.0, deviation));
+  worst_bend_ = worst_bend;
   const Vec3* joint = &joints_[out->max_theta_step * stride];
   const int i = out->max_theta_joint;
   const Vec3 incoming = i == 0 ? rail : Vec3(joint[i] - joint[i - 1]);
@@ -170,11 +197,14 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   out->feed_excess = std::max(0.0, out->max_base_s - arm_.effective_feed_limit());
 }
 
-void PathEvaluator::finish(PathEvaluation* out) const {
-  const double l = arm_.link_length;
-  out->feasible = out->status == Status::Ok && out->max_theta < arm_.theta_max && out->min_clearance > 0.0 &&
+void PathEvaluator::finish(PathEvaluation* out) const { finish_evaluation(arm_, out); }
+
+void finish_evaluation(const Manipulator& arm, PathEvaluation* out) {
+  const double l = arm.link_length;
+  out->feed_excess = std::max(0.0, out->max_base_s - arm.effective_feed_limit());
+  out->feasible = out->status == Status::Ok && out->max_theta < arm.theta_max && out->min_clearance > 0.0 &&
                   out->workspace_violation == 0.0 && out->entrance_violation == 0.0 && out->feed_excess == 0.0;
-  double violation = l * std::max(0.0, out->max_theta - arm_.theta_max) + std::max(0.0, -out->min_clearance) +
+  double violation = l * std::max(0.0, out->max_theta - arm.theta_max) + std::max(0.0, -out->min_clearance) +
                      out->workspace_violation + out->entrance_violation + out->feed_excess;
   if (!out->feasible && !(violation > 0.0)) violation = kBoundaryViolation * l;
   out->violation = out->feasible ? 0.0 : violation;

@@ -119,7 +119,8 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   }
   const int threads = options.pso.threads;
   std::vector<PathEvaluator> search(threads, PathEvaluator(arm, *search_world, guide, EvaluationOptions{1}));
-  std::vector<PathEvaluator> dense(threads, PathEvaluator(arm, world, guide, EvaluationOptions{options.dense_substeps}));
+  // The dense re-check is split into pose ranges; a lone re-check runs them on all threads.
+  std::vector<SplitEvaluator> dense(threads, SplitEvaluator(arm, world, guide, EvaluationOptions{options.dense_substeps}));
   if (!search.front().setup().ok()) return search.front().setup();
   if (!dense.front().setup().ok()) return dense.front().setup();
   std::vector<BezierChain> scratch(threads);
@@ -133,7 +134,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   };
   problem.refine = [&](const double* x, int worker) {
     apply(map, x, &scratch[worker]);
-    return to_fitness(dense[worker].evaluate(scratch[worker]));
+    return to_fitness(dense[worker].evaluate(scratch[worker], threads));
   };
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;

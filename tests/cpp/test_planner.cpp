@@ -97,6 +97,32 @@ TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
   EXPECT_EQ(two.threads, 2);
 }
 
+// Paper 5.2 (two segments): its dense re-checks run split across the threads; every field of
+// the plan must still match the one-thread plan exactly.
+TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
+  PlanProblem problem = paper_problem(Vec3(50, 40, 0));
+  problem.map = two_segment_c1(problem.tank, Vec3(20, 15, 15), Vec3(50, 40, 0));
+  PlannerOptions options;
+  options.pso.seed = 3;
+  options.pso.max_iterations = 40;
+  PlanResult one, two;
+  options.pso.threads = 1;
+  ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
+  options.pso.threads = 2;
+  ASSERT_TRUE(plan(problem, options, nullptr, &two).ok());
+  ASSERT_EQ(one.decision.size(), two.decision.size());
+  EXPECT_EQ(std::memcmp(one.decision.data(), two.decision.data(), one.decision.size() * sizeof(double)), 0);
+  EXPECT_EQ(one.history_objective, two.history_objective);
+  EXPECT_EQ(one.history_violation, two.history_violation);
+  EXPECT_EQ(one.dense_evaluations, two.dense_evaluations);
+  EXPECT_EQ(one.feasible, two.feasible);
+  EXPECT_EQ(one.evaluation.max_theta, two.evaluation.max_theta);
+  EXPECT_EQ(one.evaluation.min_clearance, two.evaluation.min_clearance);
+  EXPECT_EQ(one.evaluation.clearance_step, two.evaluation.clearance_step);
+  EXPECT_EQ(one.evaluation.clearance_checks, two.evaluation.clearance_checks);
+  EXPECT_EQ(one.reason, two.reason);
+}
+
 TEST(Planner, PaperCase52WithATwoSegmentC1Chain) {
   PlanProblem problem = paper_problem(Vec3(50, 40, 0));
   problem.map = two_segment_c1(problem.tank, Vec3(20, 15, 15), Vec3(50, 40, 0));

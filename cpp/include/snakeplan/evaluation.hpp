@@ -53,6 +53,10 @@ struct PathEvaluation {
 /// Violation charged for a constraint met exactly with equality (theta == theta_max, clearance 0).
 constexpr double kBoundaryViolation = 1e-12;
 
+/// Sets feed_excess, feasible and violation from the measured fields (the last step of every
+/// evaluation).
+void finish_evaluation(const Manipulator& arm, PathEvaluation* out);
+
 /// Evaluates paths for one arm in one world. Holds scratch buffers: not thread-safe itself; use
 /// one evaluator per thread (copies share the const world, which must outlive them). After the
 /// first call at the largest path size, evaluate() does not allocate in the evaluator (the core's
@@ -73,6 +77,14 @@ class PathEvaluator {
   /// O(poses * links * obstacles); the oracle for the pruned clearance in tests.
   PathEvaluation evaluate_brute_force(const GuidePath& path);
 
+  /// The evaluation restricted to poses [first_pose, end_pose) of the motion (clamped), with
+  /// pose indices of the whole motion; num_poses counts the range. Combining the ranges of a
+  /// partition (combine_ranges in evaluation_split.hpp) gives evaluate()'s result.
+  PathEvaluation evaluate_poses(const GuidePath& path, int first_pose, int end_pose);
+  /// |u - v|^2 of the worst joint of the last evaluation (-1 if it had no poses): the exact
+  /// quantity the largest angle is chosen by, to combine ranges as one pass would.
+  double last_worst_bend() const { return worst_bend_; }
+
   const Manipulator& manipulator() const { return arm_; }
   const CollisionWorld& world() const { return *world_; }
   const GuideOptions& guide_options() const { return guide_; }
@@ -88,7 +100,9 @@ class PathEvaluator {
   };
 
   PathEvaluation run(const GuidePath& path, bool brute_force);
-  bool place_poses(const GuidePath& path, PathEvaluation* out);
+  PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
+  int total_poses(const GuidePath& path) const;
+  bool place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out);
   void measure_angles_and_containment(const GuidePath& path, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
@@ -107,6 +121,7 @@ class PathEvaluator {
   std::vector<int> segments_;     // polyline segment of each joint (pose-major, like joints_)
   std::vector<PathLocation> tips_;
   double max_chord_deviation_ = 0.0;
+  double worst_bend_ = -1.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;
   std::vector<int> candidates_;
   std::vector<Interval> intervals_;

@@ -9,6 +9,7 @@
 
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/evaluation.hpp"
+#include "snakeplan/evaluation_split.hpp"
 #include "snakeplan/motion.hpp"
 #include "snakeplan/pso.hpp"
 #include "snakeplan/world.hpp"

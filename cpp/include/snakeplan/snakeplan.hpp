@@ -12,6 +12,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/world.hpp"
 #include "snakeplan/evaluation.hpp"
+#include "snakeplan/evaluation_split.hpp"
 #include "snakeplan/pso.hpp"
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/planner.hpp"

@@ -1,0 +1,64 @@
+// 1 -> 2 thread speed-up of one plan of the paper's case 5.2 (two C1 segments, converged), wall
+// time, the two thread counts interleaved seed by seed so drifting load hits both alike. Prints
+// the load average before and after: on a shared machine the ratio is a lower bound.
+//   bench_threads [plans]      (default 6 seeds)
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "chain_maps.hpp"
+#include "snakeplan/planner.hpp"
+
+using namespace snakeplan;
+
+namespace {
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
+double plan_seconds(const PlanProblem& problem, int threads, std::uint64_t seed, PlanResult* out) {
+  PlannerOptions options;
+  options.pso.seed = seed;
+  options.pso.threads = threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!plan(problem, options, nullptr, out).ok()) std::fprintf(stderr, "plan failed\n");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int plans = argc > 1 ? std::atoi(argv[1]) : 6;
+  PlanProblem problem;
+  problem.obstacles = paper_obstacles();
+  problem.map = test_support::two_segment_c1(problem.tank.entrance, Vec3(20, 15, 15), Vec3(50, 40, 0),
+                                             problem.tank.min_corner, problem.tank.max_corner);
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  std::printf("paper 5.2, converged, %d seeds; OMP_WAIT_POLICY=%s; load average before: %s\n", plans,
+              policy ? policy : "(unset)", load_average().c_str());
+  double one = 0.0, two = 0.0;
+  int identical = 0;
+  long dense = 0, evaluations = 0;
+  for (int seed = 1; seed <= plans; ++seed) {
+    PlanResult a, b;
+    one += plan_seconds(problem, 1, seed, &a);
+    two += plan_seconds(problem, 2, seed, &b);
+    identical += a.decision == b.decision && a.history_objective == b.history_objective;
+    dense += a.dense_evaluations;
+    evaluations += a.evaluations;
+  }
+  std::printf("%-44s %10.3f s\n", "1 thread, total wall", one);
+  std::printf("%-44s %10.3f s\n", "2 threads, total wall", two);
+  std::printf("%-44s %10.2fx\n", "speed-up 1 -> 2 threads", one / two);
+  std::printf("%-44s %7d / %d\n", "plans identical with 1 and 2 threads", identical, plans);
+  std::printf("%-44s %10ld / %ld\n", "dense re-checks / search evaluations", dense, evaluations);
+  std::printf("load average after: %s\n", load_average().c_str());
+  return identical == plans ? 0 : 1;
+}

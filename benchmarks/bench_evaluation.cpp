@@ -12,6 +12,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/placement.hpp"
+#include "rib_mesh.hpp"
 
 using namespace snakeplan;
 
@@ -147,6 +148,20 @@ int main(int argc, char** argv) {
                   total == 42 ? "the paper's" : keep_out > 0 ? "paper + uniform, >= 8 cm off the path" : "paper + uniform (path collides)",
                   t, t / base_obstacles, r.clearance_checks, r.min_clearance);
     }
+  }
+
+  // The rib scene (issue 14): a plate with an opening as closed meshes; the path crosses the plate.
+  std::printf("\n%-10s %-36s %10s %12s %9s %10s\n", "triangles", "the rib plate (4 closed meshes)", "us/eval", "vs 42 sph.",
+              "checks", "clearance");
+  for (int k : {1, 10, 46}) {
+    const std::vector<Obstacle> rib = bench::rib_obstacles(k);
+    const CollisionWorld world = world_of(rib, 2.0);
+    PathEvaluator e(arm, world);
+    const int reps = k == 1 ? std::max(4, per_batch / 50) : 1;
+    const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, reps, k == 46 ? 1 : 3);
+    const PathEvaluation r = e.evaluate(chain);
+    std::printf("%-10zu %-36s %10.0f %11.0fx %9lld %10.4f\n", bench::triangle_count(rib), "x = 24..26, 16 x 16 cm opening", t,
+                t / base_obstacles, r.clearance_checks, r.min_clearance);
   }
 
   EvaluationOptions dense;

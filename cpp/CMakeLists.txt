@@ -13,6 +13,7 @@ add_library(snakeplan
   src/paper_obstacles.cpp
   src/distance.cpp
   src/collision_world.cpp
+  src/triangle_ray_tree.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "snakeplan/distance.hpp"
+#include "triangle_ray_tree.hpp"
 #include "snakeplan/world.hpp"
 #include "validation.hpp"
 
@@ -65,14 +66,13 @@ bool is_closed(const Obstacle& o) {
 }
 
 // Ray parity; the direction is deliberately not aligned with anything a user would model.
-bool inside_closed_mesh(const Obstacle& o, const Vec3& world_point) {
+// Ray parity from the point, counted over the mesh's triangle tree (the same count as every
+// triangle in turn).
+bool inside_closed_mesh(const Obstacle& o, const detail::TriangleRayTree& tree, const Vec3& world_point) {
   const Vec3 p = o.rotation.transpose() * (world_point - o.center);
   const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896257, 0.577350269189626).normalized() +
                    Vec3(1.3e-3, -0.7e-3, 0.29e-3);
-  int hits = 0;
-  for (const auto& t : o.triangles)
-    hits += ray_hits_triangle(p, dir, o.vertices[t[0]], o.vertices[t[1]], o.vertices[t[2]]) ? 1 : 0;
-  return hits % 2 == 1;
+  return tree.count_hits(o.vertices, o.triangles, p, dir) % 2 == 1;
 }
 
 // A capsule of radius `radius` around the segment a-b (fcl::Capsule is centred, along z).
@@ -134,6 +134,7 @@ struct CollisionWorld::Impl {
   double safety_margin = 0.0;
   std::vector<BoundingSphere> bounds;
   std::vector<char> closed_mesh;
+  std::vector<detail::TriangleRayTree> ray_trees;  // per obstacle (empty unless a closed mesh)
   std::vector<std::pair<int, int>> id_to_index;  // sorted by id
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -182,6 +183,8 @@ Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles,
     const Obstacle& o = obstacles[k];
     impl->bounds.push_back(bounding_sphere(o));
     impl->closed_mesh.push_back(o.type == ObstacleType::Mesh && is_closed(o));
+    impl->ray_trees.push_back(impl->closed_mesh.back() ? detail::TriangleRayTree(o.vertices, o.triangles)
+                                                       : detail::TriangleRayTree());
     auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(o), pose_of(o));
     object->computeAABB();
     object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(k)));
@@ -235,7 +238,7 @@ double CollisionWorld::link_clearance(const Vec3& a, const Vec3& b, int index) c
       if (apart > 0.0) {
         // Apart from the surface; a link wholly inside a closed mesh is still a collision
         // (sign exact, depth = distance to the surface, a lower bound of the deepest point).
-        if (impl_->closed_mesh[index] && inside_closed_mesh(o, a)) return -apart - 2.0 * inflation;
+        if (impl_->closed_mesh[index] && inside_closed_mesh(o, impl_->ray_trees[index], a)) return -apart - 2.0 * inflation;
         return apart;
       }
       return -fcl_penetration_depth(link, mesh);

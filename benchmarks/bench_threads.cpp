@@ -9,7 +9,6 @@
 #include <fstream>
 #include <string>
 
-#include "chain_maps.hpp"
 #include "snakeplan/planner.hpp"
 
 using namespace snakeplan;
@@ -38,8 +37,12 @@ int main(int argc, char** argv) {
   const int plans = argc > 1 ? std::atoi(argv[1]) : 6;
   PlanProblem problem;
   problem.obstacles = paper_obstacles();
-  problem.map = test_support::two_segment_c1(problem.tank.entrance, Vec3(20, 15, 15), Vec3(50, 40, 0),
-                                             problem.tank.min_corner, problem.tank.max_corner);
+  ChainSpec spec;
+  spec.entrance = problem.tank.entrance;
+  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
+  spec.lower = problem.tank.interior().min_corner;
+  spec.upper = problem.tank.interior().max_corner;
+  if (!chain_map(spec, &problem.map).ok()) return 2;
   const char* policy = std::getenv("OMP_WAIT_POLICY");
   std::printf("paper 5.2, converged, %d seeds; OMP_WAIT_POLICY=%s; load average before: %s\n", plans,
               policy ? policy : "(unset)", load_average().c_str());

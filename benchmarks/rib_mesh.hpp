@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "snakeplan/world.hpp"
+#include "snakeplan/obstacle.hpp"
 
 namespace snakeplan::bench {
 

@@ -17,6 +17,7 @@ add_library(snakeplan
   src/evaluation.cpp
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp
+  src/infeasibility_reason.cpp
   src/pso_options.cpp
   src/pso.cpp
   src/affine_map.cpp
@@ -30,7 +31,7 @@ target_compile_features(snakeplan PUBLIC cxx_std_17)
 target_include_directories(snakeplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(snakeplan PUBLIC Eigen3::Eigen fcl PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(snakeplan PUBLIC Eigen3::Eigen PRIVATE fcl OpenMP::OpenMP_CXX)
 target_compile_options(snakeplan PRIVATE -Wall -Wextra -Wpedantic)
 
 # Install rules: headers, the library and a CMake package (find_package(snakeplan) ->

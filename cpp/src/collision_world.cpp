@@ -14,8 +14,8 @@
 #include <utility>
 
 #include "snakeplan/distance.hpp"
+#include "snakeplan/collision_world.hpp"
 #include "triangle_ray_tree.hpp"
-#include "snakeplan/world.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {

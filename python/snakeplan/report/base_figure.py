@@ -3,9 +3,9 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from snakeplan.report import style
-from snakeplan.report.figure_output import new_figure
-from snakeplan.report.plan_view import PlanView
+from snakeplan import figure_style as style
+from snakeplan.figure_output import new_figure
+from snakeplan.plan_view import PlanView
 
 
 def make_base_figure(view: PlanView) -> Figure:

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../tests/cpp/chain_maps.hpp"
 #include "snakeplan/planner.hpp"
 
 using namespace snakeplan;
@@ -37,12 +38,7 @@ int main(int argc, char** argv) {
   const int plans = argc > 1 ? std::atoi(argv[1]) : 6;
   PlanProblem problem;
   problem.obstacles = paper_obstacles();
-  ChainSpec spec;
-  spec.entrance = problem.tank.entrance;
-  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
-  spec.lower = problem.tank.interior().min_corner;
-  spec.upper = problem.tank.interior().max_corner;
-  if (!chain_map(spec, &problem.map).ok()) return 2;
+  problem.map = test_support::paper_case_52_map(problem.tank);
   const char* policy = std::getenv("OMP_WAIT_POLICY");
   std::printf("paper 5.2, converged, %d seeds; OMP_WAIT_POLICY=%s; load average before: %s\n", plans,
               policy ? policy : "(unset)", load_average().c_str());

@@ -1,6 +1,7 @@
 #pragma once
 // Hand-built affine maps for tests, independent of the Python chaining code.
 #include "snakeplan/affine_map.hpp"
+#include "snakeplan/tank.hpp"
 
 namespace snakeplan::test_support {
 
@@ -28,6 +29,19 @@ inline AffineMap two_segment_c1(const Vec3& entrance, const Vec3& t1, const Vec3
     map.lower.push_back(lo[j % 3]);
     map.upper.push_back(hi[j % 3]);
   }
+  return map;
+}
+
+/// The paper's case 5.2 from the engine's chain_map: two C1 segments through (20, 15, 15) to
+/// (50, 40, 0), free points in the tank's interior.
+inline AffineMap paper_case_52_map(const Tank& tank) {
+  ChainSpec spec;
+  spec.entrance = tank.entrance;
+  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
+  spec.lower = tank.interior().min_corner;
+  spec.upper = tank.interior().max_corner;
+  AffineMap map;
+  if (!chain_map(spec, &map).ok()) return AffineMap{};
   return map;
 }
 

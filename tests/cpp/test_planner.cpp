@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "chain_maps.hpp"
 #include "plan_check.hpp"
 #include "snakeplan/motion.hpp"
 #include "snakeplan/planner.hpp"
@@ -72,38 +73,16 @@ TEST(Planner, InitialGuessIsReportedForTheBeforeFigure) {
   EXPECT_GT(r.initial_evaluation.num_poses, 600);
 }
 
-TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
-  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
-  PlannerOptions options;
-  options.pso.seed = 11;
-  options.pso.max_iterations = 60;
-  PlanResult one, two;
-  options.pso.threads = 1;
-  ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
-  options.pso.threads = 2;
-  ASSERT_TRUE(plan(problem, options, nullptr, &two).ok());
-  ASSERT_EQ(one.decision.size(), two.decision.size());
-  EXPECT_EQ(std::memcmp(one.decision.data(), two.decision.data(), one.decision.size() * sizeof(double)), 0);
-  EXPECT_EQ(one.history_objective, two.history_objective);
-  EXPECT_EQ(one.evaluations, two.evaluations);
-  EXPECT_EQ(one.dense_evaluations, two.dense_evaluations);
-  EXPECT_EQ(two.threads, 2);
-}
-
-// Paper 5.2 (two segments): its dense re-checks run split across the threads; every field of
-// the plan must still match the one-thread plan exactly.
-TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
+// The paper's 5.2 problem: two C1 segments, the 42 spheres.
+PlanProblem paper_case_52_problem() {
   PlanProblem problem;
   problem.obstacles = paper_obstacles();
-  ChainSpec spec;
-  spec.entrance = problem.tank.entrance;
-  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
-  spec.lower = problem.tank.interior().min_corner;
-  spec.upper = problem.tank.interior().max_corner;
-  ASSERT_TRUE(chain_map(spec, &problem.map).ok());
-  PlannerOptions options;
-  options.pso.seed = 3;
-  options.pso.max_iterations = 40;
+  problem.map = test_support::paper_case_52_map(problem.tank);
+  return problem;
+}
+
+// Plans with 1 and 2 threads and expects the same plan, bit for bit.
+void expect_same_plan_with_one_or_two_threads(const PlanProblem& problem, PlannerOptions options) {
   PlanResult one, two;
   options.pso.threads = 1;
   ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
@@ -113,6 +92,7 @@ TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
   EXPECT_EQ(std::memcmp(one.decision.data(), two.decision.data(), one.decision.size() * sizeof(double)), 0);
   EXPECT_EQ(one.history_objective, two.history_objective);
   EXPECT_EQ(one.history_violation, two.history_violation);
+  EXPECT_EQ(one.evaluations, two.evaluations);
   EXPECT_EQ(one.dense_evaluations, two.dense_evaluations);
   EXPECT_EQ(one.feasible, two.feasible);
   EXPECT_EQ(one.evaluation.max_theta, two.evaluation.max_theta);
@@ -120,18 +100,31 @@ TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
   EXPECT_EQ(one.evaluation.clearance_step, two.evaluation.clearance_step);
   EXPECT_EQ(one.evaluation.clearance_checks, two.evaluation.clearance_checks);
   EXPECT_EQ(one.reason, two.reason);
+  EXPECT_EQ(two.threads, 2);
+}
+
+TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
+  PlannerOptions options;
+  options.pso.seed = 11;
+  options.pso.max_iterations = 60;
+  expect_same_plan_with_one_or_two_threads(paper_problem(Vec3(50, 30, 0)), options);
+}
+
+// Paper 5.2 (two segments): its dense re-checks run split across the threads; every field of
+// the plan must still match the one-thread plan exactly.
+TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
+  const PlanProblem problem = paper_case_52_problem();
+  ASSERT_EQ(problem.map.num_segments, 2);
+  PlannerOptions options;
+  options.pso.seed = 3;
+  options.pso.max_iterations = 40;
+  expect_same_plan_with_one_or_two_threads(problem, options);
 }
 
 TEST(Planner, PaperCase52WithATwoSegmentC1Chain) {
   // Built from C++ alone: the chain map of the two targets in the tank's interior.
-  PlanProblem problem;
-  problem.obstacles = paper_obstacles();
-  ChainSpec spec;
-  spec.entrance = problem.tank.entrance;
-  spec.targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
-  spec.lower = problem.tank.interior().min_corner;
-  spec.upper = problem.tank.interior().max_corner;
-  ASSERT_TRUE(chain_map(spec, &problem.map).ok());
+  const PlanProblem problem = paper_case_52_problem();
+  ASSERT_EQ(problem.map.num_segments, 2);
   PlannerOptions options;
   options.pso.seed = 5;
   PlanResult r;

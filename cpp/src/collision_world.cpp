@@ -135,6 +135,7 @@ struct CollisionWorld::Impl {
   std::vector<BoundingSphere> bounds;
   std::vector<char> closed_mesh;
   std::vector<detail::TriangleRayTree> ray_trees;  // per obstacle (empty unless a closed mesh)
+  std::vector<std::pair<Vec3, Vec3>> mesh_boxes;    // per obstacle: local AABB centre, half extents
   std::vector<std::pair<int, int>> id_to_index;  // sorted by id
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -183,6 +184,12 @@ Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles,
     const Obstacle& o = obstacles[k];
     impl->bounds.push_back(bounding_sphere(o));
     impl->closed_mesh.push_back(o.type == ObstacleType::Mesh && is_closed(o));
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    if (o.type == ObstacleType::Mesh && !o.vertices.empty()) {
+      lo = hi = o.vertices.front();
+      for (const Vec3& v : o.vertices) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+    }
+    impl->mesh_boxes.emplace_back(0.5 * (lo + hi), 0.5 * (hi - lo));
     impl->ray_trees.push_back(impl->closed_mesh.back() ? detail::TriangleRayTree(o.vertices, o.triangles)
                                                        : detail::TriangleRayTree());
     auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(o), pose_of(o));
@@ -245,6 +252,20 @@ double CollisionWorld::link_clearance(const Vec3& a, const Vec3& b, int index) c
     }
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {
+  const Obstacle& o = impl_->obstacles[index];
+  if (o.type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  // The mesh lies in its box: no point of it is nearer the axis than the box. Outside the box by
+  // more than the inflation, the capsule is apart and FCL's distance is that of the axis minus
+  // the inflation (to its tolerance); the link's start is outside the box, so not inside the mesh.
+  const auto& [centre, half] = impl_->mesh_boxes[index];
+  const Mat3 to_local = o.rotation.transpose();
+  const double apart = segment_box_signed_distance(to_local * (a - o.center - o.rotation * centre),
+                                                   to_local * (b - o.center - o.rotation * centre), half);
+  const double tolerance = 1e-6 * (1.0 + half.norm());
+  return apart - inflation() - tolerance;
 }
 
 double CollisionWorld::link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const {

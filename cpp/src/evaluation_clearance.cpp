@@ -119,13 +119,20 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
   for (const Interval& interval : intervals_) {
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
-    const bool sphere = obstacle.type == ObstacleType::Sphere;
+    const bool sphere = obstacle.type == ObstacleType::Sphere, mesh = obstacle.type == ObstacleType::Mesh;
     for (int p = 0; p < poses; ++p) {
       const double* arc = &arcs_[p * stride];
       if (arc[n] < interval.arc_lo || arc[0] > interval.arc_hi) continue;
       const Vec3* joint = &joints_[p * stride];
       int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
       for (; i < n && arc[i] <= interval.arc_hi; ++i) {
+        // A mesh link provably clear of the mesh's box and no nearer than the best so far cannot
+        // change the minimum (ties keep the earlier link): skip its exact distance. Links that
+        // may touch the box always get the exact one (penetration depths are not bounded so).
+        if (mesh) {
+          const double bound = world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
+          if (bound > 0.0 && bound >= found) continue;
+        }
         const double clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
                                         : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
         ++out->clearance_checks;

@@ -45,6 +45,9 @@ class CollisionWorld {
   /// envelope). Closed forms for spheres and capsules, exact convex minimisation for boxes and
   /// cylinders, FCL for meshes (unsigned distance when apart; EPA depth when overlapping).
   double link_clearance(const Vec3& a, const Vec3& b, int index) const;
+  /// A cheap lower bound of link_clearance for a mesh (the link axis's distance to the mesh's
+  /// bounding box, minus the inflation and a tolerance far above FCL's); -inf for other types.
+  double mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.

@@ -6,3 +6,4 @@ endfunction()
 
 snakeplan_add_benchmark(bench_evaluation bench_evaluation.cpp)
 snakeplan_add_benchmark(bench_tracker bench_tracker.cpp)
+snakeplan_add_benchmark(bench_threads bench_threads.cpp)

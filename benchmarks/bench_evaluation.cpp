@@ -12,6 +12,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/placement.hpp"
+#include "rib_mesh.hpp"
 
 using namespace snakeplan;
 
@@ -96,6 +97,16 @@ int main(int argc, char** argv) {
       place_arm(path, locate_point(path, path.stops[k]), arm.num_links, arm.link_length, joints.data(), arcs.data());
     sink += joints[0].x();
   }, per_batch, batches);
+  std::vector<PathLocation> tips;
+  for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
+  Points motion_joints(tips.size() * (arm.num_links + 1));
+  std::vector<double> motion_arcs(motion_joints.size());
+  std::vector<int> motion_segments(motion_joints.size());
+  const double t_motion = median_us([&] {
+    place_motion(path, tips.data(), static_cast<int>(tips.size()), arm.num_links, arm.link_length, motion_joints.data(),
+                 motion_arcs.data(), motion_segments.data());
+    sink += motion_joints[0].x();
+  }, per_batch, batches);
   const double t_empty = median_us([&] { sink += in_empty.evaluate(path).max_theta; }, per_batch, batches);
   const double t_path = median_us([&] { sink += evaluator.evaluate(path).max_theta; }, per_batch, batches);
   const double t_chain = median_us([&] { sink += evaluator.evaluate(chain).max_theta; }, per_batch, batches);
@@ -105,6 +116,7 @@ int main(int argc, char** argv) {
   std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
   std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
   std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
+  std::printf("%-58s %9.2f\n", "  of which core place_motion, 61 poses (what evaluate uses)", t_motion);
   std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
   std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
 
@@ -136,6 +148,20 @@ int main(int argc, char** argv) {
                   total == 42 ? "the paper's" : keep_out > 0 ? "paper + uniform, >= 8 cm off the path" : "paper + uniform (path collides)",
                   t, t / base_obstacles, r.clearance_checks, r.min_clearance);
     }
+  }
+
+  // The rib scene (issue 14): a plate with an opening as closed meshes; the path crosses the plate.
+  std::printf("\n%-10s %-36s %10s %12s %9s %10s\n", "triangles", "the rib plate (4 closed meshes)", "us/eval", "vs 42 sph.",
+              "checks", "clearance");
+  for (int k : {1, 10, 46}) {
+    const std::vector<Obstacle> rib = bench::rib_obstacles(k);
+    const CollisionWorld world = world_of(rib, 2.0);
+    PathEvaluator e(arm, world);
+    const int reps = k == 1 ? std::max(4, per_batch / 50) : 1;
+    const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, reps, k == 46 ? 1 : 3);
+    const PathEvaluation r = e.evaluate(chain);
+    std::printf("%-10zu %-36s %10.0f %11.0fx %9lld %10.4f\n", bench::triangle_count(rib), "x = 24..26, 16 x 16 cm opening", t,
+                t / base_obstacles, r.clearance_checks, r.min_clearance);
   }
 
   EvaluationOptions dense;

@@ -4,6 +4,7 @@ add_library(snakeplan
   src/bezier.cpp
   src/guide_path.cpp
   src/placement.cpp
+  src/placement_motion.cpp
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp
@@ -15,8 +16,10 @@ add_library(snakeplan
   src/paper_obstacles.cpp
   src/distance.cpp
   src/collision_world.cpp
+  src/triangle_ray_tree.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp
+  src/evaluation_split.cpp
   src/infeasibility_reason.cpp
   src/pso_options.cpp
   src/pso.cpp

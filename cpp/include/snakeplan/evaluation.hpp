@@ -8,6 +8,7 @@
 #include "snakeplan/chain_target.hpp"
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
+#include "snakeplan/placement.hpp"
 #include "snakeplan/collision_world.hpp"
 
 namespace snakeplan {
@@ -63,6 +64,10 @@ struct PathEvaluation {
 /// Violation charged for a constraint met exactly with equality (theta == theta_max, clearance 0).
 constexpr double kBoundaryViolation = 1e-12;
 
+/// Sets feed_excess, feasible and violation from the measured fields (the last step of every
+/// evaluation).
+void finish_evaluation(const Manipulator& arm, PathEvaluation* out);
+
 /// A human-readable reason why an evaluation is not feasible (empty if it is); `substeps` is the
 /// evaluation's, to turn pose indices into time steps.
 std::string infeasibility_reason(const PathEvaluation& evaluation, const Manipulator& arm, int substeps = 1);
@@ -87,6 +92,14 @@ class PathEvaluator {
   /// O(poses * links * obstacles); the oracle for the pruned clearance in tests.
   PathEvaluation evaluate_brute_force(const GuidePath& path);
 
+  /// The evaluation restricted to poses [first_pose, end_pose) of the motion (clamped), with
+  /// pose indices of the whole motion; num_poses counts the range. Combining the ranges of a
+  /// partition (combine_ranges in evaluation_split.hpp) gives evaluate()'s result.
+  PathEvaluation evaluate_poses(const GuidePath& path, int first_pose, int end_pose);
+  /// |u - v|^2 of the worst joint of the last evaluation (-1 if it had no poses): the exact
+  /// quantity the largest angle is chosen by, to combine ranges as one pass would.
+  double last_worst_bend() const { return worst_bend_; }
+
   const Manipulator& manipulator() const { return arm_; }
   const CollisionWorld& world() const { return *world_; }
   const GuideOptions& guide_options() const { return guide_; }
@@ -102,7 +115,9 @@ class PathEvaluator {
   };
 
   PathEvaluation run(const GuidePath& path, bool brute_force);
-  bool place_poses(const GuidePath& path, PathEvaluation* out);
+  PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
+  int total_poses(const GuidePath& path) const;
+  bool place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out);
   void measure_angles_and_containment(const GuidePath& path, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
@@ -119,7 +134,10 @@ class PathEvaluator {
   GuidePath path_;
   Points joints_;
   std::vector<double> arcs_;
+  std::vector<int> segments_;     // polyline segment of each joint (pose-major, like joints_)
+  std::vector<PathLocation> tips_;
   double max_chord_deviation_ = 0.0;
+  double worst_bend_ = -1.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;
   std::vector<int> candidates_;
   std::vector<Interval> intervals_;

@@ -17,6 +17,7 @@
 #include "snakeplan/collision_world.hpp"
 #include "snakeplan/world.hpp"
 #include "snakeplan/evaluation.hpp"
+#include "snakeplan/evaluation_split.hpp"
 #include "snakeplan/pso.hpp"
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/planner_seeds.hpp"

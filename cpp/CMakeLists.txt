@@ -18,6 +18,8 @@ add_library(snakeplan
   src/pso.cpp
   src/affine_map.cpp
   src/planner_seeds.cpp
+  src/route_search.cpp
+  src/multi_start.cpp
   src/planner.cpp
   src/tracker.cpp
 )

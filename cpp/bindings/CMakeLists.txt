@@ -8,6 +8,7 @@ pybind11_add_module(_core MODULE
   bind_world.cpp
   bind_tracker.cpp
   bind_planner.cpp
+  bind_route.cpp
 )
 target_link_libraries(_core PRIVATE snakeplan::snakeplan)
 target_compile_definitions(_core PRIVATE SNAKEPLAN_VERSION="${PROJECT_VERSION}")

@@ -283,6 +283,7 @@ void bind_plan(py::module_& m) {
                     [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInits, v, "initializer"); },
                     "'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).")
       .def_readwrite("seeded_fraction", &PlannerOptions::seeded_fraction)
+      .def_readwrite("route_seeds", &PlannerOptions::route_seeds, "Seeds from the global route search (0 = none).")
       .def_readwrite("dense_substeps", &PlannerOptions::dense_substeps, "Poses per portion of the feasibility re-check.")
       .def_readwrite("search_margin", &PlannerOptions::search_margin, "Extra clearance demanded during the search.")
       .def_readwrite("refine_min_improvement", &PlannerOptions::refine_min_improvement,
@@ -290,6 +291,10 @@ void bind_plan(py::module_& m) {
       .def_readwrite("max_dense_per_iteration", &PlannerOptions::max_dense_per_iteration,
                      "Dense re-checks per iteration at most (0 = no limit).")
       .def_readwrite("period", &PlannerOptions::period, "Sample period tau of the motion.")
+      .def_readwrite("max_attempts", &PlannerOptions::max_attempts, "Swarm runs at most while infeasible (>= 1).")
+      .def_readwrite("gathered_fraction", &PlannerOptions::gathered_fraction, "Share of a later run gathered round a guess.")
+      .def_readwrite("gathered_spread", &PlannerOptions::gathered_spread, "Half-width of the gathering box / bound width.")
+      .def_readwrite("time_limit_s", &PlannerOptions::time_limit_s, "Wall-clock limit over all runs (s); 0 = none.")
       .def_property("swarm_size", [](const PlannerOptions& o) { return o.pso.swarm_size; },
                     [](PlannerOptions& o, int v) { o.pso.swarm_size = v; })
       .def_property("max_iterations", [](const PlannerOptions& o) { return o.pso.max_iterations; },
@@ -325,6 +330,9 @@ void bind_plan(py::module_& m) {
       .def_readonly("evaluations_to_first_feasible", &PlanResult::evaluations_to_first_feasible)
       .def_readonly("iterations", &PlanResult::iterations)
       .def_readonly("restarts", &PlanResult::restarts)
+      .def_readonly("attempts", &PlanResult::attempts, "Swarm runs made.")
+      .def_readonly("route_seeds", &PlanResult::route_seeds, "Routes found by the global route search.")
+      .def_readonly("time_limited", &PlanResult::time_limited, "The time limit cut the search short.")
       .def_readonly("time_to_first_feasible_s", &PlanResult::time_to_first_feasible_s, "-1 if never feasible.")
       .def_readonly("total_time_s", &PlanResult::total_time_s)
       .def_readonly("seed", &PlanResult::seed)

@@ -8,6 +8,7 @@ void bind_geometry(py::module_& m);
 void bind_world(py::module_& m);
 void bind_tracker(py::module_& m);
 void bind_planner(py::module_& m);
+void bind_route(py::module_& m);
 }  // namespace snakeplan::py_bind
 
 PYBIND11_MODULE(_core, m) {
@@ -17,4 +18,5 @@ PYBIND11_MODULE(_core, m) {
   snakeplan::py_bind::bind_world(m);
   snakeplan::py_bind::bind_tracker(m);
   snakeplan::py_bind::bind_planner(m);
+  snakeplan::py_bind::bind_route(m);
 }

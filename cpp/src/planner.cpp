@@ -1,9 +1,12 @@
 // The planner: swarm search on the stops, dense re-check of every would-be global best.
 #include "snakeplan/planner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 
+#include "snakeplan/multi_start.hpp"
+#include "snakeplan/route_search.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {
@@ -40,6 +43,8 @@ Outcome validate(const PlannerOptions& o) {
     return Outcome::error(Status::ErrorInvalidParameter, "initializer is not a known Initializer (got " + str(init) + ")");
   if (!(o.seeded_fraction >= 0.0 && o.seeded_fraction <= 1.0))
     return Outcome::error(Status::ErrorInvalidParameter, "seeded_fraction must be in [0, 1] (got " + str(o.seeded_fraction) + ")");
+  if (o.route_seeds < 0)
+    return Outcome::error(Status::ErrorInvalidParameter, "route_seeds must be >= 0 (got " + str(o.route_seeds) + ")");
   if (o.dense_substeps < 1)
     return Outcome::error(Status::ErrorInvalidParameter, "dense_substeps must be >= 1 (got " + str(o.dense_substeps) + ")");
   if (!std::isfinite(o.search_margin) || o.search_margin < 0.0)
@@ -50,6 +55,14 @@ Outcome validate(const PlannerOptions& o) {
   if (!std::isfinite(o.refine_min_improvement) || o.refine_min_improvement < 0.0)
     return Outcome::error(Status::ErrorInvalidParameter, "refine_min_improvement must be finite and >= 0 (got " +
                                                              str(o.refine_min_improvement) + ")");
+  if (o.max_attempts < 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "max_attempts must be >= 1 (got " + str(o.max_attempts) + ")");
+  if (!(o.gathered_fraction >= 0.0 && o.gathered_fraction <= 1.0))
+    return Outcome::error(Status::ErrorInvalidParameter, "gathered_fraction must be in [0, 1] (got " + str(o.gathered_fraction) + ")");
+  if (!(o.gathered_spread > 0.0 && o.gathered_spread <= 1.0))
+    return Outcome::error(Status::ErrorInvalidParameter, "gathered_spread must be in (0, 1] (got " + str(o.gathered_spread) + ")");
+  if (!std::isfinite(o.time_limit_s) || o.time_limit_s < 0.0)
+    return Outcome::error(Status::ErrorInvalidParameter, "time_limit_s must be finite and >= 0 (got " + str(o.time_limit_s) + ")");
   if (!std::isfinite(o.period) || o.period <= 0.0)
     return Outcome::error(Status::ErrorInvalidParameter, "period must be finite and > 0 (got " + str(o.period) + ")");
   return Outcome::success();
@@ -138,13 +151,77 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;
   const std::vector<std::vector<double>> arches = arch_guesses(map, world.tank(), guide.rail_direction, 15);
+  std::vector<std::vector<double>> guesses;  // for the later runs: route seeds, then arches
   if (options.initializer == Initializer::Arches) {
+    guesses = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds);
+    const int routes = static_cast<int>(guesses.size());
     const int seeded = static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size));
-    problem.initial_positions.assign(arches.begin(), arches.begin() + std::min<size_t>(seeded, arches.size()));
+    problem.initial_positions.assign(guesses.begin(), guesses.begin() + std::min(routes, seeded));
+    for (size_t g = 0; g < arches.size() && static_cast<int>(problem.initial_positions.size()) < seeded; ++g)
+      problem.initial_positions.push_back(arches[g]);
+    guesses.insert(guesses.end(), arches.begin(), arches.end());
   }
 
+  // Runs until one finds a feasible path, the attempts are spent, the caller stops or time is up.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  auto elapsed = [&start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  bool time_limited = false;
+  const PsoProgressCallback hook = [&](const PsoProgress& info) {
+    if (progress && !progress(info)) return false;
+    if (options.time_limit_s > 0.0 && elapsed() > options.time_limit_s) {
+      time_limited = true;
+      return false;
+    }
+    return true;
+  };
   PsoResult found;
-  if (Outcome ok = minimize_pso(problem, options.pso, progress, &found); !ok.ok()) return ok;
+  std::vector<Fitness> history;
+  long evaluations = 0, refinements = 0;
+  int attempts = 0, restarts = 0, iterations = 0;
+  double time_to_first_feasible = -1.0;
+  long evaluations_to_first_feasible = -1;
+  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
+    PsoOptions pso = options.pso;
+    pso.seed = attempt_seed(options.pso.seed, attempt);
+    if (attempt > 0) {
+      problem.initial_positions.clear();
+      if (!guesses.empty()) {
+        const int gathered = static_cast<int>(std::lround(options.gathered_fraction * pso.swarm_size));
+        problem.initial_positions = gathered_swarm(guesses[(attempt - 1) % guesses.size()], map.lower, map.upper,
+                                                   gathered, options.gathered_spread, options.pso.seed, attempt);
+      }
+    }
+    const double before = elapsed();
+    const long evaluations_before = evaluations + refinements;
+    PsoResult run;
+    if (Outcome ok = minimize_pso(problem, pso, hook, &run); !ok.ok()) return ok;
+    ++attempts;
+    evaluations += run.evaluations;
+    refinements += run.refinements;
+    restarts += run.restarts;
+    iterations += run.iterations;
+    for (const Fitness& f : run.history) history.push_back(history.empty() || better(f, history.back()) ? f : history.back());
+    if (run.found_feasible && time_to_first_feasible < 0.0) {
+      time_to_first_feasible = before + run.time_to_first_feasible_s;
+      evaluations_to_first_feasible = evaluations_before + run.evaluations_to_first_feasible;
+    }
+    const bool stopped = run.stop_reason == PsoStopReason::Requested;
+    if (attempt == 0 || better(run.best, found.best)) {
+      found = std::move(run);
+    } else {
+      found.stop_reason = run.stop_reason;
+    }
+    if (found.found_feasible || stopped) break;
+  }
+  found.history = std::move(history);
+  found.evaluations = evaluations;
+  found.refinements = refinements;
+  found.restarts = restarts;
+  found.iterations = iterations;
+  found.time_to_first_feasible_s = time_to_first_feasible;
+  found.evaluations_to_first_feasible = evaluations_to_first_feasible;
+  found.total_time_s = elapsed();
 
   PlanResult r;
   r.decision = found.best_position;
@@ -157,7 +234,12 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
     r.reason = "no motion: " + ok.message;
   }
   if (!r.feasible && found.stop_reason == PsoStopReason::Requested)
-    r.reason = "stopped by the caller before a feasible path was found; best attempt: " + r.reason;
+    r.reason = (time_limited ? "the time limit of " + str(options.time_limit_s) + " s ran out"
+                             : std::string("stopped by the caller")) +
+               " before a feasible path was found; best attempt: " + r.reason;
+  r.attempts = attempts;
+  r.route_seeds = options.initializer == Initializer::Arches ? static_cast<int>(guesses.size() - arches.size()) : 0;
+  r.time_limited = time_limited;
 
   if (!arches.empty()) {
     apply(map, arches.front().data(), &r.initial_chain);

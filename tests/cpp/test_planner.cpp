@@ -97,6 +97,48 @@ TEST(Planner, SameSeedSamePlanWithOneOrTwoThreads) {
   EXPECT_EQ(two.threads, 2);
 }
 
+TEST(Planner, RestartsFromGuessesAreBitIdenticalWithOneOrTwoThreads) {
+  // Blocked target: every run fails, so all the attempts run (gathered round the guesses).
+  PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  problem.obstacles.push_back(Obstacle::sphere(100, Vec3(50, 30, 0), 3.0));
+  PlannerOptions options;
+  options.pso.seed = 3;
+  options.pso.max_iterations = 15;
+  options.pso.stagnation_iterations = 5;
+  options.max_attempts = 3;
+  options.time_limit_s = 0.0;  // no wall clock in the result
+  PlanResult one, two;
+  options.pso.threads = 1;
+  ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
+  options.pso.threads = 2;
+  ASSERT_TRUE(plan(problem, options, nullptr, &two).ok());
+  EXPECT_FALSE(one.feasible);
+  EXPECT_EQ(one.attempts, 3);
+  EXPECT_EQ(two.attempts, 3);
+  EXPECT_FALSE(one.time_limited);
+  ASSERT_EQ(one.decision.size(), two.decision.size());
+  EXPECT_EQ(std::memcmp(one.decision.data(), two.decision.data(), one.decision.size() * sizeof(double)), 0);
+  EXPECT_EQ(one.history_objective, two.history_objective);
+  EXPECT_EQ(one.history_violation, two.history_violation);
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  // The history is the best so far over all runs: never worse from one entry to the next.
+  for (size_t i = 1; i < one.history_violation.size(); ++i) EXPECT_LE(one.history_violation[i], one.history_violation[i - 1]);
+}
+
+TEST(Planner, TimeLimitCutsTheSearchShortAndSaysSo) {
+  PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  problem.obstacles.push_back(Obstacle::sphere(100, Vec3(50, 30, 0), 3.0));
+  PlannerOptions options;
+  options.time_limit_s = 1e-6;
+  PlanResult r;
+  ASSERT_TRUE(plan(problem, options, nullptr, &r).ok());
+  EXPECT_FALSE(r.feasible);
+  EXPECT_TRUE(r.time_limited);
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_NE(r.reason.find("time limit"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("obstacle 100"), std::string::npos) << r.reason;
+}
+
 TEST(Planner, PaperCase52WithATwoSegmentC1Chain) {
   PlanProblem problem = paper_problem(Vec3(50, 40, 0));
   problem.map = two_segment_c1(problem.tank, Vec3(20, 15, 15), Vec3(50, 40, 0));

@@ -38,6 +38,10 @@ struct PlannerOptions {
   PsoOptions pso = default_planner_pso();
   Initializer initializer = Initializer::Arches;
   double seeded_fraction = 0.25;  ///< Share of the swarm seeded by Arches, in [0, 1].
+  /// Arches also seeds the swarm with up to this many routes from the global route search
+  /// (route_search.hpp), fitted to the map, before the arches; 0 = none. They count towards
+  /// seeded_fraction.
+  int route_seeds = 4;
   /// Poses per portion of the dense re-check (>= 1). A global best is feasible only if the
   /// motion sampled this densely is; the search evaluates only the stops, and re-checks (in
   /// parallel) the candidates that are feasible there and beat the global best.
@@ -51,6 +55,19 @@ struct PlannerOptions {
   /// Dense re-checks per iteration at most (the most promising candidates); 0 = no limit.
   int max_dense_per_iteration = 2;
   double period = 1.0;  ///< Sample period tau of the returned motion (> 0).
+
+  /// Swarm runs at most while no feasible path is found (>= 1; the deterministic budget, each
+  /// run with pso.max_iterations and pso.restarts). Run 0 is the plain planner; run a >= 1
+  /// starts from attempt_seed(seed, a) with `gathered_fraction` of the swarm gathered round one
+  /// guess (the route seeds first, then the arches, in turn) and the rest uniform.
+  int max_attempts = 6;
+  /// Share of a later run's swarm gathered round its guess, in [0, 1].
+  double gathered_fraction = 0.5;
+  /// Half-width of the gathering box per coordinate, as a fraction of the bounds' width, in (0, 1].
+  double gathered_spread = 0.08;
+  /// Wall-clock limit (s) over all runs; 0 = none. It only cuts a run short (the result then
+  /// says time_limited): the same seed and threads give the same result whenever no limit hits.
+  double time_limit_s = 5.0;
 };
 
 /// Checks every field (and the swarm options); the message names the first bad one.
@@ -78,6 +95,9 @@ struct PlanResult {
   long evaluations_to_first_feasible = -1;  ///< Search + dense evaluations; -1 if never.
   int iterations = 0;
   int restarts = 0;
+  int attempts = 0;             ///< Swarm runs made (see PlannerOptions::max_attempts).
+  int route_seeds = 0;          ///< Routes found by the global route search (seeds used).
+  bool time_limited = false;    ///< The wall-clock limit cut the search short.
   double time_to_first_feasible_s = -1.0;
   double total_time_s = 0.0;
   std::uint64_t seed = 0;

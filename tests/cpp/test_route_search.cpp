@@ -1,0 +1,98 @@
+// The global route search, checked step by step against brute-force geometry, and the route fit
+// against a closed form (a straight route is a degree-elevated line).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "expect_outcome.hpp"
+#include "snakeplan/route_search.hpp"
+
+namespace snakeplan {
+namespace {
+
+CollisionWorld paper_world() {
+  CollisionWorld world;
+  EXPECT_TRUE(CollisionWorld::build(Tank{}, paper_obstacles(), 2.0, 1.0, &world).ok());
+  return world;
+}
+
+double angle(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)); }
+
+TEST(RouteSearch, PaperRouteKeepsEveryStepClearInsideAndWithinTheTurnBudget) {
+  const CollisionWorld world = paper_world();
+  Manipulator arm;  // 12 x 9 cm, 30 deg
+  RouteSearchOptions options;
+  options.turn_fraction = 0.95;
+  options.clearance = 0.2;
+  const std::vector<Vec3> targets = {Vec3(20, 15, 15), Vec3(50, 40, 0)};
+  Route route;
+  ASSERT_TRUE(search_route(arm, world, targets, Vec3::UnitZ(), options, &route).ok());
+  ASSERT_TRUE(route.found);
+  ASSERT_EQ(route.target_index.size(), 2u);
+  EXPECT_EQ(route.points.front(), Vec3(0, 0, 0));
+  EXPECT_EQ(route.points[route.target_index[0]], targets[0]);
+  EXPECT_EQ(route.points.back(), targets[1]);
+  double length = 0.0;
+  Vec3 heading = Vec3::UnitZ();
+  double previous_corner = 0.0;
+  for (size_t i = 0; i + 1 < route.points.size(); ++i) {
+    const Vec3 a = route.points[i], b = route.points[i + 1];
+    const double step = (b - a).norm();
+    length += step;
+    EXPECT_LE(step, arm.link_length + 1e-9);  // half a link, or a landing step of up to a link
+    for (int o = 0; o < world.num_obstacles(); ++o)  // every obstacle, no broadphase
+      EXPECT_GE(world.link_clearance(a, b, o), options.clearance - 1e-9) << "step " << i << " obstacle " << o;
+    const ContainmentExcess e = world.containment_excess(a, b, Vec3::UnitZ());
+    EXPECT_EQ(e.workspace, 0.0);
+    EXPECT_EQ(e.entrance, 0.0);
+    const double corner = angle(heading, b - a);
+    EXPECT_LE(corner + previous_corner, options.turn_fraction * arm.theta_max + 1e-6) << "step " << i;
+    previous_corner = corner;
+    heading = b - a;
+  }
+  EXPECT_NEAR(route.length, length, 1e-9);
+  EXPECT_LE(length, arm.effective_feed_limit());
+}
+
+TEST(RouteSearch, TargetInsideAnEnvelopeGivesNoRouteAndNoError) {
+  CollisionWorld world;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, {Obstacle::sphere(7, Vec3(30, 0, 10), 3.0)}, 2.0, 1.0, &world).ok());
+  RouteSearchOptions options;
+  options.max_expansions = 300;
+  Route route;
+  ASSERT_TRUE(search_route(Manipulator{}, world, {Vec3(30, 0, 10)}, Vec3::UnitZ(), options, &route).ok());
+  EXPECT_FALSE(route.found);
+  EXPECT_TRUE(route.points.empty());
+  EXPECT_LE(route.expansions, 300);
+}
+
+TEST(RouteSearch, StraightRouteFitsTheEvenlySpacedLineExactly) {
+  const Vec3 target(20, 10, 25);
+  AffineMap map;
+  ASSERT_TRUE(single_target_map(Vec3::Zero(), target, Vec3(-60, -40, 0), Vec3(60, 40, 30), 4, false, Vec3::UnitZ(), &map).ok());
+  Route route;
+  route.found = true;
+  for (int i = 0; i <= 7; ++i) route.points.push_back(target * (i / 7.0));
+  route.target_index = {7};
+  double deviation = -1.0;
+  const std::vector<double> x = fit_route(map, route, &deviation);
+  EXPECT_LT(deviation, 1e-9);
+  BezierChain chain;
+  apply(map, x.data(), &chain);
+  for (int i = 0; i <= 4; ++i) EXPECT_LT((chain.segments[0].control_points[i] - target * (i / 4.0)).norm(), 1e-9) << i;
+}
+
+TEST(RouteSearch, BadOptionsNameTheField) {
+  RouteSearchOptions o;
+  o.turn_fraction = 0.0;
+  test_support::expect_error(validate(o), Status::ErrorInvalidParameter, "turn_fraction");
+  o = RouteSearchOptions{};
+  o.heuristic_weight = 0.5;
+  test_support::expect_error(validate(o), Status::ErrorInvalidParameter, "heuristic_weight");
+  o = RouteSearchOptions{};
+  o.max_expansions = 0;
+  test_support::expect_error(validate(o), Status::ErrorInvalidParameter, "max_expansions");
+}
+
+}  // namespace
+}  // namespace snakeplan

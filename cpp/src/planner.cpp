@@ -149,15 +149,19 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   int attempts = 0, restarts = 0, iterations = 0;
   double time_to_first_feasible = -1.0;
   long evaluations_to_first_feasible = -1;
+  size_t next_guess = 0;
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     PsoOptions pso = options.pso;
     pso.seed = attempt_seed(options.pso.seed, attempt);
     if (attempt > 0) {
       problem.initial_positions.clear();
-      if (!guesses.empty()) {
+      // Odd runs explore round the next guess; even runs look closer round the best so far.
+      const bool closer = attempt % 2 == 0 && !found.best_position.empty();
+      if (closer || !guesses.empty()) {
         const int gathered = static_cast<int>(std::lround(options.gathered_fraction * pso.swarm_size));
-        problem.initial_positions = gathered_swarm(guesses[(attempt - 1) % guesses.size()], map.lower, map.upper,
-                                                   gathered, options.gathered_spread, options.pso.seed, attempt);
+        const std::vector<double>& centre = closer ? found.best_position : guesses[next_guess++ % guesses.size()];
+        problem.initial_positions = gathered_swarm(centre, map.lower, map.upper, gathered,
+                                                   (closer ? 0.5 : 1.0) * options.gathered_spread, options.pso.seed, attempt);
       }
     }
     const double before = elapsed();

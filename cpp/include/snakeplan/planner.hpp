@@ -62,7 +62,8 @@ struct PlannerOptions {
   /// Swarm runs at most while no feasible path is found (>= 1; the deterministic budget, each
   /// run with pso.max_iterations and pso.restarts). Run 0 is the plain planner; run a >= 1
   /// starts from attempt_seed(seed, a) with `gathered_fraction` of the swarm gathered round one
-  /// guess (the route seeds first, then the arches, in turn) and the rest uniform.
+  /// point and the rest uniform: odd runs round the next guess (the route seeds first, then
+  /// the arches, in turn), even runs round the best attempt so far at half the spread.
   int max_attempts = 6;
   /// Share of a later run's swarm gathered round its guess, in [0, 1].
   double gathered_fraction = 0.5;
@@ -70,7 +71,7 @@ struct PlannerOptions {
   double gathered_spread = 0.08;
   /// Wall-clock limit (s) over all runs; 0 = none. It only cuts a run short (the result then
   /// says time_limited): the same seed and threads give the same result whenever no limit hits.
-  double time_limit_s = 5.0;
+  double time_limit_s = 10.0;
 };
 
 /// Checks every field (and the swarm options); the message names the first bad one.

@@ -283,6 +283,9 @@ void bind_plan(py::module_& m) {
                              "threads, stop), the initialiser and the dense re-check.")
       .def(py::init<>())
       .def_readwrite("pso", &PlannerOptions::pso)
+      .def_property("objective", [](const PlannerOptions& o) { return name_of(kObjectiveNames, o.objective); },
+                    [](PlannerOptions& o, const std::string& v) { o.objective = from_name(kObjectiveNames, v, "objective"); },
+                    "'min-theta' (the paper) or 'max-clearance' (subject to theta < theta_max).")
       .def_property("initializer", [](const PlannerOptions& o) { return name_of(kInitializerNames, o.initializer); },
                     [](PlannerOptions& o, const std::string& v) { o.initializer = from_name(kInitializerNames, v, "initializer"); },
                     "'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).")

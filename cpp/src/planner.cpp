@@ -1,6 +1,7 @@
 // The planner: swarm search on the stops, dense re-check of every would-be global best.
 #include "snakeplan/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -12,8 +13,9 @@
 namespace snakeplan {
 namespace {
 
-Fitness to_fitness(const PathEvaluation& e) {
+Fitness to_fitness(const PathEvaluation& e, Objective objective) {
   if (e.status != Status::Ok) return Fitness{};
+  if (objective == Objective::MaxClearance) return Fitness{-std::min(e.min_clearance, 1e9), e.violation};  // +inf: no obstacles
   return Fitness{e.max_theta, e.violation};
 }
 
@@ -36,6 +38,8 @@ Outcome validate(const PlannerOptions& o) {
     return Outcome::error(Status::ErrorInvalidParameter, "initializer is not a known Initializer (got " + str(init) + ")");
   if (!(o.seeded_fraction >= 0.0 && o.seeded_fraction <= 1.0))
     return Outcome::error(Status::ErrorInvalidParameter, "seeded_fraction must be in [0, 1] (got " + str(o.seeded_fraction) + ")");
+  if (const int objective = static_cast<int>(o.objective); objective < 0 || objective > 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "objective is not a known Objective (got " + str(objective) + ")");
   if (o.route_seeds < 0)
     return Outcome::error(Status::ErrorInvalidParameter, "route_seeds must be >= 0 (got " + str(o.route_seeds) + ")");
   if (o.dense_substeps < 1)
@@ -110,11 +114,11 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   problem.upper = map.upper;
   problem.objective = [&](const double* x, int worker) {
     apply(map, x, &scratch[worker]);
-    return to_fitness(search[worker].evaluate(scratch[worker]));
+    return to_fitness(search[worker].evaluate(scratch[worker]), options.objective);
   };
   problem.refine = [&](const double* x, int worker) {
     apply(map, x, &scratch[worker]);
-    return to_fitness(dense[worker].evaluate(scratch[worker]));
+    return to_fitness(dense[worker].evaluate(scratch[worker]), options.objective);
   };
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;

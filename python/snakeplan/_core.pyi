@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'sample_curve', 'single_target_map']
+__all__: list[str] = ['AffineMap', 'ChainSpec', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'evaluate_path', 'fit_route', 'forward_kinematics', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -725,12 +725,36 @@ class PlannerOptions:
     def dense_substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def gathered_fraction(self) -> float:
+        """
+        Share of a later run gathered round a guess.
+        """
+    @gathered_fraction.setter
+    def gathered_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gathered_spread(self) -> float:
+        """
+        Half-width of the gathering box / bound width.
+        """
+    @gathered_spread.setter
+    def gathered_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def initializer(self) -> str:
         """
         'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).
         """
     @initializer.setter
     def initializer(self, arg1: str) -> None:
+        ...
+    @property
+    def max_attempts(self) -> int:
+        """
+        Swarm runs at most while infeasible (>= 1).
+        """
+    @max_attempts.setter
+    def max_attempts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_dense_per_iteration(self) -> int:
@@ -747,6 +771,14 @@ class PlannerOptions:
     def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def objective(self) -> str:
+        """
+        'min-theta' (the paper) or 'max-clearance' (subject to theta < theta_max).
+        """
+    @objective.setter
+    def objective(self, arg1: str) -> None:
+        ...
+    @property
     def period(self) -> float:
         """
         Sample period tau of the motion.
@@ -761,6 +793,14 @@ class PlannerOptions:
         """
     @refine_min_improvement.setter
     def refine_min_improvement(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def route_seeds(self) -> int:
+        """
+        Seeds from the global route search (0 = none).
+        """
+    @route_seeds.setter
+    def route_seeds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def search_margin(self) -> float:
@@ -804,12 +844,25 @@ class PlannerOptions:
     @threads.setter
     def threads(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+    @property
+    def time_limit_s(self) -> float:
+        """
+        Wall-clock limit over all runs (s); 0 = none.
+        """
+    @time_limit_s.setter
+    def time_limit_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class PlanResult:
     """
     A plan: best path, motion, dense metrics, history. Angles in radians.
     """
     def __repr__(self) -> str:
         ...
+    @property
+    def attempts(self) -> int:
+        """
+        Swarm runs made.
+        """
     @property
     def chain(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -874,6 +927,11 @@ class PlanResult:
     def restarts(self) -> int:
         ...
     @property
+    def route_seeds(self) -> int:
+        """
+        Routes found by the global route search.
+        """
+    @property
     def seed(self) -> int:
         ...
     @property
@@ -883,12 +941,82 @@ class PlanResult:
     def threads(self) -> int:
         ...
     @property
+    def time_limited(self) -> bool:
+        """
+        The time limit cut the search short.
+        """
+    @property
     def time_to_first_feasible_s(self) -> float:
         """
         -1 if never feasible.
         """
     @property
     def total_time_s(self) -> float:
+        ...
+class RouteSearchOptions:
+    """
+    Settings of the global route search.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def azimuths(self) -> int:
+        """
+        Directions tried round the heading.
+        """
+    @azimuths.setter
+    def azimuths(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance(self) -> float:
+        """
+        Clearance kept from the envelopes.
+        """
+    @clearance.setter
+    def clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heuristic_weight(self) -> float:
+        """
+        Weight of the distance to go (>= 1).
+        """
+    @heuristic_weight.setter
+    def heuristic_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_expansions(self) -> int:
+        """
+        Expansion budget.
+        """
+    @max_expansions.setter
+    def max_expansions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_fraction(self) -> float:
+        """
+        Largest turn per link length / theta_max.
+        """
+    @turn_fraction.setter
+    def turn_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Route:
+    """
+    A polyline from the entrance through every target.
+    """
+    @property
+    def expansions(self) -> int:
+        ...
+    @property
+    def found(self) -> bool:
+        ...
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def points(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def target_index(self) -> list[int]:
         ...
 def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -918,6 +1046,10 @@ def evaluate_path(segments: typing.Any, manipulator: Manipulator, world: Collisi
     """
     Runs the follow-the-leader motion of the path and measures J and every constraint (GIL released).
     """
+def fit_route(map: AffineMap, route: Route) -> tuple[list[float], float]:
+    """
+    (x, max_deviation): the decision vector following the route best.
+    """
 def forward_kinematics(base_s: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], phi_relative: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     Joint positions (n+1, 3) from (s, theta, phi).
@@ -942,9 +1074,17 @@ def plan(problem: PlanProblem, options: PlannerOptions = ..., progress: typing.A
     """
     Plans with the C++ swarm, GIL released. progress(PsoProgress) runs on the calling thread between iterations; returning False stops the search (the best so far is returned). Ctrl-C stops it and raises KeyboardInterrupt. An unreachable target returns feasible=False with a reason; bad input raises ValueError.
     """
+def route_guesses(arm: Manipulator, world: CollisionWorld, map: AffineMap, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], count: typing.SupportsInt | typing.SupportsIndex = 4) -> list[list[float]]:
+    """
+    Route seeds fitted to the map (decision vectors).
+    """
 def sample_curve(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], portions: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t') -> numpy.typing.NDArray[numpy.float64]:
     """
     Samples (portions + 1, 3), uniform in t or in arc length.
+    """
+def search_route(arm: Manipulator, world: CollisionWorld, targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], options: RouteSearchOptions = ...) -> Route:
+    """
+    Best-first search of one curvature-limited route.
     """
 def single_target_map(target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tank: Tank = ..., order: typing.SupportsInt | typing.SupportsIndex = 4, tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> AffineMap:
     """

@@ -12,13 +12,17 @@ PORTIONS_PER_SEGMENT = 60  # the engine's default portions per Bezier segment (P
 STOP_RULES = ("converged", "first-feasible")
 SAMPLINGS = ("uniform_t", "arc_length")
 INITIALIZERS = ("arches", "uniform")
+OBJECTIVES = ("min-theta", "max-clearance")
 
 
 @dataclass(frozen=True)
 class PlannerSettings:
     """``threads`` 0 = all cores; ``swarm_size`` / ``iterations`` None = the planner's tuned
     default; ``initializer`` "arches" or "uniform" (the paper); ``search_margin`` is extra
-    clearance demanded during the search only."""
+    clearance demanded during the search only; ``max_attempts`` swarm runs at most while no
+    feasible path is found (the deterministic budget); ``objective`` "min-theta" (the paper) or
+    "max-clearance" (the most distance to the envelopes subject to theta < theta_max), ``time_limit_s`` wall-clock seconds over
+    all runs (0 = none; it only cuts the search short, and the result says so)."""
 
     bezier_order: int = 4
     portions_per_segment: int = PORTIONS_PER_SEGMENT
@@ -32,6 +36,9 @@ class PlannerSettings:
     dense_substeps: int = int(_CORE.dense_substeps)
     initializer: str = str(_CORE.initializer)
     search_margin: float = float(_CORE.search_margin)
+    objective: str = OBJECTIVES[0]
+    max_attempts: int = int(_CORE.max_attempts)
+    time_limit_s: float = float(_CORE.time_limit_s)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

@@ -133,6 +133,9 @@ def core_options(s: Scenario) -> "_core.PlannerOptions":
     options.dense_substeps = p.dense_substeps
     options.initializer = p.initializer
     options.search_margin = float(p.search_margin)
+    options.max_attempts = p.max_attempts
+    options.objective = p.objective
+    options.time_limit_s = float(p.time_limit_s)
     options.period = s.manipulator.sample_period
     return options
 
@@ -233,7 +236,9 @@ def _result(s: Scenario, options, r) -> PlanResult:
     })
     optimizer = {"swarm_size": options.swarm_size, "iterations": options.max_iterations, "seed": int(r.seed),
                  "threads": int(r.threads), "stop": s.planner.stop, "initializer": options.initializer,
-                 "search_margin": options.search_margin,
+                 "search_margin": options.search_margin, "max_attempts": options.max_attempts, "objective": options.objective,
+                 "time_limit_s": options.time_limit_s, "attempts": r.attempts, "route_seeds": r.route_seeds,
+                 "time_limited": bool(r.time_limited),
                  "variant": options.pso.variant, "inertia": options.pso.inertia, "c1": options.pso.c1, "c2": options.pso.c2,
                  "iterations_run": r.iterations, "restarts": r.restarts, "stop_reason": r.stop_reason,
                  "bezier_order": s.planner.bezier_order,

@@ -89,3 +89,15 @@ def test_the_papers_multitarget_cases_are_feasible_as_built_in(name, theta_max):
     assert report.passed, (result.reason, report.failed)
     assert report.max_theta_deg <= theta_max
     assert result.feasible
+
+
+def test_max_clearance_buys_margin_and_reports_both_figures():
+    """Issue 12: the default optimum grazes an envelope (paper-5.1); max-clearance trades
+    bending for distance and stays within theta_max."""
+    theta_first = snakeplan.plan("paper-5.1", seed=1, threads=1)
+    margin_first = snakeplan.plan("paper-5.1", seed=1, threads=1, objective="max-clearance")
+    assert theta_first.feasible and margin_first.feasible
+    assert margin_first.metrics["min_clearance"] > theta_first.metrics["min_clearance"] + 0.5
+    assert theta_first.max_theta_deg <= margin_first.max_theta_deg < 30.0
+    assert margin_first.optimizer["objective"] == "max-clearance"
+    assert snakeplan.verify_plan(margin_first.to_dict()).passed

@@ -197,3 +197,38 @@ def test_overrides_are_validated():
         s.with_overrides(theta_max_deg=180.0)
     with pytest.raises(ScenarioError, match="planner.stop: must be one of"):
         s.with_overrides(stop="sometimes")
+
+
+@pytest.mark.parametrize("obstacle", [
+    'spheres = [{ id = 1, center = [4, 0, 1], radius = 1 }]',      # partly over the hole
+    'spheres = [{ id = 1, center = [0, 0, 6], radius = 1 }]',      # right above it, clear of the start
+    'boxes = [{ id = 1, center = [6, 0, 1], half_extents = [1, 5, 1] }]',  # beside it
+])
+def test_obstacles_beside_above_or_partly_over_the_hole_are_the_planners_to_judge(tmp_path, obstacle):
+    (tmp_path / "s.toml").write_text(_minimal(obstacle))
+    assert load_scenario(tmp_path / "s.toml").obstacles.items[0].id == 1
+
+
+def test_only_an_envelope_over_the_start_pose_is_refused(tmp_path):
+    # The envelope grows the sphere by d/2 + margin = 2.5: round (0, 0, 5) it reaches z = 0.5, clear of the tip.
+    (tmp_path / "s.toml").write_text(_minimal('spheres = [{ id = 3, center = [0, 0, 5.0], radius = 2 }]'))
+    assert load_scenario(tmp_path / "s.toml").obstacles.items[0].id == 3
+    (tmp_path / "s.toml").write_text(_minimal('spheres = [{ id = 3, center = [0, 0, 3.5], radius = 2 }]'))
+    with pytest.raises(ScenarioError, match=r"obstacles.spheres\[0\]: \(id 3\) overlaps the entrance: its envelope covers "
+                                            r"the arm's start pose .* within 1.5 of it"):
+        load_scenario(tmp_path / "s.toml")
+
+
+def test_a_sphere_beside_the_hole_listed_first_plans_and_verifies(tmp_path):
+    """Issue 12: the paper's case with a radius-2 sphere at (-7, 3, 1.5), 7.6 cm off the hole
+    axis, was refused as "overlaps the entrance"; it blocks nothing."""
+    from snakeplan.planning import plan
+    from snakeplan.verify import verify_plan
+
+    text = builtin_text("paper-5.1")
+    assert "spheres = [\n" in text
+    text = text.replace("spheres = [\n", "spheres = [\n  { id = 42, center = [-7, 3, 1.5], radius = 2.0 },\n", 1)
+    (tmp_path / "s.toml").write_text(text)
+    result = plan(tmp_path / "s.toml", seed=1, threads=1)
+    assert result.feasible, result.reason
+    assert verify_plan(result.to_dict()).passed

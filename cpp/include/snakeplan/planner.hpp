@@ -34,12 +34,23 @@ enum class Initializer : int {
 inline constexpr std::array<EnumName<Initializer>, 2> kInitializerNames = {
     {{Initializer::Arches, "arches"}, {Initializer::Uniform, "uniform"}}};
 
+/// What the swarm minimises, subject to every constraint (theta < theta_max, clearance > 0, ...).
+enum class Objective : int {
+  MinTheta = 0,      ///< The largest bending angle J (Eq. 12; the paper).
+  MaxClearance = 1,  ///< Minus the smallest clearance: the most distance to the envelopes.
+};
+inline constexpr std::array<EnumName<Objective>, 2> kObjectiveNames = {
+    {{Objective::MinTheta, "min-theta"}, {Objective::MaxClearance, "max-clearance"}}};
+
 /// The swarm settings the planner uses unless told otherwise (chosen by benchmarks/bench_planner.py).
 PsoOptions default_planner_pso();
 
 struct PlannerOptions {
   PsoOptions pso = default_planner_pso();
   Initializer initializer = Initializer::Arches;
+  /// MaxClearance maximises the smallest clearance instead of minimising theta (both are
+  /// reported either way); the search's J (history_objective) is then minus the clearance.
+  Objective objective = Objective::MinTheta;
   double seeded_fraction = 0.25;  ///< Share of the swarm seeded by Arches, in [0, 1].
   /// Arches also seeds the swarm with up to this many routes from the global route search
   /// (route_search.hpp), fitted to the map, before the arches; 0 = none. They count towards

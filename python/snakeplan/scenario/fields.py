@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Optional, Sequence
 
 from snakeplan.manipulator import Manipulator
-from snakeplan.planner_settings import INITIALIZERS, SAMPLINGS, STOP_RULES, PlannerSettings
+from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP_RULES, PlannerSettings
 from snakeplan.tank import Tank
 
 Problems = list[tuple[str, str]]
@@ -173,6 +173,9 @@ PLANNER = (
     Field("dense_substeps", "integer", _PLANNER.dense_substeps, low=1, high=10000),
     Field("initializer", "choice", _PLANNER.initializer, options=INITIALIZERS),
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),
+    Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),
+    Field("max_attempts", "integer", _PLANNER.max_attempts, low=1, high=100000),
+    Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative),
 )
 OVERRIDABLE = {**{f.name: ("manipulator", f) for f in MANIPULATOR}, **{f.name: ("planner", f) for f in PLANNER}}
 

@@ -1,5 +1,6 @@
 """Cross-field checks of a scenario whose fields each passed the field table: the tank box and
-its entrance, the targets inside the workspace, no obstacle over the entrance hole."""
+its entrance, the targets inside the workspace, no obstacle that blocks the arm's start or closes the
+entrance hole."""
 from __future__ import annotations
 
 from typing import Any, Mapping, Sequence
@@ -56,22 +57,29 @@ def check_targets(tank: Mapping[str, Any], points: Sequence[Sequence[float]]) ->
 
 
 def check_entrance_clear(tank: Mapping[str, Any], arm: Manipulator, obstacles: Obstacles) -> Problems:
+    """Refuses only obstacles that make every plan impossible: an envelope (obstacle grown by
+    d/2 + safety margin) that covers the arm's start pose (tip at the entrance, body on the
+    rail below it). The start pose holds the hole's centre, so an envelope that closes the hole
+    completely covers it too. Anything else near the hole (beside it, above it, partly over
+    it) is the planner's to judge; an infeasible result names the obstacle."""
     problems: Problems = []
-    entrance, hole = np.asarray(tank["entrance"]), 0.5 * tank["entrance_diameter"]
+    entrance, hole = np.asarray(tank["entrance"], dtype=float), 0.5 * tank["entrance_diameter"]
     envelope = 0.5 * arm.diameter + obstacles.safety_margin
-    disc = shapes.disc_samples(entrance, hole)
+    depth = np.linspace(0.0, arm.num_links * arm.link_length, max(2, int(np.ceil(4 * arm.num_links)) + 1))
+    rail = entrance[None, :] - depth[:, None] * np.array([0.0, 0.0, 1.0])  # the body at the start
     counters: dict[str, int] = {}
     for obstacle in obstacles.items:
         index = counters[obstacle.type] = counters.get(obstacle.type, -1) + 1
         as_dict = obstacle.to_dict()
         far = np.linalg.norm(np.asarray(obstacle.center) - entrance) - shapes.bounding_radius(as_dict) - hole
-        if far > envelope:
+        if far > envelope and np.asarray(obstacle.center)[2] >= entrance[2]:
             continue
-        gap = float(shapes.signed_distance(disc, as_dict).min())
-        if gap < envelope:
-            problems.append((f"obstacles.{group_of(obstacle.type)}[{index}]",
-                             f"(id {obstacle.id}) overlaps the entrance: it comes within {fmt(round(gap, 4))} of the entrance hole, "
-                             f"less than the arm radius plus the safety margin ({fmt(envelope)})"))
+        where = f"obstacles.{group_of(obstacle.type)}[{index}]"
+        start_gap = float(shapes.signed_distance(rail, as_dict).min())
+        if start_gap < envelope:
+            problems.append((where, f"(id {obstacle.id}) overlaps the entrance: its envelope covers the arm's start pose "
+                                    f"(tip at the entrance, body on the rail): it comes within {fmt(round(start_gap, 4))} "
+                                    f"of it, less than the arm radius plus the safety margin ({fmt(envelope)})"))
     return problems
 
 

@@ -236,7 +236,7 @@ def _result(s: Scenario, options, r) -> PlanResult:
     })
     optimizer = {"swarm_size": options.swarm_size, "iterations": options.max_iterations, "seed": int(r.seed),
                  "threads": int(r.threads), "stop": s.planner.stop, "initializer": options.initializer,
-                 "search_margin": options.search_margin, "max_attempts": options.max_attempts, "objective": options.objective,
+                 "search_margin": options.search_margin, "max_attempts": options.max_attempts, "objective": s.planner.objective,
                  "time_limit_s": options.time_limit_s, "attempts": r.attempts, "route_seeds": r.route_seeds,
                  "time_limited": bool(r.time_limited),
                  "variant": options.pso.variant, "inertia": options.pso.inertia, "c1": options.pso.c1, "c2": options.pso.c2,

@@ -40,7 +40,7 @@ enum class Objective : int {
   MaxClearance = 1,  ///< Minus the smallest clearance: the most distance to the envelopes.
 };
 inline constexpr std::array<EnumName<Objective>, 2> kObjectiveNames = {
-    {{Objective::MinTheta, "min-theta"}, {Objective::MaxClearance, "max-clearance"}}};
+    {{Objective::MinTheta, "min_theta"}, {Objective::MaxClearance, "max_clearance"}}};
 
 /// The swarm settings the planner uses unless told otherwise (chosen by benchmarks/bench_planner.py).
 PsoOptions default_planner_pso();

@@ -27,6 +27,8 @@ add_library(snakeplan
   src/chain_target.cpp
   src/target_chain_map.cpp
   src/planner_seeds.cpp
+  src/route_search.cpp
+  src/multi_start.cpp
   src/planner.cpp
   src/tracker.cpp
 )

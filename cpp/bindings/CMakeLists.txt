@@ -10,6 +10,7 @@ pybind11_add_module(_core MODULE
   bind_planner.cpp
   bind_motion.cpp
   bind_inspection.cpp
+  bind_route.cpp
 )
 target_link_libraries(_core PRIVATE snakeplan::snakeplan)
 target_compile_definitions(_core PRIVATE SNAKEPLAN_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ void bind_tracker(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_motion(py::module_& m);
 void bind_inspection(py::module_& m);
+void bind_route(py::module_& m);
 }  // namespace snakeplan::py_bind
 
 PYBIND11_MODULE(_core, m) {
@@ -47,4 +48,5 @@ PYBIND11_MODULE(_core, m) {
   snakeplan::py_bind::bind_planner(m);
   snakeplan::py_bind::bind_motion(m);
   snakeplan::py_bind::bind_inspection(m);  // after bind_planner: extends AffineMap
+  snakeplan::py_bind::bind_route(m);
 }

@@ -13,7 +13,7 @@ from typing import Any, Callable, Mapping, Optional, Sequence
 
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.manipulator import Manipulator
-from snakeplan.planner_settings import INITIALIZERS, SAMPLINGS, STOP_RULES, PlannerSettings
+from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP_RULES, PlannerSettings
 from snakeplan.tank import Tank
 
 Problems = list[tuple[str, str]]
@@ -178,6 +178,9 @@ PLANNER = (
     Field("dense_substeps", "integer", _PLANNER.dense_substeps, low=1, high=10000),
     Field("initializer", "choice", _PLANNER.initializer, options=INITIALIZERS),
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),
+    Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),
+    Field("max_attempts", "integer", _PLANNER.max_attempts, low=1, high=100000),
+    Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative),
 )
 def tolerance_deg(value: float) -> Optional[str]:
     return None if 0.0 <= value <= 90.0 else "must be in [0, 90] degrees"

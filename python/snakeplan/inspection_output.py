@@ -13,6 +13,7 @@ import numpy as np
 
 from snakeplan.export import Trajectory, trajectory, write_trajectory
 from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
+from snakeplan.plan_io import dumps_plan, write_plan
 
 
 def with_retraction(traj: Trajectory) -> Trajectory:
@@ -37,9 +38,10 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
     for i, insertion in enumerate(result.insertions, start=1):
         folder = out_dir / f"insertion-{i}"
         folder.mkdir(parents=True, exist_ok=True)
-        plan = json.loads(json.dumps(insertion.to_dict(), default=_plain))
+        plan_dict = insertion.to_dict()  # once: it times the motion
+        written.append(write_plan(plan_dict, folder / "plan.json"))
+        plan = json.loads(dumps_plan(plan_dict))  # the plan exactly as written
         plans.append(plan)
-        written.append(insertion.save(folder / "plan.json"))
         written.append(write_trajectory(with_retraction(trajectory(plan, period)), folder / f"trajectory.{fmt}", fmt))
     summary = result.summary()
     written.append(write_text_atomic(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))

@@ -8,8 +8,10 @@ insertion checked by the planner). Two target kinds:
   * ``points``: the same points without an approach (any number per insertion).
 
 Printed per case: targets reached, insertions, total feed (base travel in and out), total
-motion time (steps * period in and out; the fixed-portions timing model makes it depend on the
-number of targets only), planning time. The planner stops at the first feasible path here
+motion time (each insertion's time-optimal timing under the default actuator limits, in and
+out; "feed" in the objective column when an insertion could not be timed and the feed was
+compared instead), planning time, planner calls, the search, and for "best" which candidate won
+(the given order's split is always one). The planner stops at the first feasible path here
 (``--stop converged`` to change). Wall-clock times on a shared machine are noisy.
 
     python benchmarks/bench_inspection.py [--sizes 5 10 20] [--seed 1] [--budget 180]
@@ -64,7 +66,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     s = load_scenario("paper-5.1").with_overrides(threads=args.threads, stop=args.stop)
     header = f"{'kind':9} {'K':>3} {'order':6} {'reached':>8} {'insertions':>10} {'feed':>9} {'motion s':>9} " \
-             f"{'planning s':>10} {'plans':>6} {'search':>9}"
+             f"{'objective':>9} {'planning s':>10} {'plans':>6} {'search':>13} {'chosen':>6}"
     print(header)
     print("-" * len(header))
     for kind in ("approach", "points"):
@@ -72,10 +74,14 @@ def main(argv=None) -> int:
             targets = random_targets(k, np.random.default_rng(args.seed * 1000 + k), kind == "approach")
             for order in ("given", "best"):
                 r = plan_inspection(s, targets, order=order, time_budget_s=args.budget, split_given=True)
-                plans = len(r.failed) + len(r.groups)
+                plans = r.planner_calls
                 search = ("exact" if r.exact else "heuristic") + ("" if r.complete else "+cut")
+                time_s = r.total_motion_time_s
+                motion = f"{time_s:9.1f}" if time_s is not None else f"{'-':>9}"
+                objective = "time" if r.objective == "motion_time_s" else "feed"
                 print(f"{kind:9} {k:3d} {order:6} {r.reached:5d}/{k:<2d} {len(r.insertions):10d} {r.total_feed:9.1f} "
-                      f"{r.total_motion_time_s:9.0f} {r.planning_time_s:10.1f} {plans:6d} {search:>9}", flush=True)
+                      f"{motion} {objective:>9} {r.planning_time_s:10.1f} {plans:6d} {search:>13} "
+                      f"{r.chosen if order == 'best' else '':>6}", flush=True)
     return 0
 
 

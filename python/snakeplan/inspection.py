@@ -2,10 +2,13 @@
 one insertion, or grouped and ordered by the search (``order = "best"``) into as many
 insertions as needed, each checked by the planner.
 
-The cost the search minimises is the total feed (a lower bound of each insertion's tip path
-length; see ``inspection_order``). The motion time of the current timing model is
-``steps * period`` per insertion (fixed portions per segment), the same for every order of the
-same targets, so it is reported but cannot rank orders; retraction doubles both.
+The search ranks groupings by a lower bound (the polyline entrance -> tips of each insertion:
+a bound of its tip path, so of its feed and, over the feed speed limit, of its motion time;
+see ``inspection_order``) and asks the planner only about the insertions of the best-ranked
+one. With ``order = "best"`` the given order cut into insertions is always a candidate too, and
+the candidates are compared by (targets reached, then total motion time): the time-optimal
+timing of each planned insertion (``timing``, doubled for the time-mirrored retraction), or
+the total feed when an insertion could not be timed (``objective`` says which).
 """
 from __future__ import annotations
 
@@ -38,6 +41,8 @@ class InspectionResult:
     exact: bool
     complete: bool
     planning_time_s: float
+    chosen: str = ""  # order "best": "given" or "search", the candidate that won
+    planner_calls: int = 0  # insertions planned (each once) by both candidates
 
     @property
     def feasible(self) -> bool:
@@ -53,20 +58,39 @@ class InspectionResult:
         return 2.0 * sum(float(p.metrics["max_base_s"]) for p in self.insertions)
 
     @property
-    def total_motion_time_s(self) -> float:
-        """Insertion and retraction time over all insertions (steps * period each way)."""
-        return 2.0 * sum((len(p.stops) - 1) * p.period for p in self.insertions)
+    def total_motion_time_s(self) -> Optional[float]:
+        """Insertion and retraction time over all insertions (time-optimal timing, the way out
+        the mirror image of the way in); None if an insertion could not be timed."""
+        times = [motion_time_s(p) for p in self.insertions]
+        return None if any(t is None for t in times) else 2.0 * float(sum(times))  # type: ignore[arg-type]
+
+    @property
+    def objective(self) -> str:
+        """What ``cost`` measures: the timed motion time, or the feed where timing is missing."""
+        return "motion_time_s" if self.total_motion_time_s is not None else "feed"
+
+    def better_than(self, other: "InspectionResult") -> bool:
+        """More targets reached; with as many, less motion time (less feed when either has an
+        insertion without timing)."""
+        if self.reached != other.reached:
+            return self.reached > other.reached
+        mine, theirs = self.total_motion_time_s, other.total_motion_time_s
+        if mine is not None and theirs is not None:
+            return mine < theirs - 1e-9
+        return self.total_feed < other.total_feed - 1e-9
 
     def summary(self) -> dict[str, Any]:
         """The inspection.json dict."""
         return {"order": self.order, "exact": self.exact, "complete": self.complete,
                 "targets": [t.to_dict() for t in self.targets],
                 "insertions": [{"targets": list(g), "feasible": bool(p.feasible), "reason": p.reason,
-                                "max_theta_deg": p.max_theta_deg, "feed": float(p.metrics["max_base_s"])}
+                                "max_theta_deg": p.max_theta_deg, "feed": float(p.metrics["max_base_s"]),
+                                "motion_time_s": motion_time_s(p)}
                                for g, p in zip(self.groups, self.insertions)],
                 "unreachable": list(self.unreachable), "failed": [list(g) for g in self.failed],
                 "reached": self.reached, "total_feed": self.total_feed,
-                "total_motion_time_s": self.total_motion_time_s, "planning_time_s": self.planning_time_s}
+                "total_motion_time_s": self.total_motion_time_s, "objective": self.objective,
+                "chosen": self.chosen, "planner_calls": self.planner_calls, "planning_time_s": self.planning_time_s}
 
 
 def insertion_scenario(s: Scenario, targets: Sequence[InspectionTarget]) -> Scenario:
@@ -82,11 +106,18 @@ def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResu
     result = _result(sub, options, _core.plan(problem, options, None))
     result.extra["target_details"] = [t.to_dict() for t in targets]
     result.extra["approach_tangent_angles_deg"] = approach_angles_deg(result.segments, targets)
+    result.extra["motion_time_s"] = result.to_dict()["metrics"].get("motion_time_s") if result.feasible else None
     if not result.feasible:
         blocked = blocked_approaches(s, targets, problem)
         if blocked:
             result = replace(result, reason="; ".join(blocked) + "; " + result.reason)
     return result
+
+
+def motion_time_s(result: PlanResult) -> Optional[float]:
+    """The insertion's time-optimal motion time one way (None: not timed)."""
+    value = result.extra.get("motion_time_s")
+    return None if value is None else float(value)
 
 
 def blocked_approaches(s: Scenario, targets: Sequence[InspectionTarget], problem) -> list[str]:
@@ -139,8 +170,10 @@ def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str
                     time_budget_s: float = 600.0, exact_limit: int = 7, split_given: bool = False) -> InspectionResult:
     """Plans the targets: ``order="given"`` one insertion in the given order (as ``plan``; with
     ``split_given`` the given order cut into as many insertions as it needs, each checked);
-    ``"best"`` the grouping and order of least total feed whose insertions the planner finds
-    feasible, leaving out (and naming) targets no insertion reaches."""
+    ``"best"`` the better (``better_than``) of that split and the searched grouping and order,
+    all insertions planner-checked, leaving out (and naming) targets no insertion reaches.
+    Insertions are planned once and shared by both; the search starts with the split's
+    rejected insertions forbidden and spends what is left of ``time_budget_s``."""
     if order not in ORDERS:
         raise ValueError(f"order must be one of {', '.join(ORDERS)} (got {order!r})")
     targets = tuple(targets)
@@ -153,11 +186,23 @@ def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str
     plans: dict[Group, PlanResult] = {}
 
     def check(group: Group) -> bool:
-        plans[group] = plan_insertion(s, [targets[k] for k in group])
+        if group not in plans:  # every insertion is planned once, whichever search asks
+            plans[group] = plan_insertion(s, [targets[k] for k in group])
         return plans[group].feasible
 
-    found: CheckedOrder = checked_order(order_problem(s, targets), check, exact_limit, time_budget_s,
-                                        fixed_order=range(len(targets)) if order == "given" else None)
-    insertions = tuple(plans[g] for g in found.groups)
-    return InspectionResult(targets, insertions, found.groups, found.unreachable, found.failed, order, found.exact,
-                            found.complete, time.monotonic() - start)
+    problem = order_problem(s, targets)
+    given = checked_order(problem, check, exact_limit, time_budget_s, fixed_order=range(len(targets)))
+    best = _inspection_result(targets, plans, given, order, "given", start)
+    if order == "best":  # the given order's split is always a candidate: the search never does worse
+        left = time_budget_s - (time.monotonic() - start)
+        searched = checked_order(problem, check, exact_limit, max(left, 0.0), known=given.verdicts)
+        found = _inspection_result(targets, plans, searched, order, "search", start)
+        best = replace(found if found.better_than(best) else best, exact=searched.exact,
+                       complete=given.complete and searched.complete)
+    return replace(best, planning_time_s=time.monotonic() - start, planner_calls=len(plans))
+
+
+def _inspection_result(targets: tuple[InspectionTarget, ...], plans: dict[Group, PlanResult], found: CheckedOrder,
+                       order: str, chosen: str, start: float) -> InspectionResult:
+    return InspectionResult(targets, tuple(plans[g] for g in found.groups), found.groups, found.unreachable,
+                            found.failed, order, found.exact, found.complete, time.monotonic() - start, chosen)

@@ -9,7 +9,9 @@ insertions is the total feed the search minimises. An insertion is admissible wh
 * that lower bound is within the feed limit (so no admissible plan is ever pruned),
 * a *terminal* target (one whose approach runs into the tank's boundary, so a C1 path cannot go
   on from it) is only its last target, and
-* the planner has not already found that very insertion (targets and order) infeasible.
+* the planner has not already found that very insertion (targets and order), or one of its
+  prefixes, infeasible: the motion to a prefix's last target is the start of the longer
+  insertion's motion, so a rejected prefix rules out every extension without a planner call.
 
 Searches: ``exact_order`` tries every visiting order (for <= 7 targets) and splits each into
 insertions optimally (dynamic programming over the cut points), so it is exact over all ways
@@ -23,7 +25,7 @@ import itertools
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Optional, Sequence
+from typing import Callable, Iterable, Mapping, Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -46,6 +48,11 @@ class OrderProblem:
     @property
     def size(self) -> int:
         return len(self.tips)
+
+    def blocked(self, group: Sequence[int]) -> bool:
+        """``group`` or one of its prefixes was rejected by the planner."""
+        group = tuple(group)
+        return bool(self.forbidden) and any(group[:j] in self.forbidden for j in range(1, len(group) + 1))
 
     def with_forbidden(self, groups: Iterable[Group]) -> "OrderProblem":
         return OrderProblem(self.entrance, self.tips, self.terminal, self.feed_limit,
@@ -86,7 +93,7 @@ def terminal_targets(tips: ArrayLike, approaches: Sequence[Optional[ArrayLike]],
 def insertion_cost(problem: OrderProblem, group: Sequence[int]) -> float:
     """Polyline length entrance -> tips of ``group``; inf if the insertion is not admissible."""
     group = tuple(group)
-    if not group or group in problem.forbidden:
+    if not group or problem.blocked(group):
         return math.inf
     if any(problem.terminal[k] for k in group[:-1]):
         return math.inf
@@ -108,6 +115,14 @@ def best_split(problem: OrderProblem, order: Sequence[int]) -> tuple[float, tupl
     prefix = [0.0]  # prefix[j]: polyline length order[0] -> ... -> order[j]
     for j in range(1, k):
         prefix.append(prefix[-1] + float(np.linalg.norm(tips[order[j]] - tips[order[j - 1]])))
+    # order[i:j] is blocked (it or a prefix rejected) from j = first_blocked[i] on
+    first_blocked = [k + 1] * k
+    if problem.forbidden:
+        for i in range(k):
+            for j in range(i + 1, k + 1):
+                if order[i:j] in problem.forbidden:
+                    first_blocked[i] = j
+                    break
     best = [0.0] + [math.inf] * k
     cut = [0] * (k + 1)
     for j in range(1, k + 1):           # best[j]: order[:j] covered
@@ -117,7 +132,7 @@ def best_split(problem: OrderProblem, order: Sequence[int]) -> tuple[float, tupl
             length = from_entrance[i] + prefix[j - 1] - prefix[i]
             if length > problem.feed_limit:
                 break  # longer insertions ending at j only grow
-            if best[i] + length < best[j] and order[i:j] not in problem.forbidden:
+            if best[i] + length < best[j] and j < first_blocked[i]:
                 best[j] = best[i] + length
                 cut[j] = i
     if not math.isfinite(best[k]):
@@ -214,19 +229,23 @@ class CheckedOrder:
     exact: bool
     complete: bool
     rounds: int
+    verdicts: Mapping[Group, bool] = field(default_factory=dict)  # every insertion the planner judged
 
 
 def checked_order(problem: OrderProblem, check: Callable[[Group], bool], exact_limit: int = 7,
                   time_budget_s: float = 300.0, search_budget_s: float = 5.0,
                   clock: Callable[[], float] = time.monotonic,
-                  fixed_order: Optional[Sequence[int]] = None) -> CheckedOrder:
+                  fixed_order: Optional[Sequence[int]] = None,
+                  known: Optional[Mapping[Group, bool]] = None) -> CheckedOrder:
     """Searches a grouping, asks ``check`` (the planner) about each insertion it has not seen,
     forbids those that fail and searches again, until every insertion of the best grouping is
     feasible. A target that fails alone (or is too far even alone) is unreachable and left out.
     With ``fixed_order`` the visiting order is kept and only the cuts into insertions are
-    searched (the "given" order split into as many insertions as it needs)."""
+    searched (the "given" order split into as many insertions as it needs). ``known``: verdicts
+    of an earlier search (planned insertions are reused, rejected ones forbidden from the start)."""
     start = clock()
-    verdicts: dict[Group, bool] = {}
+    verdicts: dict[Group, bool] = dict(known or {})
+    problem = problem.with_forbidden(g for g, ok in verdicts.items() if not ok)
     targets = list(range(problem.size))
     unreachable = [k for k in targets if not math.isfinite(insertion_cost(problem, (k,)))]
     rounds = 0
@@ -267,5 +286,6 @@ def _checked(result: OrderResult, verdicts: dict[Group, bool], unreachable: list
     return CheckedOrder(groups=tuple(g for g in result.groups if verdicts.get(g, False)),
                         unreachable=tuple(sorted(unreachable)),
                         failed=tuple(g for g, ok in verdicts.items() if not ok),
+                        verdicts=dict(verdicts),
                         cost=result.cost if complete else math.nan, exact=result.exact, complete=complete,
                         rounds=rounds)

@@ -1,7 +1,8 @@
 """Writing an inspection result: one directory per insertion (``insertion-1/`` ...) holding its
 plan.json and its trajectory (insertion, then retraction along the same path back to the rest
 pose), and at the top ``inspection.json`` (the order, the groups, unreachable targets, totals)
-and ``inspection.png`` (every insertion drawn, targets numbered, approach arrows)."""
+``inspection.png`` (every insertion drawn, targets numbered, approach arrows) and ``report.html``
+(the totals, one row per insertion, the interactive 3D view of every insertion, the overview)."""
 from __future__ import annotations
 
 import dataclasses
@@ -47,8 +48,11 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
     written.append(write_text_atomic(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))
     if figure and plans:
         from snakeplan.report.inspection_figure import inspection_png
+        from snakeplan.report.inspection_page import inspection_page
 
-        written.append(write_bytes_atomic(out_dir / "inspection.png", inspection_png(summary, plans)))
+        png = inspection_png(summary, plans)
+        written.append(write_bytes_atomic(out_dir / "inspection.png", png))
+        written.append(write_text_atomic(out_dir / "report.html", inspection_page(summary, plans, png)))
     return written
 
 

@@ -113,6 +113,9 @@ class PlanView:
     best_objective_deg: np.ndarray
     violation: np.ndarray
     timing: Optional[dict] = None  # plan.json's timing table (continuous commands, step times), if any
+    # per target, (inspected point ``at``, unit approach direction) from plan.json's
+    # target_details; None for a target without an approach (or a plan without details)
+    approaches: tuple[Optional[tuple[np.ndarray, np.ndarray]], ...] = ()
 
     @property
     def num_steps(self) -> int:
@@ -204,9 +207,28 @@ def view_plan(plan: Mapping[str, Any]) -> PlanView:
         best_objective_deg=_array(_get(plan, "history.best_objective_deg", []), "history.best_objective_deg").ravel(),
         violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
         timing=dict(plan["timing"]) if isinstance(plan.get("timing"), Mapping) else None,
+        approaches=_approaches(_get(plan, "target_details", None)),
     )
     _check_consistency(view)
     return view
+
+
+def _approaches(details: Any) -> tuple[Optional[tuple[np.ndarray, np.ndarray]], ...]:
+    if not details:
+        return ()
+    out: list[Optional[tuple[np.ndarray, np.ndarray]]] = []
+    for k, detail in enumerate(details):
+        approach = detail.get("approach") if isinstance(detail, Mapping) else None
+        if approach is None:
+            out.append(None)
+            continue
+        at = _array(detail.get("at"), f"target_details[{k}].at", (3,), 1)
+        direction = _array(approach, f"target_details[{k}].approach", (3,), 1)
+        norm = float(np.linalg.norm(direction))
+        if not np.isfinite(norm) or norm == 0.0:
+            raise ValueError(f"plan: field 'target_details[{k}].approach' must be a finite non-zero vector")
+        out.append((at, direction / norm))
+    return tuple(out)
 
 
 def _check_consistency(view: PlanView) -> None:

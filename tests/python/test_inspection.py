@@ -146,7 +146,8 @@ def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):
         np.testing.assert_allclose(traj.theta_deg[-1], traj.theta_deg[0], atol=1e-12)
         np.testing.assert_allclose(np.diff(traj.time), np.diff(traj.time)[::-1], atol=1e-6)  # same speeds back
         assert traj.s[-1] == pytest.approx(0.0, abs=1e-12)
-    assert len(files) == 2 * len(best.insertions) + 2
+    assert len(files) == 2 * len(best.insertions) + 3
+    assert (tmp_path / "report.html").exists()
 
 
 def test_scenario_entries_order_and_validation_through_the_field_table(tmp_path):

@@ -122,3 +122,26 @@ def test_checked_order_replans_around_rejected_insertions_and_reports_unreachabl
     assert len(asked) == len(set(asked))  # no insertion asked twice
     assert all(check(g) for g in out.groups)
     assert (3,) in out.failed
+
+
+def test_a_rejected_prefix_rules_out_its_extensions_without_asking_again():
+    p = OrderProblem((0.0, 0.0, 0.0), ((10.0, 0.0, 5.0), (20.0, 0.0, 5.0), (30.0, 0.0, 5.0)), (False,) * 3, 1e9)
+    blocked = p.with_forbidden([(0, 1)])
+    assert blocked.blocked((0, 1, 2)) and blocked.blocked((0, 1)) and not blocked.blocked((1, 0, 2))
+    assert insertion_cost(blocked, (0, 1, 2)) == math.inf and math.isfinite(insertion_cost(blocked, (1, 2)))
+    cost, groups = best_split(blocked, (0, 1, 2))
+    assert groups == ((0,), (1, 2)) and cost == pytest.approx(insertion_cost(p, (0,)) + insertion_cost(p, (1, 2)))
+    asked = []
+
+    def check(group):  # 0 then 1 in one insertion fails, so must 0, 1, 2
+        asked.append(group)
+        return group[:2] != (0, 1)
+
+    first = checked_order(p, check, fixed_order=(0, 1, 2))
+    assert first.groups == ((0,), (1, 2)) and asked == [(0, 1, 2), (0,), (1, 2)]
+    # the verdicts are reused: a second search asks only about insertions not seen yet
+    asked.clear()
+    second = checked_order(p, check, known=first.verdicts)
+    assert not set(asked) & set(first.verdicts)
+    assert all(not (len(g) >= 2 and g[:2] == (0, 1)) for g in asked)
+    assert sorted(k for g in second.groups for k in g) == [0, 1, 2]

@@ -1,6 +1,6 @@
 """The interactive 3D view of report.html (plotly): the tank, the entrance hole, the obstacles
-and their envelopes, the guide path (and the initial one), the targets, and the arm with a
-time slider and a play button. Hovering a joint shows its index, its bending angle θ and the
+and their envelopes, the guide path (and the initial one), the targets numbered in visiting
+order with their approach arrows, and the arm with a time slider and a play button. Hovering a joint shows its index, its bending angle θ and the
 clearance of the link that starts there.
 
 The page stays offline: plotly.js is embedded gzip-compressed (base64) and unpacked by the
@@ -19,6 +19,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from snakeplan import figure_style as style
+from snakeplan.report.approach_arrows import ARROW_COLOR_HEX, ARROW_LABEL, ApproachArrow, arrow_length, arrows
 from snakeplan.report.critical_instants import CriticalInstant, arm_at, critical_instants
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.plan_view import PlanView
@@ -86,6 +87,11 @@ def _hole(view: PlanView) -> np.ndarray:
 
 
 def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
+    return world_traces(view, options) + _path_traces(view)
+
+
+def world_traces(view: PlanView, options: SceneOptions) -> list[dict]:
+    """The tank, the entrance hole, the obstacles and their envelopes."""
     traces = [_line_trace(_tank_edges(view), "tank", style.TANK_COLOR_HEX, 3),
               _line_trace(_hole(view), f"entrance hole (⌀ {view.entrance_diameter:g} {view.unit})",
                           style.HOLE_COLOR_HEX, 5)]
@@ -94,7 +100,7 @@ def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
         traces.append({"type": "scatter3d", "mode": "markers", "name": f"obstacle centres ({len(centres)})",
                        "x": _round(centres[:, 0]), "y": _round(centres[:, 1]), "z": _round(centres[:, 2]),
                        "marker": {"size": 2, "color": style.OBSTACLE_COLOR_HEX}, "hoverinfo": "name"})
-        return traces + _path_traces(view)
+        return traces
     resolution = min(options.resolution, mesh_resolution(len(view.obstacles)))
     bodies, shells, meshes = [], [], 0
     for obstacle in view.obstacles:
@@ -107,7 +113,7 @@ def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
         note = " (not drawn for meshes)" if meshes else ""
         traces.append(_mesh_trace(shells, f"envelope (+ {view.envelope_inflation:g} {view.unit}){note}",
                                   style.ENVELOPE_COLOR_HEX, 0.15))
-    return traces + _path_traces(view)
+    return traces
 
 
 def _path_traces(view: PlanView) -> list[dict]:
@@ -117,12 +123,39 @@ def _path_traces(view: PlanView) -> list[dict]:
                                   "dash"))
     traces.append(_line_trace(view.path_points, "guide path", style.PATH_COLOR_HEX, 4))
     if len(view.targets):
-        t = view.targets
-        traces.append({"type": "scatter3d", "mode": "markers", "name": "target", "x": _round(t[:, 0]),
-                       "y": _round(t[:, 1]), "z": _round(t[:, 2]),
-                       "marker": {"symbol": "diamond", "size": 7, "color": style.TARGET_COLOR_HEX},
-                       "text": [f"target {k + 1}" for k in range(len(t))], "hoverinfo": "text"})
+        traces.append(target_trace(view.targets, [str(k + 1) for k in range(len(view.targets))], "target"))
+    traces += approach_traces(arrows(view.targets, view.approaches,
+                                     arrow_length(view.tank_min, view.tank_max, view.link_length)))
     return traces
+
+
+def target_trace(points: np.ndarray, numbers: Sequence[str], name: str) -> dict:
+    """Target markers labelled with their visiting number."""
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    return {"type": "scatter3d", "mode": "markers+text", "name": name, "x": _round(points[:, 0]),
+            "y": _round(points[:, 1]), "z": _round(points[:, 2]), "text": list(numbers),
+            "textposition": "top center", "textfont": {"size": 12, "color": "#000000"},
+            "marker": {"symbol": "diamond", "size": 7, "color": style.TARGET_COLOR_HEX},
+            "hovertext": [f"target {n}" for n in numbers], "hoverinfo": "text"}
+
+
+def approach_traces(found: Sequence[ApproachArrow]) -> list[dict]:
+    """A shaft per arrow (one line trace, NaN-separated) and a cone at each head."""
+    if not found:
+        return []
+    shafts = np.concatenate([[a.tail, a.head, [np.nan] * 3] for a in found])
+    line = _line_trace(shafts, ARROW_LABEL, ARROW_COLOR_HEX, 4)
+    line["legendgroup"] = "approach"
+    heads = np.array([a.head for a in found])
+    directions = np.array([a.direction for a in found])
+    size = float(np.linalg.norm(found[0].head - found[0].tail)) * 0.35
+    cone = {"type": "cone", "name": ARROW_LABEL, "legendgroup": "approach", "showlegend": False,
+            "x": _round(heads[:, 0]), "y": _round(heads[:, 1]), "z": _round(heads[:, 2]),
+            "u": _round(directions[:, 0]), "v": _round(directions[:, 1]), "w": _round(directions[:, 2]),
+            "anchor": "tip", "sizemode": "absolute", "sizeref": size, "showscale": False,
+            "colorscale": [[0, ARROW_COLOR_HEX], [1, ARROW_COLOR_HEX]],
+            "text": [f"approach to target {a.target + 1}" for a in found], "hoverinfo": "text"}
+    return [line, cone]
 
 
 def frame_times(view: PlanView, instants: Sequence[CriticalInstant], max_frames: int) -> np.ndarray:
@@ -187,20 +220,8 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
         steps.append({"label": f"{t:.1f} s" + (" ★" if mark else ""), "method": "animate",
                       "args": [[name], {"mode": "immediate", "frame": {"duration": 0, "redraw": True},
                                         "transition": {"duration": 0}}]})
-    lo, hi = view.tank_min, view.tank_max
-    size = np.maximum(hi - lo, 1e-9)
-    layout = {
-        "margin": {"l": 0, "r": 0, "t": 30, "b": 0}, "height": 720,
-        "title": {"text": f"{view.name}: drag to rotate, scroll to zoom, ★ on the slider = a critical instant",
-                  "font": {"size": 13}},
-        "legend": {"x": 0.0, "y": 1.0, "bgcolor": "rgba(255,255,255,0.8)"},
-        "scene": {"aspectmode": "manual",
-                  "aspectratio": {"x": 1.0, "y": float(size[1] / size[0]), "z": float(size[2] / size[0])},
-                  "xaxis": {"title": {"text": f"x [{view.unit}]"}, "range": [float(lo[0]), float(hi[0])]},
-                  "yaxis": {"title": {"text": f"y [{view.unit}]"}, "range": [float(lo[1]), float(hi[1])]},
-                  "zaxis": {"title": {"text": f"z [{view.unit}]"},
-                            "range": [float(lo[2] - 0.2 * size[2]), float(hi[2])]},
-                  "camera": {"eye": {"x": -0.8, "y": -1.1, "z": 0.65}, "center": {"x": 0, "y": 0, "z": -0.08}}},
+    layout = scene_layout(view, f"{view.name}: drag to rotate, scroll to zoom, ★ on the slider = a critical instant")
+    layout.update({
         "updatemenus": [{"type": "buttons", "showactive": False, "direction": "left", "x": 0.0, "y": 0.0,
                          "xanchor": "left", "yanchor": "top", "pad": {"t": 40, "r": 10}, "buttons": [
                              {"label": "▶ play", "method": "animate",
@@ -210,8 +231,26 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
                               "args": [[None], {"mode": "immediate", "frame": {"duration": 0, "redraw": False}}]}]}],
         "sliders": [{"active": start, "x": 0.16, "len": 0.84, "y": 0.0, "yanchor": "top", "pad": {"t": 30},
                      "currentvalue": {"prefix": "t = ", "visible": True}, "steps": steps}],
-    }
+    })
     return {"data": traces, "layout": layout, "frames": frames}
+
+
+def scene_layout(view: PlanView, title: str) -> dict:
+    """The 3D scene at equal scale over the tank (and the strip below its floor)."""
+    lo, hi = view.tank_min, view.tank_max
+    size = np.maximum(hi - lo, 1e-9)
+    return {
+        "margin": {"l": 0, "r": 0, "t": 30, "b": 0}, "height": 720,
+        "title": {"text": title, "font": {"size": 13}},
+        "legend": {"x": 0.0, "y": 1.0, "bgcolor": "rgba(255,255,255,0.8)"},
+        "scene": {"aspectmode": "manual",
+                  "aspectratio": {"x": 1.0, "y": float(size[1] / size[0]), "z": float(size[2] / size[0])},
+                  "xaxis": {"title": {"text": f"x [{view.unit}]"}, "range": [float(lo[0]), float(hi[0])]},
+                  "yaxis": {"title": {"text": f"y [{view.unit}]"}, "range": [float(lo[1]), float(hi[1])]},
+                  "zaxis": {"title": {"text": f"z [{view.unit}]"},
+                            "range": [float(lo[2] - 0.2 * size[2]), float(hi[2])]},
+                  "camera": {"eye": {"x": -0.8, "y": -1.1, "z": 0.65}, "center": {"x": 0, "y": 0, "z": -0.08}}},
+    }
 
 
 def _plotly_js_gzip_base64() -> str:
@@ -244,7 +283,12 @@ LOADER = """
 def scene_html(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]],
                options: SceneOptions = SceneOptions()) -> str:
     """The view as an HTML fragment: a div, the figure as JSON, plotly.js packed, the loader."""
-    figure = json.dumps(scene_figure_dict(view, raw_obstacles, options), separators=(",", ":"), allow_nan=False)
+    return figure_html(scene_figure_dict(view, raw_obstacles, options))
+
+
+def figure_html(figure_dict: Mapping[str, Any]) -> str:
+    """A plotly figure dict (data, layout, frames) as an offline HTML fragment."""
+    figure = json.dumps(figure_dict, separators=(",", ":"), allow_nan=False)
     figure = figure.replace("</", "<\\/")
     return (f'<p id="{DIV_ID}-status" class="provenance">loading the interactive view…</p>'
             f'<div id="{DIV_ID}" class="scene3d"></div>'

@@ -10,6 +10,7 @@ from matplotlib.patches import Circle, Rectangle
 
 from snakeplan.geometry import bezier_points
 from snakeplan import figure_style as style
+from snakeplan.report import approach_arrows
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.plan_view import PlanView
 from snakeplan.report.scene3d import SceneBox, clip_polyline, clip_segments, instant_color
@@ -119,6 +120,15 @@ def draw_projection(ax, view: PlanView, projection: Projection, box: SceneBox, i
     if len(view.targets):
         ax.plot(view.targets[:, i], view.targets[:, j], "*", ms=14, color=style.TARGET_COLOR, mec="k", mew=0.5,
                 zorder=6)
+        if len(view.targets) > 1:
+            for k, point in enumerate(view.targets):
+                ax.annotate(str(k + 1), (point[i], point[j]), textcoords="offset points", xytext=(5, 5), fontsize=8,
+                            zorder=7, gid="target-number")
+    for arrow in approach_arrows.arrows(view.targets, view.approaches,
+                                        approach_arrows.arrow_length(view.tank_min, view.tank_max, view.link_length)):
+        ax.annotate("", xy=(arrow.head[i], arrow.head[j]), xytext=(arrow.tail[i], arrow.tail[j]), zorder=7,
+                    arrowprops={"arrowstyle": "->", "color": approach_arrows.ARROW_COLOR, "lw": 1.2},
+                    gid="approach-arrow")
     ax.set_xlim(box.lower[i], box.upper[i])
     ax.set_ylim(box.lower[j], box.upper[j])
     ax.set_aspect("equal")

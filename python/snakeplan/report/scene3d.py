@@ -10,6 +10,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from snakeplan.geometry import bezier_points
 from snakeplan import figure_style as style
+from snakeplan.report import approach_arrows
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.plan_view import PlanView
 
@@ -118,10 +119,23 @@ def draw_obstacles(ax, view: PlanView, resolution: int = 12, envelopes: bool = T
 
 
 def draw_targets(ax, view: PlanView) -> None:
+    """The targets numbered in visiting order, and their approach arrows."""
     if len(view.targets):
         t = view.targets
         ax.scatter(t[:, 0], t[:, 1], t[:, 2], marker="*", s=180, color=style.TARGET_COLOR,
                    edgecolors="k", linewidths=0.5, depthshade=False, zorder=Z_MARK, label="target")
+        if len(t) > 1:
+            for k, point in enumerate(t):
+                ax.text(point[0], point[1], point[2], f" {k + 1}", fontsize=9, zorder=Z_MARK, gid="target-number")
+    found = approach_arrows.arrows(view.targets, view.approaches,
+                                   approach_arrows.arrow_length(view.tank_min, view.tank_max, view.link_length))
+    if found:
+        tails = np.array([a.tail for a in found])
+        shafts = np.array([a.head - a.tail for a in found])
+        quiver = ax.quiver(tails[:, 0], tails[:, 1], tails[:, 2], shafts[:, 0], shafts[:, 1], shafts[:, 2],
+                           color=approach_arrows.ARROW_COLOR, linewidths=1.4, arrow_length_ratio=0.3,
+                           label=approach_arrows.ARROW_LABEL, zorder=Z_MARK)
+        quiver.set_gid("approach-arrows")
 
 
 def curve_points(segments: list[np.ndarray]) -> np.ndarray:

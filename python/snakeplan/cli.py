@@ -189,7 +189,12 @@ def _plan_inspection(scenario, out_dir: Path, out: Console) -> None:
                   f"verify {'passed' if report.passed else 'FAILED'}")
     if result.unreachable:
         out.print(f"not reached by any insertion: targets {list(result.unreachable)}")
-    out.print(f"total feed {result.total_feed:.1f}, planning {result.planning_time_s:.1f} s; wrote {out_dir}")
+    time_s = result.total_motion_time_s
+    motion = (f"motion time {time_s:.1f} s (timed, in and out)" if time_s is not None
+              else "motion time unknown (an insertion has no timing: orders compared by feed)")
+    chosen = f", {result.chosen} order chosen" if result.chosen else ""
+    out.print(f"total feed {result.total_feed:.1f}, {motion}{chosen}, planning {result.planning_time_s:.1f} s; "
+              f"wrote {out_dir}")
     if not (passed and result.feasible):
         sys.exit(EXIT_FAILED)
 

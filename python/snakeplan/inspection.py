@@ -20,7 +20,8 @@ from typing import Any, Optional, Sequence
 import numpy as np
 
 from snakeplan import _core
-from snakeplan.inspection_order import CheckedOrder, Group, OrderProblem, checked_order, terminal_targets
+from snakeplan.inspection_order import (CheckedOrder, Group, OrderProblem, checked_order, merge_insertions,
+                                        terminal_targets)
 from snakeplan.inspection_targets import InspectionTarget
 from snakeplan.planning import PlanResult, _result, core_options, core_problem
 from snakeplan.scenario import Scenario
@@ -194,12 +195,26 @@ def plan_inspection(s: Scenario, targets: Sequence[InspectionTarget], order: str
     given = checked_order(problem, check, exact_limit, time_budget_s, fixed_order=range(len(targets)))
     best = _inspection_result(targets, plans, given, order, "given", start)
     if order == "best":  # the given order's split is always a candidate: the search never does worse
-        left = time_budget_s - (time.monotonic() - start)
-        searched = checked_order(problem, check, exact_limit, max(left, 0.0), known=given.verdicts)
+        left = max(time_budget_s - (time.monotonic() - start), 0.0)
+        # beyond the exact search, half of what is left; the rest improves the winner by merging
+        searched = checked_order(problem, check, exact_limit, left if len(targets) <= exact_limit else 0.5 * left,
+                                 known=given.verdicts)
         found = _inspection_result(targets, plans, searched, order, "search", start)
         best = replace(found if found.better_than(best) else best, exact=searched.exact,
                        complete=given.complete and searched.complete)
+        rejected = problem.with_forbidden(g for g, p in plans.items() if not p.feasible)
+        merged = merge_insertions(rejected, best.groups, check, lambda g: _cost(plans[g]),
+                                  lambda: time_budget_s - (time.monotonic() - start))
+        if set(merged) != set(best.groups):
+            best = replace(best, groups=merged, insertions=tuple(plans[g] for g in merged),
+                           failed=tuple(g for g, p in plans.items() if not p.feasible), chosen=best.chosen + "+merge")
     return replace(best, planning_time_s=time.monotonic() - start, planner_calls=len(plans))
+
+
+def _cost(result: PlanResult) -> float:
+    """An insertion's one-way motion time, or its feed when it has no timing."""
+    time_s = motion_time_s(result)
+    return time_s if time_s is not None else float(result.metrics["max_base_s"])
 
 
 def _inspection_result(targets: tuple[InspectionTarget, ...], plans: dict[Group, PlanResult], found: CheckedOrder,

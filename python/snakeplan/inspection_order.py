@@ -289,3 +289,36 @@ def _checked(result: OrderResult, verdicts: dict[Group, bool], unreachable: list
                         verdicts=dict(verdicts),
                         cost=result.cost if complete else math.nan, exact=result.exact, complete=complete,
                         rounds=rounds)
+
+
+def merge_insertions(problem: OrderProblem, groups: Sequence[Group], check: Callable[[Group], bool],
+                     cost: Callable[[Group], float], time_left: Callable[[], float]) -> tuple[Group, ...]:
+    """Improves a feasible grouping by merging two insertions into one (either one first), the
+    merge saving the most lower-bound feed tried first; a merge the planner accepts and whose
+    ``cost`` (motion time) is below the two it replaces is kept. Each step keeps the grouping
+    feasible, so whatever the budget leaves is an improvement of ``groups``."""
+    groups = list(groups)
+    tried: set[Group] = set()
+    while time_left() > 0.0:
+        best: Optional[tuple[float, int, int, Group]] = None
+        for i in range(len(groups)):
+            for j in range(len(groups)):
+                if i == j:
+                    continue
+                merged = groups[i] + groups[j]
+                if merged in tried:
+                    continue
+                saving = insertion_cost(problem, groups[i]) + insertion_cost(problem, groups[j]) \
+                    - insertion_cost(problem, merged)
+                if math.isfinite(saving) and saving > 1e-9 and (best is None or saving > best[0]):
+                    best = (saving, i, j, merged)
+        if best is None:
+            break
+        _, i, j, merged = best
+        tried.add(merged)
+        if not check(merged):
+            problem = problem.with_forbidden([merged])
+            continue
+        if cost(merged) < cost(groups[i]) + cost(groups[j]) - 1e-9:
+            groups = [g for k, g in enumerate(groups) if k not in (i, j)] + [merged]
+    return tuple(groups)

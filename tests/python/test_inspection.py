@@ -200,6 +200,8 @@ def test_cli_plans_best_order_into_one_directory_per_insertion(tmp_path):
     assert "insertion 2" in result.output and "verify passed" in result.output
     assert (out / "insertion-1" / "plan.json").exists() and (out / "insertion-2" / "trajectory.csv").exists()
     assert (out / "inspection.json").exists() and (out / "inspection.png").exists()
+    assert (out / "report.html").exists()
+    assert "motion time" in result.output and "(timed, in and out)" in result.output
 
 
 def test_coverage_with_normal_approach_plans_into_each_surface(tmp_path):

@@ -96,7 +96,7 @@ def test_best_reaches_at_least_what_the_given_order_does_on_the_benchmark_sets(p
     targets = random_targets(k, np.random.default_rng(1000 + k), False)
     given = plan_inspection(s, targets, order="given", split_given=True, time_budget_s=600.0)
     assert given.complete
-    best = plan_inspection(s, targets, order="best", time_budget_s=2.0 * given.planning_time_s + 10.0)
+    best = plan_inspection(s, targets, order="best", time_budget_s=1.5 * given.planning_time_s + 10.0)
     assert best.reached >= given.reached
     assert all(p.feasible for p in best.insertions)
     reached = sorted(t for g in best.groups for t in g)

@@ -145,3 +145,24 @@ def test_a_rejected_prefix_rules_out_its_extensions_without_asking_again():
     assert not set(asked) & set(first.verdicts)
     assert all(not (len(g) >= 2 and g[:2] == (0, 1)) for g in asked)
     assert sorted(k for g in second.groups for k in g) == [0, 1, 2]
+
+
+def test_merging_keeps_a_feasible_grouping_and_only_accepts_faster_merges():
+    from snakeplan.inspection_order import merge_insertions
+
+    p = OrderProblem((0.0, 0.0, 0.0), ((10.0, 0.0, 5.0), (20.0, 0.0, 5.0), (-30.0, 0.0, 5.0)), (False,) * 3, 1e9)
+    asked = []
+
+    def check(group):  # 2 cannot share an insertion
+        asked.append(group)
+        return 2 not in group or len(group) == 1
+
+    merged = merge_insertions(p, ((0,), (1,), (2,)), check, lambda g: insertion_cost(p, g), lambda: 1.0)
+    assert sorted(merged) == [(0, 1), (2,)]  # 0 then 1 saves the most; every merge with 2 is rejected
+    assert asked[0] == (0, 1) and len(asked) == len(set(asked))
+    assert all(check(g) for g in merged)
+    # a merge that is feasible but slower than the two it replaces is not kept
+    slow = merge_insertions(p, ((0,), (1,)), lambda g: True, lambda g: 10.0 * len(g) ** 2, lambda: 1.0)
+    assert sorted(slow) == [(0,), (1,)]
+    # no budget left: the grouping is returned as it is
+    assert merge_insertions(p, ((0,), (1,)), check, lambda g: insertion_cost(p, g), lambda: 0.0) == ((0,), (1,))

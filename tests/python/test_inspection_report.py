@@ -109,3 +109,23 @@ def test_inspection_report_page_holds_the_scene_the_totals_and_each_insertion(in
         assert f"insertion-{i}/plan.json" in page
     assert f"{result.reached} of 3" in page
     assert ("timed motion time" if summary["objective"] == "motion_time_s" else "no timing") in page
+
+
+def test_inspection_report_loads_in_a_browser_without_errors_and_plots_the_arrows(inspection):
+    import time
+
+    from headless_browser import Browser, find_chromium
+
+    chromium = find_chromium()
+    if chromium is None:
+        pytest.skip("no chromium on this machine")
+    out = inspection[3]
+    with Browser(chromium) as browser:
+        browser.open(out / "report.html")
+        browser.wait_for("document.getElementById('scene3d').dataset.ready === '1' || "
+                         "document.getElementById('scene3d-status').textContent.includes('could not')")
+        time.sleep(0.5)
+        assert browser.log.errors == []
+        assert browser.evaluate("document.getElementById('scene3d-status').textContent") == ""
+        types = browser.evaluate("JSON.stringify(document.getElementById('scene3d').data.map(t => t.type))")
+        assert "cone" in json.loads(types)

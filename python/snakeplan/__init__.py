@@ -28,6 +28,7 @@ from snakeplan.obstacle import Obstacle
 from snakeplan.tank import Tank
 from snakeplan.planning import PlanResult, Progress, plan, plan_from_segments
 from snakeplan.plan_io import read_plan, write_plan
+from snakeplan.plan_view import Plan, view_plan
 from snakeplan.scenario import Scenario, ScenarioError, builtin_names, load_scenario
 from snakeplan.verify import verify_plan
 from snakeplan.tracker import Tracker
@@ -71,6 +72,6 @@ __all__ = [
     "SweepResult",
     "coverage",
     "sweep",
-    "PlanResult", "Progress", "plan", "plan_from_segments", "read_plan", "write_plan",
+    "Plan", "PlanResult", "Progress", "plan", "plan_from_segments", "read_plan", "view_plan", "write_plan",
     "Scenario", "ScenarioError", "builtin_names", "load_scenario", "verify_plan",
 ]

@@ -13,6 +13,7 @@ from typing import Sequence
 import numpy as np
 
 from snakeplan.limits import MotionLimits
+from snakeplan.plan_view import Plan
 
 RAIL_FRAME = np.eye(3)  # the rail is the world z axis; its frame's x is the world x axis
 ACCEL_TOLERANCE = 0.05  # relative: second differences of step commands approximate the acceleration
@@ -89,12 +90,12 @@ def limits_table(limits: dict, module: str) -> Sequence[tuple[str, str, float, f
     return (("s", "feed", limits["feed_speed"], limits["feed_accel"]), ("first", *first), ("second", *second))
 
 
-def timed_command_checks(plan) -> list[tuple[str, bool, str]]:
-    """(name, passed, detail) checks of plan["timing"]: step times, FK of the commands back to
+def timed_command_checks(plan: Plan) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) checks of the plan's timing table: step times, FK of the commands back to
     the plan's joints (1e-9), roll continuity, rates (finite differences over the step times, which
     the mean-value theorem bounds by the largest rate) and accelerations (second differences,
     within ACCEL_TOLERANCE)."""
-    table = plan.get("timing")
+    table = plan.timing
     if not table:
         return [("timed commands", True, "no timing table in this plan (written before timing existed): not checked")]
     module = table["module"]
@@ -102,20 +103,16 @@ def timed_command_checks(plan) -> list[tuple[str, bool, str]]:
     time = np.asarray(table["time_s"], dtype=float)
     first = np.asarray(table[f"{first_name}_deg"], dtype=float)
     second = np.asarray(table[f"{second_name}_deg"], dtype=float)
-    motion, arm = plan["motion"], plan["manipulator"]
-    base_s = np.asarray(motion["base_s"], dtype=float)
-    joints = np.asarray(motion["joints"], dtype=float)
+    base_s, joints = plan.base_s, plan.joints
     checks: list[tuple[str, bool, str]] = []
 
     increasing = bool(time[0] == 0.0 and (np.diff(time) > 0).all())
     checks.append(("step times", increasing, f"{len(time)} steps from 0 to {time[-1]:.3f} s, strictly increasing"
                    if increasing else "step times must start at 0 and increase"))
 
-    n, l = int(arm["num_links"]), float(arm["link_length"])
-    points = np.asarray(plan["path"]["points"], dtype=float)
-    base_rest = points[int(plan["path"]["entrance_index"])] - n * l * np.array([0.0, 0.0, 1.0])
-    on_rail = base_s <= float(arm["feed_limit"]) + 1e-9
-    fk = forward_kinematics(module, base_s[on_rail], np.radians(first[on_rail]), np.radians(second[on_rail]), l, base_rest)
+    on_rail = base_s <= plan.feed_limit + 1e-9
+    fk = forward_kinematics(module, base_s[on_rail], np.radians(first[on_rail]), np.radians(second[on_rail]),
+                            plan.link_length, plan.base_rest)
     error = float(np.linalg.norm(fk - joints[on_rail], axis=-1).max()) if on_rail.any() else 0.0
     checks.append(("commands reproduce the joints", error <= 1e-9,
                    f"largest |FK(commands) - joint| = {error:.3g} over {int(on_rail.sum())} steps (tolerance 1e-9)"))

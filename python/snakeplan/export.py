@@ -22,6 +22,7 @@ import numpy as np
 
 from snakeplan import _core, timing
 from snakeplan.atomic_files import write_text_atomic
+from snakeplan.plan_view import Plan, view_plan
 from snakeplan.sizes import MAX_TRAJECTORY_ROWS, check_count
 
 FORMATS = ("csv", "json")
@@ -79,27 +80,24 @@ def sample_times(total: float, period: float) -> np.ndarray:
     return times if math.isclose(times[-1], total, rel_tol=0, abs_tol=1e-9) else np.append(times, total)
 
 
-def trajectory(plan: Mapping[str, Any], period: Optional[float] = None) -> Trajectory:
-    """The timed trajectory of a plan dict sampled every ``period`` seconds (default 10 ms)."""
+def trajectory(plan: Union[Plan, Mapping[str, Any]], period: Optional[float] = None) -> Trajectory:
+    """The timed trajectory of a plan (a ``Plan`` or a plan dict) sampled every ``period`` seconds (default 10 ms)."""
     period = DEFAULT_PERIOD if period is None else float(period)
     if not (math.isfinite(period) and period > 0):
         raise ValueError(f"period must be a finite number > 0, got {period}")
+    plan = view_plan(plan)
     timed = timing.timed_motion(plan)
     return trajectory_at(plan, timed, sample_times(timed.total_time, period), period)
 
 
-def trajectory_at(plan: Mapping[str, Any], timed: "_core.TimedMotion", times: np.ndarray, period: float) -> Trajectory:
+def trajectory_at(plan: Union[Plan, Mapping[str, Any]], timed: "_core.TimedMotion", times: np.ndarray, period: float) -> Trajectory:
     """The timed commands at the given times (and the tip from forward kinematics)."""
+    plan = view_plan(plan)
     sample = timed.sample(np.asarray(times, dtype=float))
-    arm = plan["manipulator"]
-    n, l = int(arm["num_links"]), float(arm["link_length"])
-    points = np.asarray(plan["path"]["points"], dtype=float)
-    base_rest = points[int(plan["path"]["entrance_index"])] - n * l * timing.RAIL
-    tip = np.array([_core.forward_kinematics_model(timed.module, s, f, q, l, base_rest, timing.RAIL)[-1]
+    tip = np.array([_core.forward_kinematics_model(timed.module, s, f, q, plan.link_length, plan.base_rest, timing.RAIL)[-1]
                     for s, f, q in zip(sample["base_s"], sample["first"], sample["second"])])
-    unit = str(plan.get("scenario", {}).get("units") or "cm")
     return Trajectory(period, sample["time"], sample["base_s"], sample["base_rate"], np.degrees(sample["second"]),
-                      np.degrees(sample["first"]), tip.reshape(-1, 3), timed.module, unit)
+                      np.degrees(sample["first"]), tip.reshape(-1, 3), timed.module, plan.unit)
 
 
 def trajectory_text(traj: Trajectory, fmt: str) -> str:

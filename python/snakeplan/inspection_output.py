@@ -14,6 +14,7 @@ import numpy as np
 from snakeplan.export import Trajectory, trajectory, write_trajectory
 from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
 from snakeplan.plan_io import dumps_plan, write_plan
+from snakeplan.plan_view import view_plan
 
 
 def with_retraction(traj: Trajectory) -> Trajectory:
@@ -40,7 +41,7 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
         folder.mkdir(parents=True, exist_ok=True)
         plan_dict = insertion.to_dict()  # once: it times the motion
         written.append(write_plan(plan_dict, folder / "plan.json"))
-        plan = json.loads(dumps_plan(plan_dict))  # the plan exactly as written
+        plan = view_plan(json.loads(dumps_plan(plan_dict)))  # the plan exactly as written
         plans.append(plan)
         written.append(write_trajectory(with_retraction(trajectory(plan, period)), folder / f"trajectory.{fmt}", fmt))
     summary = result.summary()

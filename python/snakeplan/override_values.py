@@ -1,27 +1,12 @@
 """Overrides (``--links``, ``plan(..., num_links=np.int64(12))``) before the field table checks
-them: numpy scalars taken as the Python numbers they hold, and the size cap that keeps the
-combination of links, portions and dense substeps from exhausting memory (each field alone is
+them (numpy scalars are taken as the Python numbers they hold by ``plain_values.plain``): the
+size cap that keeps the combination of links, portions and dense substeps from exhausting memory (each field alone is
 bounded by the table in ``scenario/fields.py``).
 """
 from __future__ import annotations
 
-from typing import Any
-
-import numpy as np
-
 # The work of one evaluation pass: stops x links must fit the engine's buffers.
 MAX_STOP_LINKS = 50_000_000
-
-
-def plain(value: Any) -> Any:
-    """numpy scalars as Python scalars; anything else unchanged."""
-    if isinstance(value, np.bool_):
-        return bool(value)
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.floating):
-        return float(value)
-    return value
 
 
 def size_errors(num_links: int, targets: int, portions: int, dense_substeps: int) -> list[tuple[str, str]]:

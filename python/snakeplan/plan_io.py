@@ -6,14 +6,12 @@ leaves the previous file intact.
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Any, Union
 
-import numpy as np
-
 from snakeplan.atomic_files import write_text_atomic
 from snakeplan.input_files import InputFileError, load_json, read_input_text
+from snakeplan.plain_values import json_ready
 from snakeplan.plan_view import view_plan
 
 FORMAT = "snakeplan.plan"
@@ -26,26 +24,8 @@ class PlanFileError(ValueError):
     """A plan.json that cannot be read; the message names the file, the field and the problem."""
 
 
-def _plain(value: Any) -> Any:
-    """JSON-ready copy: numpy arrays to lists, non-finite floats to None."""
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _plain(value.tolist())
-    if isinstance(value, (np.bool_, bool)):
-        return bool(value)
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        value = float(value)
-        return value if math.isfinite(value) else None
-    return value
-
-
 def dumps_plan(plan: dict[str, Any]) -> str:
-    return json.dumps(_plain(plan), allow_nan=False, separators=(",", ":")) + "\n"
+    return json.dumps(json_ready(plan), allow_nan=False, separators=(",", ":")) + "\n"
 
 
 def write_plan(plan: dict[str, Any], path: PathLike) -> Path:

@@ -1,9 +1,10 @@
-"""A plan.json dict read into typed numpy arrays, with errors that name the missing or
-malformed field. Everything the figures need, and nothing they compute."""
+"""``Plan``: the one typed, read-only form of a plan (a plan.json dict, or ``PlanResult.to_dict()``)
+that verify, export, the report and the inspection figure read, with errors that name the
+missing or malformed field. ``plan_io`` writes and reads plan.json; this reads its fields."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Optional
+from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
@@ -80,7 +81,7 @@ def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:
 
 
 @dataclass(frozen=True)
-class PlanView:
+class Plan:
     name: str
     unit: str
     num_links: int
@@ -113,6 +114,26 @@ class PlanView:
     best_objective_deg: np.ndarray
     violation: np.ndarray
     timing: Optional[dict] = None  # plan.json's timing table (continuous commands, step times), if any
+    entrance_index: int = 0  # path.entrance_index: the path point at the entrance hole
+    module: str = "roll-bend"  # manipulator.module
+    bend_sign: str = "positive"  # manipulator.bend_sign
+    limits: Optional[dict] = None  # plan.json's limits (None: written before limits existed)
+    target_details: Optional[list] = None  # inspection targets: approach, tolerance, stand-off
+    source: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)  # the dict read
+
+    @property
+    def obstacle_records(self) -> list[Mapping[str, Any]]:
+        """The obstacles in the plan.json form (what ``shapes`` measures)."""
+        return list(self.source.get("obstacles") or [])
+
+    @property
+    def base_rest(self) -> np.ndarray:
+        """Where the base sits before the insertion: n l below the entrance, on the rail."""
+        return self.path_points[self.entrance_index] - self.num_links * self.link_length * np.array([0.0, 0.0, 1.0])
+
+    @property
+    def reason(self) -> str:
+        return str(self.metrics.get("reason") or "")
 
     @property
     def num_steps(self) -> int:
@@ -148,9 +169,11 @@ def _segments(raw: Any, name: str) -> list[np.ndarray]:
     return [_array(seg, f"{name}[{k}]", (3,), 2) for k, seg in enumerate(raw)]
 
 
-def view_plan(plan: Mapping[str, Any]) -> PlanView:
-    """Checks shapes against each other (joints vs num_links, theta vs joints) so a figure
+def view_plan(plan: Union[Plan, Mapping[str, Any]]) -> Plan:
+    """The typed plan of a plan dict (a ``Plan`` is returned as it is). Checks shapes against each other (joints vs num_links, theta vs joints) so a figure
     never silently shows a truncated or misaligned series."""
+    if isinstance(plan, Plan):
+        return plan
     num_links = _get(plan, "manipulator.num_links")
     if isinstance(num_links, bool) or not isinstance(num_links, int) or num_links < 1:
         raise ValueError(f"plan: field 'manipulator.num_links' must be an integer >= 1, got {num_links!r}")
@@ -171,7 +194,7 @@ def view_plan(plan: Mapping[str, Any]) -> PlanView:
         initial_theta = _array(initial_theta, "initial_motion.theta_deg", (num_links,), 2)
     initial_segments = _get(plan, "initial_segments", None)
     targets = _array(_get(plan, "targets", np.zeros((0, 3))), "targets").reshape(-1, 3)
-    view = PlanView(
+    view = Plan(
         name=str(_get(plan, "scenario.name", "unnamed")),
         unit=str(_get(plan, "scenario.units", None) or _get(plan, "scenario.unit", "cm")),
         num_links=num_links,
@@ -204,17 +227,28 @@ def view_plan(plan: Mapping[str, Any]) -> PlanView:
         best_objective_deg=_array(_get(plan, "history.best_objective_deg", []), "history.best_objective_deg").ravel(),
         violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
         timing=dict(plan["timing"]) if isinstance(plan.get("timing"), Mapping) else None,
+        entrance_index=int(_get(plan, "path.entrance_index", 0)),
+        module=str(_get(plan, "manipulator.module", "roll-bend")),
+        bend_sign=str(_get(plan, "manipulator.bend_sign", "positive")),
+        limits=dict(plan["limits"]) if isinstance(plan.get("limits"), Mapping) else None,
+        target_details=list(plan["target_details"]) if plan.get("target_details") else None,
+        source=plan,
     )
     _check_consistency(view)
     return view
 
 
-def _check_consistency(view: PlanView) -> None:
+PlanView = Plan  # the earlier name
+
+
+def _check_consistency(view: Plan) -> None:
     """What the shapes alone do not say: stops index the path, one segment per target, finite."""
     if len(view.path_points) < 2:
         raise ValueError(f"plan: field 'path.points' must have shape (k >= 2, 3), got {view.path_points.shape}")
     if len(view.stops) != view.num_steps or np.any((view.stops < 0) | (view.stops >= len(view.path_points))):
         raise ValueError(f"plan: field 'path.stops' must hold one index into path.points per step ({view.num_steps})")
+    if not 0 <= view.entrance_index < len(view.path_points):
+        raise ValueError(f"plan: field 'path.entrance_index' must index path.points, got {view.entrance_index}")
     if len(view.targets) == 0 or len(view.segments) != len(view.targets):
         raise ValueError("plan: field 'segments' must hold one (m + 1, 3) control-point array per target")
     for name, array in (("motion.joints", view.joints), ("motion.theta_deg", view.theta_deg), ("path.points", view.path_points)):

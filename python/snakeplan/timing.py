@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Any, Mapping, Optional
+from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
 from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+from snakeplan.plan_view import Plan, view_plan
 
 RAIL = np.array([0.0, 0.0, 1.0])
 
@@ -23,33 +24,28 @@ def angle_names(module: str) -> tuple[str, str]:
     return ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
 
 
-def motion_options(plan: Mapping[str, Any]) -> tuple[str, str, MotionLimits]:
-    """(module, bend_sign, limits) of a plan dict; plans written before these fields existed get
+def motion_options(plan: Union[Plan, Mapping[str, Any]]) -> tuple[str, str, MotionLimits]:
+    """(module, bend_sign, limits) of a plan; plans written before these fields existed get
     the defaults (roll-bend, positive, default limits)."""
-    arm = plan["manipulator"]
-    module = str(arm.get("module", "roll-bend"))
-    bend_sign = str(arm.get("bend_sign", "positive"))
+    plan = view_plan(plan)
+    module, bend_sign = plan.module, plan.bend_sign
     if module not in MODULES:
         raise ValueError(f"manipulator.module: must be one of {', '.join(MODULES)}, got {module!r}")
     if bend_sign not in BEND_SIGNS:
         raise ValueError(f"manipulator.bend_sign: must be one of {', '.join(BEND_SIGNS)}, got {bend_sign!r}")
-    return module, bend_sign, MotionLimits.from_dict(plan.get("limits"))
+    return module, bend_sign, MotionLimits.from_dict(plan.limits)
 
 
-def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
+def timed_motion(plan: Union[Plan, Mapping[str, Any]], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
                  bend_sign: Optional[str] = None, substeps: int = 16) -> "_core.TimedMotion":
     """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
     module, bend sign and limits unless given)."""
+    plan = view_plan(plan)
     plan_module, plan_sign, plan_limits = motion_options(plan)
-    arm = plan["manipulator"]
-    n, l = int(arm["num_links"]), float(arm["link_length"])
-    points = np.asarray(plan["path"]["points"], dtype=float)
+    points = plan.path_points
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-    entrance = int(plan["path"]["entrance_index"])
-    tip_arc = arc[np.asarray(plan["path"]["stops"], dtype=int)] - arc[entrance]
-    joints = np.asarray(plan["motion"]["joints"], dtype=float)
-    base_rest = points[entrance] - n * l * RAIL
-    return _core.timed_motion(joints, tip_arc, np.asarray(plan["motion"]["base_s"], dtype=float), base_rest, RAIL, l,
+    tip_arc = arc[plan.stops] - arc[plan.entrance_index]
+    return _core.timed_motion(plan.joints, tip_arc, plan.base_s, plan.base_rest, RAIL, plan.link_length,
                               module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core(),
                               substeps)
 

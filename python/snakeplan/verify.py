@@ -14,12 +14,13 @@ arrival and the stand-off (``verify_approach``).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any, Mapping, Union
 
 import numpy as np
 
 from snakeplan import command_checks, replay, shapes
 from snakeplan.plan_values import check_plan_values
+from snakeplan.plan_view import Plan, view_plan
 from snakeplan.polyline_distance import distance_to_polyline
 from snakeplan.sizes import MAX_JOINT_POSITIONS, check_count
 from snakeplan.verify_approach import approach_checks
@@ -52,32 +53,27 @@ class VerifyReport:
         return [c for c in self.checks if not c.passed]
 
 
-def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyReport:
-    """All checks of a plan dict (as read by ``plan_io.read_plan``). Raises ``PlanValueError``
-    (a ValueError naming the field) for a plan that is not well formed, and ``SizeError`` if
-    ``substeps`` asks for a replay that cannot fit."""
-    if len(plan["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate
-        reason = plan.get("metrics", {}).get("reason") or "the plan holds no motion"
+def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = None) -> VerifyReport:
+    """All checks of a plan (a ``Plan``, or a plan dict as read by ``plan_io.read_plan``). Raises
+    ``PlanValueError`` (a ValueError naming the field) for a plan that is not well formed, and
+    ``SizeError`` if ``substeps`` asks for a replay that cannot fit."""
+    data = plan.source if isinstance(plan, Plan) else plan
+    if len(data["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate (no Plan to build)
+        reason = data.get("metrics", {}).get("reason") or "the plan holds no motion"
         return VerifyReport((Check("motion", False, f"nothing to check: {reason}"),), substeps or 0, 0,
                             float("nan"), float("nan"))
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer))
                                  or substeps < 1):
         raise ValueError(f"substeps: must be an integer >= 1, got {substeps!r}")
-    check_plan_values(plan)
-    arm = plan["manipulator"]
-    n, l, d = int(arm["num_links"]), float(arm["link_length"]), float(arm["diameter"])
-    theta_max = float(arm["theta_max_deg"])
-    feed_limit = float(arm["feed_limit"]) if float(arm["feed_limit"]) > 0 else n * l
-    tank = plan["tank"]
-    points = np.asarray(plan["path"]["points"], dtype=float)
-    stops = np.asarray(plan["path"]["stops"], dtype=int)
-    entrance_index = int(plan["path"]["entrance_index"])
-    motion = plan["motion"]
-    joints = np.asarray(motion["joints"], dtype=float)
+    check_plan_values(data)
+    plan = view_plan(plan)
+    n, l, d = plan.num_links, plan.link_length, plan.diameter
+    theta_max, feed_limit = plan.theta_max_deg, plan.feed_limit
+    points, stops, joints = plan.path_points, plan.stops, plan.joints
     tol = 1e-6 * l
     checks: list[Check] = []
     arc = replay.cumulative_arc(points)
-    rest_base_arc = arc[entrance_index] - n * l
+    rest_base_arc = arc[plan.entrance_index] - n * l
 
     # --- the stored motion -------------------------------------------------------------
     lengths = np.linalg.norm(np.diff(joints, axis=1), axis=-1)
@@ -96,24 +92,24 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
         checks.append(Check("follow-the-leader placement", placement_error <= tol,
                             f"largest distance from the independent placement = {placement_error:.3g}"))
         base_s = bases - rest_base_arc
-        s_error = float(np.abs(base_s - np.asarray(motion["base_s"], dtype=float)).max())
+        s_error = float(np.abs(base_s - plan.base_s).max())
         checks.append(Check("base displacement", s_error <= tol, f"largest |s - replayed s| = {s_error:.3g}"))
     except ValueError as problem:
         checks.append(Check("follow-the-leader placement", False, str(problem)))
 
     theta, roll, azimuth = replay.joint_angles(joints, RAIL)
-    theta_error = float(np.abs(np.degrees(theta) - np.asarray(motion["theta_deg"], dtype=float)).max())
+    theta_error = float(np.abs(np.degrees(theta) - plan.theta_deg).max())
     checks.append(Check("theta matches the joints", theta_error <= 1e-6,
                         f"largest |stored theta - theta from the joints| = {theta_error:.3g} deg"))
 
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
     checks.extend(Check(*check) for check in command_checks.timed_command_checks(plan))
-    if plan.get("target_details"):
+    if plan.target_details:
         checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 
     # --- the dense replay ----------------------------------------------------------------
-    substeps = int(substeps) if substeps else max(10, int(plan.get("metrics", {}).get("dense_substeps") or 10))
+    substeps = int(substeps) if substeps else max(10, int(plan.metrics.get("dense_substeps") or 10))
     check_count("substeps", ((len(stops) - 1) * substeps + 1) * (n + 1), MAX_JOINT_POSITIONS,
                 "joint positions in the dense replay")
     tips = replay.tip_arcs(arc, stops, substeps)
@@ -130,15 +126,15 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
                         f"max theta {max_theta:.3f} deg vs theta_max {theta_max:g} deg (pose {worst[0]}, joint {worst[1]}; "
                         f"{len(dense)} poses, {substeps} per portion)"))
 
-    clearance, where = _clearance(dense, plan["obstacles"], 0.5 * d + float(plan["safety_margin"]), l)
+    clearance, where = _clearance(dense, plan.obstacle_records, 0.5 * d + plan.safety_margin, l)
     checks.append(Check("clearance", clearance >= 0.0,
                         f"min clearance {clearance:.4f} (link {where[1]} at pose {where[0]}, obstacle id {where[2]})"
                         if where else "no obstacles"))
 
-    workspace = _workspace_violation(dense, tank)
+    workspace = _workspace_violation(dense, plan)
     checks.append(Check("workspace", workspace <= 1e-9, f"largest distance outside the tank = {workspace:.3g}"))
 
-    entrance = _entrance_violation(dense, tank, d)
+    entrance = _entrance_violation(dense, plan)
     checks.append(Check("entrance crossing", entrance <= 1e-9,
                         f"largest distance outside the hole (radius - d/2) where a link crosses the floor = {entrance:.3g}"))
 
@@ -148,22 +144,21 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     return VerifyReport(tuple(checks), substeps, len(dense), max_theta, clearance)
 
 
-def _targets_check(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> Check:
+def _targets_check(plan: Plan, joints: np.ndarray, tol: float) -> Check:
     tips = joints[:, -1]
     step = 0
-    for k, target in enumerate(np.asarray(plan["targets"], dtype=float)):
+    for k, target in enumerate(plan.targets):
         gaps = np.linalg.norm(tips[step:] - target, axis=1)
         if len(gaps) == 0 or gaps.min() > tol:
             closest = float(gaps.min()) if len(gaps) else float("nan")
             return Check("targets reached", False, f"target {k} {target.tolist()} not reached in order (closest tip {closest:.4g} away)")
         step += int(np.argmin(gaps))
-    return Check("targets reached", True, f"the tip passes through all {len(plan['targets'])} targets in order")
+    return Check("targets reached", True, f"the tip passes through all {len(plan.targets)} targets in order")
 
 
-def _segments_check(plan: Mapping[str, Any], tol: float) -> Check:
-    segments = [np.asarray(s, dtype=float) for s in plan["segments"]]
-    start = np.asarray(plan["tank"]["entrance"], dtype=float)
-    for k, (segment, target) in enumerate(zip(segments, np.asarray(plan["targets"], dtype=float))):
+def _segments_check(plan: Plan, tol: float) -> Check:
+    segments, start = plan.segments, plan.entrance
+    for k, (segment, target) in enumerate(zip(segments, plan.targets)):
         if np.linalg.norm(segment[0] - start) > tol or np.linalg.norm(segment[-1] - target) > tol:
             return Check("segments chained", False, f"segment {k} does not run from {start.tolist()} to target {k}")
         if k > 0:
@@ -294,26 +289,24 @@ def _sampled_bound(a: np.ndarray, b: np.ndarray, index: np.ndarray, obstacle, pi
     return sampled.min(axis=1) - 0.5 * spacing
 
 
-def _workspace_violation(joints: np.ndarray, tank: Mapping[str, Any]) -> float:
+def _workspace_violation(joints: np.ndarray, plan: Plan) -> float:
     """Largest distance of a link point above the floor outside the tank box (shrunk by the
     wall clearance). The box is convex, so the joints above the floor and the floor crossings
     bound every link."""
-    low = np.asarray(tank["min"], dtype=float) + float(tank["wall_clearance"])
-    high = np.asarray(tank["max"], dtype=float) - float(tank["wall_clearance"])
-    floor = float(tank["min"][2])
+    low, high = plan.tank_min + plan.wall_clearance, plan.tank_max - plan.wall_clearance
+    floor = float(plan.tank_min[2])
     above = joints[joints[..., 2] >= floor]
     outside = np.maximum(np.maximum(low - above, above - high), 0.0)
     outside[:, 2] = np.maximum(above[:, 2] - high[2], 0.0)  # the floor itself is allowed
     return float(outside.max()) if len(above) else 0.0
 
 
-def _entrance_violation(joints: np.ndarray, tank: Mapping[str, Any], diameter: float) -> float:
+def _entrance_violation(joints: np.ndarray, plan: Plan) -> float:
     """Every link with one end below the floor and the other at or above it must cross the
     floor plane within (hole radius - d/2) of the hole's centre, and stay that close to the
     rail axis below the floor."""
-    floor = float(tank["min"][2])
-    center = np.asarray(tank["entrance"], dtype=float)
-    allowed = 0.5 * float(tank["entrance_diameter"]) - 0.5 * diameter
+    floor, center = float(plan.tank_min[2]), plan.entrance
+    allowed = 0.5 * plan.entrance_diameter - 0.5 * plan.diameter
     a, b = joints[:, :-1], joints[:, 1:]
     crossing = ((a[..., 2] < floor) & (b[..., 2] >= floor)) | ((b[..., 2] < floor) & (a[..., 2] >= floor))
     pa, pb = a[crossing], b[crossing]

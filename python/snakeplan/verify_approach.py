@@ -9,9 +9,10 @@ stand-off: |at - tip| = standoff, on the approach line.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping
 
 import numpy as np
+
+from snakeplan.plan_view import Plan
 
 DIRECTION_SLACK_DEG = 0.5
 
@@ -31,11 +32,10 @@ def arrival_directions(tips: np.ndarray, steps: list[int]) -> list[np.ndarray]:
     return out
 
 
-def approach_checks(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> list[tuple[str, bool, str]]:
+def approach_checks(plan: Plan, joints: np.ndarray, tol: float) -> list[tuple[str, bool, str]]:
     """(name, passed, detail) of the "approach directions" and "stand-off" checks."""
-    details = plan["target_details"]
+    details, targets = plan.target_details or [], plan.targets
     tips = joints[:, -1]
-    targets = np.asarray(plan["targets"], dtype=float)
     steps, step = [], 0
     for target in targets:  # the step at which the tip reaches each target, in order
         gaps = np.linalg.norm(tips[step:] - target, axis=1)

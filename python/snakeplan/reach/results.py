@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from snakeplan.plain_values import json_ready
 from snakeplan.reach.grid import TargetGrid
 
 COVERAGE_FORMAT = "snakeplan.coverage"
@@ -108,21 +109,9 @@ class CoverageResult:
         return pandas.DataFrame(self.table)
 
 
-def _json_value(value: Any) -> Any:
-    if isinstance(value, (np.floating, float)):
-        return float(value) if math.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    if isinstance(value, np.str_):
-        return str(value)
-    return value
-
-
 def table_records(table: np.ndarray) -> list[dict[str, Any]]:
     names = table.dtype.names or ()
-    return [{name: _json_value(row[name]) for name in names} for row in table]
+    return [{name: json_ready(row[name]) for name in names} for row in table]
 
 
 def table_csv(table: np.ndarray) -> str:

@@ -9,14 +9,17 @@ import numpy as np
 
 from snakeplan.figure_output import new_figure, png_bytes
 from snakeplan.figure_style import HOLE_COLOR, LIMIT_COLOR, TANK_COLOR
+from snakeplan.plan_view import Plan, view_plan
 
 VIEWS = ((0, 1, "top view (x, y)"), (0, 2, "side view (x, z)"))
 
 
-def inspection_png(summary: Mapping[str, Any], plans: Sequence[Mapping[str, Any]]) -> bytes:
-    """``summary``: the inspection.json dict; ``plans``: each insertion's plan.json dict, in order."""
+def inspection_png(summary: Mapping[str, Any], plans: Sequence[Plan | Mapping[str, Any]]) -> bytes:
+    """``summary``: the inspection.json dict; ``plans``: each insertion's plan (``Plan`` or
+    plan.json dict), in order."""
     figure = new_figure(11.0, 4.6)
-    tank = plans[0]["tank"] if plans else None
+    plans = [view_plan(plan) for plan in plans]
+    tank = plans[0] if plans else None
     targets = summary["targets"]
     colours = [f"C{i % 10}" for i in range(len(plans))]
     number = {}
@@ -28,12 +31,12 @@ def inspection_png(summary: Mapping[str, Any], plans: Sequence[Mapping[str, Any]
         axes.set_title(title, fontsize=10)
         axes.set_aspect("equal")
         if tank is not None:
-            lo, hi = np.asarray(tank["min"], dtype=float), np.asarray(tank["max"], dtype=float)
+            lo, hi = tank.tank_min, tank.tank_max
             axes.plot([lo[u], hi[u], hi[u], lo[u], lo[u]], [lo[v], lo[v], hi[v], hi[v], lo[v]], color=TANK_COLOR, lw=0.8)
-            entrance = np.asarray(tank["entrance"], dtype=float)
+            entrance = tank.entrance
             axes.plot(entrance[u], entrance[v], "o", color=HOLE_COLOR, ms=5)
         for i, (plan, colour) in enumerate(zip(plans, colours)):
-            points = np.asarray(plan["path"]["points"], dtype=float)[int(plan["path"]["entrance_index"]):]
+            points = plan.path_points[plan.entrance_index:]
             axes.plot(points[:, u], points[:, v], color=colour, lw=1.4, label=f"insertion {i + 1}")
         span = float(np.ptp(np.asarray([t["at"] for t in targets], dtype=float)[:, [u, v]])) if targets else 1.0
         arrow = 0.08 * max(span, 1.0)

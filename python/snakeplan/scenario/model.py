@@ -8,7 +8,8 @@ from snakeplan.limits import MotionLimits
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacle, Obstacles
 from snakeplan.planner_settings import PlannerSettings
-from snakeplan.override_values import plain, size_errors
+from snakeplan.override_values import size_errors
+from snakeplan.plain_values import plain
 from snakeplan.scenario.errors import ScenarioError
 from snakeplan.scenario.fields import read_overrides
 from snakeplan.tank import Tank

@@ -7,6 +7,7 @@ import base64
 import html
 from typing import Any, Mapping, Optional, Sequence
 
+from snakeplan.plan_view import Plan, view_plan
 from snakeplan.report.html_page import CSS
 from snakeplan.report.inspection_scene import inspection_figure_dict
 from snakeplan.report.interactive_scene import figure_html
@@ -16,9 +17,11 @@ def _number(value: Any, digits: int = 1, unit: str = "") -> str:
     return "–" if value is None else f"{float(value):.{digits}f}{unit}"
 
 
-def inspection_page(summary: Mapping[str, Any], plans: Sequence[Mapping[str, Any]], overview_png: Optional[bytes],
-                    interactive: bool = True) -> str:
-    name = str(plans[0]["scenario"]["name"]) if plans else "inspection"
+def inspection_page(summary: Mapping[str, Any], plans: Sequence[Plan | Mapping[str, Any]],
+                    overview_png: Optional[bytes], interactive: bool = True) -> str:
+    """``plans``: each insertion's plan (``Plan`` or plan.json dict), in order."""
+    plans = [view_plan(plan) for plan in plans]
+    name = plans[0].name if plans else "inspection"
     targets = len(summary["targets"])
     objective = "timed motion time" if summary.get("objective") == "motion_time_s" else "total feed (no timing)"
     totals = [("targets reached", f"{summary['reached']} of {targets}"), ("insertions", str(len(plans))),

@@ -8,7 +8,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from snakeplan.plan_view import view_plan
+from snakeplan.plan_view import Plan, view_plan
 from snakeplan.report.approach_arrows import arrow_length, arrows, summary_approaches
 from snakeplan.report.interactive_scene import (SceneOptions, _line_trace, _round, approach_traces, scene_layout,
                                                 target_trace, world_traces)
@@ -27,19 +27,21 @@ def visiting_numbers(summary: Mapping[str, Any]) -> dict[int, int]:
     return number
 
 
-def inspection_figure_dict(summary: Mapping[str, Any], plans: Sequence[Mapping[str, Any]],
+def inspection_figure_dict(summary: Mapping[str, Any], plans: Sequence[Plan | Mapping[str, Any]],
                            options: SceneOptions = SceneOptions()) -> dict:
-    """``summary``: the inspection.json dict; ``plans``: each insertion's plan.json dict, in order."""
-    view = view_plan(plans[0])
+    """``summary``: the inspection.json dict; ``plans``: each insertion's plan (``Plan`` or
+    plan.json dict), in order."""
+    plans = [view_plan(plan) for plan in plans]
+    view = plans[0]
     traces = world_traces(view, options)
     for i, (plan, insertion) in enumerate(zip(plans, summary["insertions"])):
         colour = INSERTION_COLORS[i % len(INSERTION_COLORS)]
-        path = np.asarray(plan["path"]["points"], dtype=float)
+        path = plan.path_points
         name = f"insertion {i + 1}: targets {', '.join(str(k) for k in insertion['targets'])}"
         line = _line_trace(path, name, colour, 5)
         line["legendgroup"] = f"insertion-{i + 1}"
         traces.append(line)
-        arm = np.asarray(plan["motion"]["joints"], dtype=float)[-1]
+        arm = plan.joints[-1]
         traces.append({"type": "scatter3d", "mode": "lines+markers", "name": f"arm at the end of insertion {i + 1}",
                        "legendgroup": f"insertion-{i + 1}", "showlegend": False,
                        "x": _round(arm[:, 0]), "y": _round(arm[:, 1]), "z": _round(arm[:, 2]),

@@ -9,17 +9,13 @@ engine alone).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))  # the numpy reference
-import reference_numpy as ref  # noqa: E402
-
-import snakeplan as sp  # noqa: E402
+import snakeplan as sp
+from _shared import reference_numpy as ref  # benchmarks/_shared: the numpy reference
 
 PATH = np.array([(0, 0, 0), (3, 5, 20), (25, 15, 30), (42, 26, 26), (50, 30, 0)], float)
 

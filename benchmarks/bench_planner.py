@@ -27,17 +27,13 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # read when the OpenMP runt
 
 import argparse  # noqa: E402
 import math  # noqa: E402
-import sys  # noqa: E402
 import time  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
-from pathlib import Path  # noqa: E402
 from typing import Callable, Optional  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))  # the numpy reference
-import reference_numpy as ref  # noqa: E402
-
+from _shared import reference_numpy as ref  # noqa: E402  (benchmarks/_shared: the numpy reference)
 from snakeplan import _core  # noqa: E402
 from snakeplan.chaining import chain_map  # noqa: E402
 from snakeplan.planner_core import planner_options, single_target_problem  # noqa: E402

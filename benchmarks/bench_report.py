@@ -5,13 +5,12 @@ as a ratio.
 
     python benchmarks/bench_report.py [plan.json] [--repeat N]
 
-Without a plan.json it uses the paper-5.1-like fixture of tests/python/report_fixtures.py.
+Without a plan.json it plans the built-in paper-5.1 scenario (seed 1) first.
 """
 from __future__ import annotations
 
 import argparse
 import json
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -65,10 +64,9 @@ def main() -> None:
     if args.plan:
         plan = json.loads(args.plan.read_text())
     else:
-        sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))
-        from report_fixtures import paper_51_plan
+        from snakeplan.planning import plan as make_plan
 
-        plan = paper_51_plan()
+        plan = make_plan("paper-5.1", seed=1).to_dict()
     view = read_plan(plan)
     print(f"plan: {view.name}, {view.num_steps} steps, {view.num_links} links, {len(view.obstacles)} obstacles")
     with tempfile.TemporaryDirectory() as tmp:

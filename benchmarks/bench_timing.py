@@ -11,15 +11,10 @@ engine's grid (the plan's steps split into --substeps). Prints one row per case.
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-
-from snakeplan import planning, timing  # noqa: E402
-from toppra_reference import toppra_time  # noqa: E402
+from _shared.toppra_reference import toppra_time
+from snakeplan import planning, timing
 
 
 def main() -> None:

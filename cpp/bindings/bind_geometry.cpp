@@ -14,7 +14,8 @@ void bind_geometry(py::module_& m) {
              return arm;
            }),
            py::arg("num_links") = 12, py::arg("link_length") = 9.0, py::arg("diameter") = 4.0,
-           py::arg("theta_max") = deg_to_rad(30.0), py::arg("feed_limit") = 0.0)
+           py::arg("theta_max") = deg_to_rad(30.0), py::arg("feed_limit") = 0.0,
+           "An arm of num_links links (feed_limit 0: n * l); raises SnakeplanError naming a bad field.")
       .def_readonly("num_links", &Manipulator::num_links)
       .def_readonly("link_length", &Manipulator::link_length)
       .def_readonly("diameter", &Manipulator::diameter)
@@ -56,7 +57,8 @@ void bind_geometry(py::module_& m) {
            }),
            py::arg("portions_per_segment") = defaults.portions_per_segment,
            py::arg("sampling") = name_of(kSamplingNames, defaults.sampling), py::arg("max_spacing") = defaults.max_spacing,
-           py::arg("rail_direction") = from_vec3(defaults.rail_direction))
+           py::arg("rail_direction") = from_vec3(defaults.rail_direction),
+           "Guide sampling options (defaults from the C++ GuideOptions).")
       .def_readwrite("portions_per_segment", &GuideOptions::portions_per_segment, "Tip stops per Bezier segment (paper: 60).")
       .def_property("sampling", [](const GuideOptions& o) { return name_of(kSamplingNames, o.sampling); },
                     [](GuideOptions& o, const std::string& v) { o.sampling = to_sampling(v); },
@@ -70,7 +72,8 @@ void bind_geometry(py::module_& m) {
         BezierCurve curve{to_points(control_points, "control_points")};
         raise_if_error(validate(curve));
         return bezier_arc_length(curve, t0, t1);
-      }, py::arg("control_points"), py::arg("t0") = 0.0, py::arg("t1") = 1.0);
+      }, py::arg("control_points"), py::arg("t0") = 0.0, py::arg("t1") = 1.0,
+      "Arc length of the Bezier curve between parameters t0 and t1.");
 
   m.def("sample_curve", [](const Array& control_points, int portions, const std::string& sampling) {
         BezierCurve curve{to_points(control_points, "control_points")};
@@ -124,7 +127,8 @@ void bind_geometry(py::module_& m) {
         Motion motion;
         raise_if_error(compute_motion(path, arm, period, &motion));
         return motion;
-      }, py::arg("path"), py::arg("manipulator"), py::arg("period") = 1.0);
+      }, py::arg("path"), py::arg("manipulator"), py::arg("period") = 1.0,
+      "Follow-the-leader motion of the arm along the guide path, one step per stop, `period` s apart.");
 
   m.def("place_arm", [](const GuidePath& path, double tip_arc, int num_links, double link_length) {
         if (num_links < 1) throw py::value_error("num_links must be >= 1");

@@ -20,7 +20,7 @@ void bind_inspection(py::module_& m) {
              return t;
            }),
            py::arg("at"), py::arg("approach") = from_vec3(Vec3::Zero()), py::arg("tolerance") = 0.0,
-           py::arg("standoff") = 0.0)
+           py::arg("standoff") = 0.0, "A target (validated: raises SnakeplanError naming a bad field).")
       .def_property_readonly("at", [](const ChainTarget& t) { return from_vec3(t.at); })
       .def_property_readonly("approach", [](const ChainTarget& t) { return from_vec3(t.approach); })
       .def_readonly("tolerance", &ChainTarget::tolerance)

@@ -64,7 +64,7 @@ py::dict sample(const TimedMotion& timed, const Array& times) {
 
 void bind_motion(py::module_& m) {
   py::class_<MotionLimits>(m, "MotionLimits", "Actuator limits (length/s, length/s^2, rad/s, rad/s^2).")
-      .def(py::init<>())
+      .def(py::init<>(), "The C++ defaults.")
       .def_readwrite("feed_speed", &MotionLimits::feed_speed)
       .def_readwrite("feed_accel", &MotionLimits::feed_accel)
       .def_readwrite("bend_rate", &MotionLimits::bend_rate)
@@ -130,7 +130,8 @@ void bind_motion(py::module_& m) {
                            to_vec3(base_rest, "base_rest"), to_vec3(rail_direction, "rail_direction"), joints.data());
         return from_points(joints);
       }, py::arg("module"), py::arg("base_s"), py::arg("first"), py::arg("second"), py::arg("link_length"),
-      py::arg("base_rest"), py::arg("rail_direction"));
+      py::arg("base_rest"), py::arg("rail_direction"),
+      "Joints (n+1, 3) of the commands `first`, `second` (rad) of a `module` model with the base at `base_s`.");
 }
 
 }  // namespace snakeplan::py_bind

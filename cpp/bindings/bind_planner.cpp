@@ -108,7 +108,7 @@ PsoResult run_test_function(const std::string& name, const std::vector<double>& 
 
 void bind_pso(py::module_& m) {
   py::class_<PsoOptions>(m, "PsoOptions", "Particle swarm settings (Eq. 13; paper: inertia 0.8, c1 = c2 = 2).")
-      .def(py::init<>())
+      .def(py::init<>(), "The C++ defaults.")
       .def_readwrite("swarm_size", &PsoOptions::swarm_size)
       .def_readwrite("max_iterations", &PsoOptions::max_iterations, "Iteration budget over all restarts.")
       .def_readwrite("max_evaluations", &PsoOptions::max_evaluations, "Evaluation budget; 0 = none.")
@@ -177,7 +177,8 @@ void bind_plan(py::module_& m) {
                         "Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A "
                         "are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).")
       .def(py::init(&make_map), py::arg("A"), py::arg("b"), py::arg("lower"), py::arg("upper"),
-           py::arg("num_segments") = 1, py::arg("order") = 4, py::arg("variable_names") = std::vector<std::string>{})
+           py::arg("num_segments") = 1, py::arg("order") = 4, py::arg("variable_names") = std::vector<std::string>{},
+           "A map from its matrices and bounds (checked: sizes agree, bounds ordered).")
       .def_readonly("A", &AffineMap::A)
       .def_readonly("b", &AffineMap::b)
       .def_property_readonly("lower", [](const AffineMap& a) { return doubles(a.lower); })
@@ -218,7 +219,8 @@ void bind_plan(py::module_& m) {
            }),
            py::arg("entrance"), py::arg("targets"), py::arg("order") = ChainSpec{}.order,
            py::arg("lower") = from_vec3(ChainSpec{}.lower), py::arg("upper") = from_vec3(ChainSpec{}.upper),
-           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),
+           "A chain from `entrance` through `targets` (k, 3).")
       .def_property_readonly("entrance", [](const ChainSpec& s) { return from_vec3(s.entrance); })
       .def_property_readonly("targets", [](const ChainSpec& s) { return from_points(s.targets); })
       .def_readonly("order", &ChainSpec::order)
@@ -269,7 +271,8 @@ void bind_plan(py::module_& m) {
              return p;
            }),
            py::arg("manipulator"), py::arg("tank"), py::arg("obstacles"), py::arg("map"),
-           py::arg("safety_margin") = PlanProblem{}.safety_margin, py::arg("guide") = GuideOptions{})
+           py::arg("safety_margin") = PlanProblem{}.safety_margin, py::arg("guide") = GuideOptions{},
+           "A planning task (validated: raises SnakeplanError naming a bad field).")
       .def_readonly("manipulator", &PlanProblem::manipulator)
       .def_readonly("tank", &PlanProblem::tank)
       .def_readonly("obstacles", &PlanProblem::obstacles)
@@ -281,7 +284,7 @@ void bind_plan(py::module_& m) {
   py::class_<PlannerOptions>(m, "PlannerOptions",
                              "Planner settings: the swarm (`pso`, or the shortcuts swarm_size, max_iterations, seed, "
                              "threads, stop), the initialiser and the dense re-check.")
-      .def(py::init<>())
+      .def(py::init<>(), "The C++ defaults.")
       .def_readwrite("pso", &PlannerOptions::pso)
       .def_property("objective", [](const PlannerOptions& o) { return name_of(kObjectiveNames, o.objective); },
                     [](PlannerOptions& o, const std::string& v) { o.objective = from_name(kObjectiveNames, v, "objective"); },
@@ -313,7 +316,7 @@ void bind_plan(py::module_& m) {
       .def_property("stop", [](const PlannerOptions& o) { return name_of(kStopRuleNames, o.pso.stop_rule); },
                     [](PlannerOptions& o, const std::string& v) { o.pso.stop_rule = from_name(kStopRuleNames, v, "stop"); },
                     "'converged' or 'first_feasible' ('first-feasible' accepted).")
-      .def("validate", [](const PlannerOptions& o) { raise_if_error(validate(o)); });
+      .def("validate", [](const PlannerOptions& o) { raise_if_error(validate(o)); }, "Raises ValueError naming a bad field.");
 
   py::class_<PlanResult>(m, "PlanResult", "A plan: best path, motion, dense metrics, history. Angles in radians.")
       .def_readonly("feasible", &PlanResult::feasible, "From the dense re-check.")

@@ -10,7 +10,7 @@ namespace snakeplan::py_bind {
 
 void bind_route(py::module_& m) {
   py::class_<RouteSearchOptions>(m, "RouteSearchOptions", "Settings of the global route search.")
-      .def(py::init<>())
+      .def(py::init<>(), "The C++ defaults.")
       .def_readwrite("turn_fraction", &RouteSearchOptions::turn_fraction, "Largest turn per link length / theta_max.")
       .def_readwrite("azimuths", &RouteSearchOptions::azimuths, "Directions tried round the heading.")
       .def_readwrite("clearance", &RouteSearchOptions::clearance, "Clearance kept from the envelopes.")

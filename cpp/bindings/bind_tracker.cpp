@@ -61,7 +61,8 @@ void bind_tracker(py::module_& m) {
                         "Real-time follow-the-leader tracker: each update() advances the tip by the feed.")
       .def(py::init<const py::object&, const Manipulator&, double, const GuideOptions&, int, int>(),
            py::arg("segments"), py::arg("manipulator"), py::arg("period"), py::arg("guide") = GuideOptions{},
-           py::arg("max_links") = TrackerCapacity{}.max_links, py::arg("max_path_points") = TrackerCapacity{}.max_path_points)
+           py::arg("max_links") = TrackerCapacity{}.max_links, py::arg("max_path_points") = TrackerCapacity{}.max_path_points,
+           "A tracker along `segments` (buffers sized here: no allocation in update()).")
       .def("update", &PyTracker::update, py::arg("feed"), py::arg("unit") = "per_tick",
            "Advances the tip by feed (arc length per tick, or a speed with unit='per_second'); "
            "returns 'ok' or 'finished', raises ValueError on an error status (the pose is held).")

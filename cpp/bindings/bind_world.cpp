@@ -10,13 +10,6 @@
 namespace snakeplan::py_bind {
 namespace {
 
-ObstacleType to_obstacle_type(const std::string& name) {
-  for (ObstacleType t : {ObstacleType::Sphere, ObstacleType::Box, ObstacleType::Cylinder, ObstacleType::Capsule,
-                         ObstacleType::Mesh})
-    if (name == obstacle_type_name(t)) return t;
-  throw py::value_error("obstacle type must be sphere, box, cylinder, capsule or mesh (got '" + name + "')");
-}
-
 Mat3 to_mat3(const Array& array, const char* what) {
   if (array.ndim() != 2 || array.shape(0) != 3 || array.shape(1) != 3)
     throw py::value_error(std::string(what) + " must have shape (3, 3)");
@@ -94,7 +87,7 @@ void bind_world(py::module_& m) {
            }),
            py::arg("min_corner") = from_vec3(Vec3(-60, -40, 0)), py::arg("max_corner") = from_vec3(Vec3(60, 40, 30)),
            py::arg("entrance") = from_vec3(Vec3::Zero()), py::arg("entrance_diameter") = 10.0,
-           py::arg("wall_clearance") = 0.0)
+           py::arg("wall_clearance") = 0.0, "A tank box (raises SnakeplanError naming a bad field).")
       .def_property_readonly("min_corner", [](const Tank& t) { return from_vec3(t.min_corner); })
       .def_property_readonly("max_corner", [](const Tank& t) { return from_vec3(t.max_corner); })
       .def_property_readonly("entrance", [](const Tank& t) { return from_vec3(t.entrance); })
@@ -109,11 +102,12 @@ void bind_world(py::module_& m) {
   py::class_<Obstacle>(m, "Obstacle", "An obstacle shape with an id; build it with the static constructors.")
       .def_static("sphere", [](int id, const Array& center, double radius) {
             return checked(Obstacle::sphere(id, to_vec3(center, "center"), radius));
-          }, py::arg("id"), py::arg("center"), py::arg("radius"))
+          }, py::arg("id"), py::arg("center"), py::arg("radius"), "A sphere of `radius` about `center`.")
       .def_static("box", [](int id, const Array& center, const Array& half_extents, const Array& rotation) {
             return checked(Obstacle::box(id, to_vec3(center, "center"), to_vec3(half_extents, "half_extents"),
                                          to_mat3(rotation, "rotation")));
-          }, py::arg("id"), py::arg("center"), py::arg("half_extents"), py::arg("rotation") = from_mat3(Mat3::Identity()))
+          }, py::arg("id"), py::arg("center"), py::arg("half_extents"), py::arg("rotation") = from_mat3(Mat3::Identity()),
+          "A box of `half_extents` (local frame) about `center`, turned by `rotation` (local -> world).")
       .def_static("cylinder", [](int id, const Array& center, double radius, double length, const Array& rotation) {
             return checked(Obstacle::cylinder(id, to_vec3(center, "center"), radius, length, to_mat3(rotation, "rotation")));
           }, py::arg("id"), py::arg("center"), py::arg("radius"), py::arg("length"),
@@ -149,14 +143,15 @@ void bind_world(py::module_& m) {
              raise_if_error(CollisionWorld::build(tank, std::move(obstacles), link_radius, safety_margin, &world));
              return world;
            }),
-           py::arg("tank"), py::arg("obstacles"), py::arg("link_radius"), py::arg("safety_margin") = 0.0)
+           py::arg("tank"), py::arg("obstacles"), py::arg("link_radius"), py::arg("safety_margin") = 0.0,
+           "The world of `obstacles` in `tank` for links of `link_radius` kept `safety_margin` away.")
       .def_property_readonly("tank", &CollisionWorld::tank)
       .def_property_readonly("obstacles", &CollisionWorld::obstacles)
       .def_property_readonly("num_obstacles", &CollisionWorld::num_obstacles)
       .def_property_readonly("link_radius", &CollisionWorld::link_radius)
       .def_property_readonly("safety_margin", &CollisionWorld::safety_margin)
       .def_property_readonly("inflation", &CollisionWorld::inflation)
-      .def("index_of_id", &CollisionWorld::index_of_id, py::arg("id"))
+      .def("index_of_id", &CollisionWorld::index_of_id, py::arg("id"), "Index of the obstacle with `id` (-1 if none).")
       .def("link_clearance", [](const CollisionWorld& w, const Array& a, const Array& b, int index) {
             if (index < 0 || index >= w.num_obstacles()) throw py::index_error("obstacle index out of range");
             return w.link_clearance(to_vec3(a, "a"), to_vec3(b, "b"), index);
@@ -165,7 +160,7 @@ void bind_world(py::module_& m) {
       .def("link_clearance_fcl", [](const CollisionWorld& w, const Array& a, const Array& b, int index) {
             if (index < 0 || index >= w.num_obstacles()) throw py::index_error("obstacle index out of range");
             return w.link_clearance_fcl(to_vec3(a, "a"), to_vec3(b, "b"), index);
-          }, py::arg("a"), py::arg("b"), py::arg("index"))
+          }, py::arg("a"), py::arg("b"), py::arg("index"), "link_clearance computed by FCL (the cross-check).")
       .def("containment_excess", [](const CollisionWorld& w, const Array& a, const Array& b, const Array& rail) {
             const ContainmentExcess e = w.containment_excess(to_vec3(a, "a"), to_vec3(b, "b"),
                                                              to_vec3(rail, "rail_direction").normalized());
@@ -204,7 +199,7 @@ void bind_world(py::module_& m) {
       .def_readonly("violation", &PathEvaluation::violation)
       .def_readonly("num_poses", &PathEvaluation::num_poses)
       .def_readonly("clearance_checks", &PathEvaluation::clearance_checks)
-      .def("to_dict", &to_dict)
+      .def("to_dict", &to_dict, "The evaluation's fields as a dict (angles also in degrees).")
       .def("reason", &infeasibility_reason, py::arg("manipulator"), py::arg("substeps") = 1,
            "Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.")
       .def("__repr__", [](const PathEvaluation& e) {
@@ -223,7 +218,8 @@ void bind_world(py::module_& m) {
              raise_if_error(out->evaluator.setup());
              return out;
            }),
-           py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{}, py::arg("substeps") = 1)
+           py::arg("manipulator"), py::arg("world"), py::arg("guide") = GuideOptions{}, py::arg("substeps") = 1,
+           "An evaluator of paths for `manipulator` in `world`; `substeps` poses per portion.")
       .def("evaluate", [](PyEvaluator& self, const py::object& segments) {
             const BezierChain chain = to_chain(segments);
             PathEvaluation result;

@@ -3,6 +3,8 @@
 #include <pybind11/pybind11.h>
 
 #include "common.hpp"
+#include "snakeplan/enum_names.hpp"
+#include "snakeplan/obstacle.hpp"
 
 namespace py = pybind11;
 
@@ -31,6 +33,12 @@ PYBIND11_MODULE(_core, m) {
     return type;
   });
   m.attr("SnakeplanError") = error_type.get_stored();
+  py::dict codes;  // the engine's name tables, read the other way: SnakeplanError.status -> .code
+  for (const auto& entry : snakeplan::kStatusNames) codes[entry.name] = static_cast<int>(entry.value);
+  m.attr("STATUS_CODES") = codes;
+  py::list types;
+  for (const auto& entry : snakeplan::kObstacleTypeNames) types.append(entry.name);
+  m.attr("OBSTACLE_TYPES") = py::tuple(types);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -23,17 +23,6 @@ Outcome check_size(const Obstacle& o, const char* field, double value) {
 
 }  // namespace
 
-const char* obstacle_type_name(ObstacleType type) noexcept {
-  switch (type) {
-    case ObstacleType::Sphere: return "sphere";
-    case ObstacleType::Box: return "box";
-    case ObstacleType::Cylinder: return "cylinder";
-    case ObstacleType::Capsule: return "capsule";
-    case ObstacleType::Mesh: return "mesh";
-  }
-  return "unknown";
-}
-
 Obstacle Obstacle::sphere(int id, const Vec3& center, double radius) {
   Obstacle o;
   o.id = id;

@@ -7,7 +7,6 @@ x the world x axis): roll-bend = Rz(phi) Ry(theta); pitch-yaw = Rx(pitch) Ry(yaw
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
@@ -44,15 +43,7 @@ def forward_kinematics(module: str, base_s: np.ndarray, first: np.ndarray, secon
     return joints
 
 
-@dataclass(frozen=True)
-class RateCheck:
-    name: str          # e.g. "roll rate"
-    worst: float       # largest |difference| / (limit x time span)
-    where: int         # step of the worst ratio
-    tolerance: float   # allowed excess (absolute for rates, relative for accelerations)
-
-    @property
-    def passed(self) -> bool:
+def passed(self) -> bool:
         return self.worst <= 1.0 + self.tolerance
 
 

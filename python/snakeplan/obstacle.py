@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike
 
 from snakeplan import _core
 
-KINDS = ("sphere", "box", "cylinder", "capsule", "mesh")
+KINDS: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
 _IDENTITY = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
 

@@ -14,10 +14,10 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+from snakeplan.plan_view import OBSTACLE_TYPES
 
 MAX_LINKS = 10_000  # also the cap of the scenario reader
 MAX_DENSE_SUBSTEPS = 10_000
-OBSTACLE_TYPES = ("sphere", "box", "cylinder", "capsule", "mesh")
 
 
 class PlanValueError(ValueError):

@@ -8,6 +8,8 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
+from snakeplan import _core
+
 _MISSING = object()
 
 
@@ -47,7 +49,7 @@ class ObstacleView:
     triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=int))
 
 
-OBSTACLE_TYPES = ("sphere", "box", "cylinder", "capsule", "mesh")
+OBSTACLE_TYPES: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
 
 
 def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:

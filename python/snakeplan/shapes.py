@@ -217,15 +217,3 @@ def winding_number(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
         denominator = la * lb * lc + _dot(a, b) * lc + _dot(b, c) * la + _dot(c, a) * lb
         total += 2.0 * np.arctan2(numerator, denominator).sum(axis=1)
     return total / (4.0 * np.pi)
-
-
-def disc_samples(center: np.ndarray, radius: float, rings: int = 24) -> np.ndarray:
-    """Points covering a horizontal disc (centre, rim and concentric rings); spacing about
-    radius / rings."""
-    points = [np.asarray(center, dtype=float)[None, :]]
-    for ring in range(1, rings + 1):
-        r = radius * ring / rings
-        count = max(6, int(np.ceil(2 * np.pi * ring)))
-        angle = np.linspace(0.0, 2 * np.pi, count, endpoint=False)
-        points.append(np.asarray(center, float) + np.stack([r * np.cos(angle), r * np.sin(angle), np.zeros(count)], axis=1))
-    return np.concatenate(points)

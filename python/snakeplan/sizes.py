@@ -13,9 +13,6 @@ import math
 # and the clearance check hold a few arrays of that size at once.
 MAX_JOINT_POSITIONS = 4_000_000
 MAX_TRAJECTORY_ROWS = 2_000_000
-MAX_GRID_CELLS = 2_000_000
-MAX_SWEEP_RUNS = 10_000
-MAX_THREADS = 1024
 
 
 class SizeError(ValueError):

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/motion.hpp"
 
 using namespace snakeplan;
@@ -67,4 +68,10 @@ TEST(BadInputCore, EveryStatusHasAName) {
   for (Status s : {Status::Ok, Status::Finished, Status::ErrorNonFinite, Status::ErrorPathTooShort,
                    Status::ErrorCapacityExceeded, Status::ErrorDegeneratePath})
     EXPECT_STRNE(status_name(s), "unknown status");
+  for (const EnumName<Status>& entry : kStatusNames) {  // the table read both ways
+    Status back = Status::Ok;
+    ASSERT_TRUE(parse_name(kStatusNames, status_name(entry.value), "status", &back).ok()) << entry.name;
+    EXPECT_EQ(back, entry.value);
+  }
+  EXPECT_STREQ(status_name(static_cast<Status>(-999)), "unknown status");
 }

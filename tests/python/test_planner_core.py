@@ -14,7 +14,7 @@ import pytest
 from snakeplan import _core
 from snakeplan.planner_core import planner_options, plan_single_target, single_target_problem
 
-import reference_numpy as ref  # tests/python/reference_numpy.py, on pytest's pythonpath
+from _shared import reference_numpy as ref  # benchmarks/_shared, on pytest's pythonpath
 
 THETA_MAX = math.radians(30.0)
 

@@ -13,7 +13,7 @@ from conftest import random_tank_curve
 from paper_paths import PAPER_SEGMENTS
 from snakeplan import planning, timing
 from snakeplan.plan_io import dumps_plan
-from toppra_reference import limit_vectors, toppra_time
+from _shared.toppra_reference import limit_vectors, toppra_time
 
 SUBSTEPS = 64  # a fine common grid: both solutions converge to the continuous optimum
 CONFIGS = [("roll-bend", "positive"), ("roll-bend", "signed"), ("pitch-yaw", "positive")]

@@ -1,5 +1,5 @@
 """World and path evaluation from Python: validation messages, the paper's obstacles, evaluation
-results, and parity with the independent numpy reference in tests/python/reference_numpy.py."""
+results, and parity with the independent numpy reference in benchmarks/_shared/reference_numpy.py."""
 from __future__ import annotations
 
 import math
@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 import snakeplan as sp
+from snakeplan import _core
 from snakeplan import world as sw
 
-import reference_numpy as ref  # tests/python/reference_numpy.py, on pytest's pythonpath
+from _shared import reference_numpy as ref  # benchmarks/_shared, on pytest's pythonpath
 
 ARM = sp.Manipulator()
 VERTICAL = np.array([(0, 0, 0), (0, 0, 10), (0, 0, 20)], float)
@@ -169,3 +170,15 @@ def test_paper_benchmark_path_is_feasible():
     assert result.feasible, result
     assert math.degrees(result.max_theta) < 30.0
     assert 0.0 < result.min_clearance < 1.0
+
+
+def test_engine_errors_carry_the_status_name_and_code_from_the_engines_table():
+    with pytest.raises(sp.SnakeplanError) as caught:
+        sp.Obstacle.sphere(4, np.zeros(3), -1.0)
+    assert (caught.value.status, caught.value.code) == ("invalid obstacle", -110)  # status.hpp
+    assert _core.STATUS_CODES[caught.value.status] == caught.value.code  # the table read the other way
+    assert _core.STATUS_CODES["ok"] == 0 and len(set(_core.STATUS_CODES.values())) == len(_core.STATUS_CODES)
+    made = [sp.Obstacle.sphere(0, np.zeros(3), 1.0), sp.Obstacle.box(1, np.zeros(3), np.ones(3)),
+            sp.Obstacle.cylinder(2, np.zeros(3), 1.0, 2.0), sp.Obstacle.capsule(3, np.zeros(3), 1.0, 2.0)]
+    assert [o.to_core().type for o in made] == list(_core.OBSTACLE_TYPES[:4])
+    assert _core.OBSTACLE_TYPES[4] == "mesh"

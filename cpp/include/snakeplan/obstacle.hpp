@@ -5,13 +5,19 @@
 #include <array>
 #include <vector>
 
+#include "snakeplan/enum_names.hpp"
 #include "snakeplan/status.hpp"
 #include "snakeplan/types.hpp"
 
 namespace snakeplan {
 
 enum class ObstacleType : int { Sphere = 0, Box = 1, Cylinder = 2, Capsule = 3, Mesh = 4 };
-const char* obstacle_type_name(ObstacleType type) noexcept;
+inline constexpr std::array<EnumName<ObstacleType>, 5> kObstacleTypeNames = {{{ObstacleType::Sphere, "sphere"},
+                                                                             {ObstacleType::Box, "box"},
+                                                                             {ObstacleType::Cylinder, "cylinder"},
+                                                                             {ObstacleType::Capsule, "capsule"},
+                                                                             {ObstacleType::Mesh, "mesh"}}};
+inline const char* obstacle_type_name(ObstacleType type) noexcept { return name_of(kObstacleTypeNames, type); }
 
 /// One obstacle. Its frame is `center` + `rotation` (columns = local axes in world); the shape:
 ///  Sphere   radius

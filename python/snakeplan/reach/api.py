@@ -9,7 +9,8 @@ from snakeplan.reach.grid import target_grid
 from snakeplan.reach.results import (CoverageResult, coverage_document, coverage_table, surface_summary,
                                        write_coverage)
 from snakeplan.reach.runner import run_tasks
-from snakeplan.reach.design import Design
+from snakeplan.manipulator import Manipulator
+from snakeplan.reach.design import design_fields
 from snakeplan.reach.tasks import build_tasks
 from snakeplan.scenario import Scenario, load_scenario
 
@@ -41,7 +42,7 @@ def scenario_metadata(plain: dict[str, Any]) -> dict[str, Any]:
 
 
 def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: str | Sequence[str] = "floor",
-             standoff: float = 0.0, seed: int | None = None, design: Design | None = None,
+             standoff: float = 0.0, seed: int | None = None, design: Manipulator | None = None,
              swarm_size: int | None = None, iterations: int | None = None, stop: str | None = None,
              verify: bool = False, workers: int | None = None, scheduler: str | None = None,
              out: str | Path | None = None, progress: bool = False, approach: str = "free") -> CoverageResult:
@@ -56,9 +57,8 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     and coverage.json, coverage.csv and coverage_map.png are written."""
     chosen = prepare_scenario(scenario, swarm_size=swarm_size, iterations=iterations, stop=stop)
     if design is not None:
-        chosen = chosen.with_overrides(**design.as_dict())
-    arm = chosen.manipulator
-    design = Design(arm.num_links, arm.link_length, arm.theta_max_deg)
+        chosen = chosen.with_overrides(**design_fields(design))
+    design = chosen.manipulator
     base_seed = chosen.planner.seed if seed is None else int(seed)
     plain = task_scenario(chosen)
     grid = target_grid(plain, spacing, surface, standoff)

@@ -61,13 +61,11 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
-    from snakeplan.reach.design import Design
 
     try:
         base = prepare_scenario(scenario)
-        arm = base.manipulator
-        design = Design(num_links or arm.num_links, link_length if link_length is not None else arm.link_length,
-                        theta_max_deg if theta_max_deg is not None else arm.theta_max_deg)
+        given = {"num_links": num_links or None, "link_length": link_length, "theta_max_deg": theta_max_deg}
+        design = base.with_overrides(**{k: v for k, v in given.items() if v is not None}).manipulator
         result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
                           swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
                           scheduler=scheduler, out=out, progress=progress, approach=approach)

@@ -1,22 +1,19 @@
-"""The design variables of a sweep (Table 1 of the paper); the rest of the arm comes from the
-scenario (``snakeplan.Manipulator``)."""
+"""A sweep's design is an arm (``snakeplan.Manipulator``): the scenario's, with the design
+variables of Table 1 of the paper set through the scenario's overrides."""
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
+from snakeplan.manipulator import Manipulator
 
-@dataclass(frozen=True, order=True)
-class Design:
-    """The design variables of a sweep (Table 1 of the paper); the rest comes from the scenario."""
+SWEPT = ("num_links", "link_length", "theta_max_deg")  # what a sweep varies, keys its tasks by and writes
 
-    num_links: int
-    link_length: float
-    theta_max_deg: float
 
-    @property
-    def arm_length(self) -> float:
-        return self.num_links * self.link_length
+def Design(num_links: int, link_length: float, theta_max_deg: float) -> Manipulator:  # noqa: N802 - the earlier class
+    """The default arm with these design variables (``snakeplan.Design``, in the earlier class's order)."""
+    return Manipulator(num_links=int(num_links), link_length=float(link_length), theta_max_deg=float(theta_max_deg))
 
-    def as_dict(self) -> dict[str, Any]:
-        return {"num_links": self.num_links, "link_length": self.link_length, "theta_max_deg": self.theta_max_deg}
+
+def design_fields(arm: Manipulator) -> dict[str, Any]:
+    """The design variables of ``arm`` (as the overrides that set them)."""
+    return {name: getattr(arm, name) for name in SWEPT}

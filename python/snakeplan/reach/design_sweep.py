@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import itertools
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -19,7 +19,8 @@ from snakeplan.reach.api import prepare_scenario, scenario_metadata, task_scenar
 from snakeplan.reach.grid import target_grid
 from snakeplan.reach.results import result_table, table_csv, table_records
 from snakeplan.reach.runner import run_tasks
-from snakeplan.reach.design import Design
+from snakeplan.manipulator import Manipulator
+from snakeplan.reach.design import Design, design_fields
 from snakeplan.reach.tasks import build_tasks
 from snakeplan.scenario import Scenario
 
@@ -31,22 +32,29 @@ DESIGN_COLUMNS = [("num_links", "i4"), ("link_length", "f8"), ("arm_length", "f8
                   ("median_max_theta_deg", "f8"), ("mean_time_s", "f8")]
 
 
-def design_grid(links: Sequence[int], link_lengths: Sequence[float], theta_max_deg: Sequence[float]) -> list[Design]:
-    return [Design(int(n), float(length), float(theta))
-            for n, length, theta in itertools.product(links, link_lengths, theta_max_deg)]
+def design_grid(links: Sequence[int], link_lengths: Sequence[float], theta_max_deg: Sequence[float],
+                base: Scenario | None = None) -> list[Manipulator]:
+    """Every combination, in order: ``base``'s arm with the scenario's overrides (a bad value is an
+    error naming the field), or without ``base`` the default arm."""
+    combinations = itertools.product(links, link_lengths, theta_max_deg)
+    if base is None:
+        return [Design(n, length, theta) for n, length, theta in combinations]
+    return [base.with_overrides(num_links=int(n), link_length=float(length), theta_max_deg=float(theta)).manipulator
+            for n, length, theta in combinations]
 
 
-def smallest_design(designs: np.ndarray) -> Design | None:
+def smallest_design(designs: np.ndarray, base: Manipulator = Manipulator()) -> Manipulator | None:
     """The design reaching all targets with the fewest modules, then the shortest arm, then the
-    smallest theta_max; None if no design reaches them all."""
+    smallest theta_max (``base`` with its variables); None if no design reaches them all."""
     chosen = designs[designs["all_reached"]]
     if len(chosen) == 0:
         return None
     best = min(chosen, key=lambda row: (int(row["num_links"]), float(row["arm_length"]), float(row["theta_max_deg"])))
-    return Design(int(best["num_links"]), float(best["link_length"]), float(best["theta_max_deg"]))
+    return replace(base, num_links=int(best["num_links"]), link_length=float(best["link_length"]),
+                   theta_max_deg=float(best["theta_max_deg"]))
 
 
-def design_table(designs: Sequence[Design], tasks_table: np.ndarray, targets_per_design: int) -> np.ndarray:
+def design_table(designs: Sequence[Manipulator], tasks_table: np.ndarray, targets_per_design: int) -> np.ndarray:
     """One row per design, from the per-task table (design-major: task i is design i // targets)."""
     table = np.zeros(len(designs), dtype=np.dtype(DESIGN_COLUMNS))
     owner = tasks_table["index"] // max(targets_per_design, 1)
@@ -69,7 +77,7 @@ class SweepResult:
     designs: np.ndarray
     tasks: np.ndarray
     targets: np.ndarray
-    smallest: Design | None
+    smallest: Manipulator | None
     metadata: dict[str, Any]
 
     def to_pandas(self):
@@ -89,11 +97,9 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
     ``surface``. Execution, seeds and resuming as in ``snakeplan.coverage``; with ``out`` the
     tables (sweep.json, sweep.csv, sweep_plans.csv) and sweep_map.png are written there."""
     base = prepare_scenario(scenario, swarm_size=swarm_size, iterations=iterations, stop=stop)
-    designs = design_grid(links, link_lengths, theta_max_deg)
+    designs = design_grid(links, link_lengths, theta_max_deg, base)  # every design a valid arm, or a clear error now
     if not designs:
         raise ValueError("sweep: no design (links, link lengths and theta_max must each have a value)")
-    for design in designs:
-        base.with_overrides(**design.as_dict())  # every design is a valid arm, or a clear error now
     plain = task_scenario(base)
     if spacing is None:
         targets = np.asarray(base.targets.points, dtype=float).reshape(-1, 3)
@@ -110,7 +116,7 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
     metadata = {**scenario_metadata(plain), "seed": base_seed, "verify": verify,
                 "targets_from": "scenario" if spacing is None else {"spacing": spacing, "surface": surface,
                                                                      "standoff": standoff}}
-    result = SweepResult(per_design, per_task, targets, smallest_design(per_design), metadata)
+    result = SweepResult(per_design, per_task, targets, smallest_design(per_design, base.manipulator), metadata)
     if out_dir is not None:
         write_sweep(result, out_dir)
     return result
@@ -118,7 +124,7 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
 
 def sweep_document(result: SweepResult) -> dict[str, Any]:
     return {"format": SWEEP_FORMAT, "version": 1, **result.metadata, "targets": result.targets.tolist(),
-            "smallest_design": None if result.smallest is None else result.smallest.as_dict(),
+            "smallest_design": None if result.smallest is None else design_fields(result.smallest),
             "designs": table_records(result.designs)}
 
 

@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from snakeplan.reach.design import Design
+    from snakeplan.manipulator import Manipulator
     from snakeplan.scenario import Scenario
 
 
@@ -21,13 +21,15 @@ def scenario_from_dict(data: Mapping[str, Any]) -> "Scenario":
     return Scenario.from_dict(data)
 
 
-def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Design | None",
+def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Manipulator | None",
                            seed: int, approach: Sequence[float] | None = None) -> "Scenario":
     """The scenario with ``target`` as its only target (arriving along ``approach`` within the
     default 5 deg, if given), the design's arm, ``seed`` and one thread."""
     overrides: dict[str, Any] = {"seed": int(seed), "threads": 1}
     if design is not None:
-        overrides.update(design.as_dict())
+        from snakeplan.reach.design import design_fields
+
+        overrides.update(design_fields(design))
     scenario = scenario_from_dict(data).with_overrides(**overrides)
     if approach is None:
         return scenario.with_targets(target)
@@ -42,7 +44,7 @@ def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], des
     return replace(scenario, targets=Targets((inspected.at,), (inspected,)))
 
 
-def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Design | None", seed: int,
+def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Manipulator | None", seed: int,
                  verify: bool = False, approach: Sequence[float] | None = None) -> dict[str, Any]:
     """Plans to one target with ``snakeplan.plan`` (one thread) and returns its metrics with
     ``feasible`` and ``reason``. With ``verify``, a feasible plan is re-checked by

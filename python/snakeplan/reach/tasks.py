@@ -16,7 +16,8 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from snakeplan.reach.design import Design
+from snakeplan.manipulator import Manipulator
+from snakeplan.reach.design import Design, design_fields  # noqa: F401 - Design: imported from here too
 from snakeplan.reach.scenario_dict import plan_metrics
 
 TIMING_FIELDS = ("time_s", "cpu_s", "plan_time_s")
@@ -28,7 +29,7 @@ class PlanTask:
     index: int
     scenario: Mapping[str, Any]
     target: tuple[float, float, float]
-    design: Design | None
+    design: Manipulator | None  # the arm to plan with (its design variables override the scenario's)
     seed: int
     key: str  # identifies the task's inputs across runs (resume matches on it)
     verify: bool = False  # re-check a feasible plan with snakeplan.verify before counting it reached
@@ -52,7 +53,7 @@ def fingerprint(data: Any) -> str:
 
 
 def build_tasks(scenario: Mapping[str, Any], targets: Iterable[Sequence[float]],
-                designs: Sequence[Design | None], base_seed: int, verify: bool = False,
+                designs: Sequence[Manipulator | None], base_seed: int, verify: bool = False,
                 approaches: Sequence[Sequence[float]] | None = None) -> list[PlanTask]:
     """Tasks for every design x target, design-major, indexed in that order; ``approaches``
     (one per target) fixes each target's direction of arrival."""
@@ -61,7 +62,7 @@ def build_tasks(scenario: Mapping[str, Any], targets: Iterable[Sequence[float]],
     seeds = [target_seed(base_seed, target) for target in points]
     tasks = []
     for design in designs:
-        design_dict = design.as_dict() if design else None
+        design_dict = design_fields(design) if design else None
         for k, (target, seed) in enumerate(zip(points, seeds)):
             approach = None if approaches is None else tuple(float(c) for c in approaches[k])
             inputs = [scenario_print, [_quantised(c) for c in target], design_dict, seed, verify]
@@ -80,7 +81,7 @@ def run_task(task: PlanTask) -> dict[str, Any]:
     start, cpu_start = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {"key": task.key, "index": task.index, "target": list(task.target), "seed": task.seed}
     if task.design is not None:
-        row.update(task.design.as_dict())
+        row.update(design_fields(task.design))
     try:
         metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach)
         row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,

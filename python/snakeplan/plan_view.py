@@ -121,6 +121,9 @@ class Plan:
     bend_sign: str = "positive"  # manipulator.bend_sign
     limits: Optional[dict] = None  # plan.json's limits (None: written before limits existed)
     target_details: Optional[list] = None  # inspection targets: approach, tolerance, stand-off
+    # per target, (inspected point ``at``, unit approach direction) from plan.json's
+    # target_details; None for a target without an approach (or a plan without details)
+    approaches: tuple[Optional[tuple[np.ndarray, np.ndarray]], ...] = ()
     source: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)  # the dict read
 
     @property
@@ -235,9 +238,28 @@ def view_plan(plan: Union[Plan, Mapping[str, Any]]) -> Plan:
         limits=dict(plan["limits"]) if isinstance(plan.get("limits"), Mapping) else None,
         target_details=list(plan["target_details"]) if plan.get("target_details") else None,
         source=plan,
+        approaches=_approaches(_get(plan, "target_details", None)),
     )
     _check_consistency(view)
     return view
+
+
+def _approaches(details: Any) -> tuple[Optional[tuple[np.ndarray, np.ndarray]], ...]:
+    if not details:
+        return ()
+    out: list[Optional[tuple[np.ndarray, np.ndarray]]] = []
+    for k, detail in enumerate(details):
+        approach = detail.get("approach") if isinstance(detail, Mapping) else None
+        if approach is None:
+            out.append(None)
+            continue
+        at = _array(detail.get("at"), f"target_details[{k}].at", (3,), 1)
+        direction = _array(approach, f"target_details[{k}].approach", (3,), 1)
+        norm = float(np.linalg.norm(direction))
+        if not np.isfinite(norm) or norm == 0.0:
+            raise ValueError(f"plan: field 'target_details[{k}].approach' must be a finite non-zero vector")
+        out.append((at, direction / norm))
+    return tuple(out)
 
 
 PlanView = Plan  # the earlier name

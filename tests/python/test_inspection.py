@@ -146,7 +146,8 @@ def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):
         np.testing.assert_allclose(traj.theta_deg[-1], traj.theta_deg[0], atol=1e-12)
         np.testing.assert_allclose(np.diff(traj.time), np.diff(traj.time)[::-1], atol=1e-6)  # same speeds back
         assert traj.s[-1] == pytest.approx(0.0, abs=1e-12)
-    assert len(files) == 2 * len(best.insertions) + 2
+    assert len(files) == 2 * len(best.insertions) + 3
+    assert (tmp_path / "report.html").exists()
 
 
 def test_scenario_entries_order_and_validation_through_the_field_table(tmp_path):
@@ -199,6 +200,8 @@ def test_cli_plans_best_order_into_one_directory_per_insertion(tmp_path):
     assert "insertion 2" in result.output and "verify passed" in result.output
     assert (out / "insertion-1" / "plan.json").exists() and (out / "insertion-2" / "trajectory.csv").exists()
     assert (out / "inspection.json").exists() and (out / "inspection.png").exists()
+    assert (out / "report.html").exists()
+    assert "motion time" in result.output and "(timed, in and out)" in result.output
 
 
 def test_coverage_with_normal_approach_plans_into_each_surface(tmp_path):

@@ -122,3 +122,47 @@ def test_checked_order_replans_around_rejected_insertions_and_reports_unreachabl
     assert len(asked) == len(set(asked))  # no insertion asked twice
     assert all(check(g) for g in out.groups)
     assert (3,) in out.failed
+
+
+def test_a_rejected_prefix_rules_out_its_extensions_without_asking_again():
+    p = OrderProblem((0.0, 0.0, 0.0), ((10.0, 0.0, 5.0), (20.0, 0.0, 5.0), (30.0, 0.0, 5.0)), (False,) * 3, 1e9)
+    blocked = p.with_forbidden([(0, 1)])
+    assert blocked.blocked((0, 1, 2)) and blocked.blocked((0, 1)) and not blocked.blocked((1, 0, 2))
+    assert insertion_cost(blocked, (0, 1, 2)) == math.inf and math.isfinite(insertion_cost(blocked, (1, 2)))
+    cost, groups = best_split(blocked, (0, 1, 2))
+    assert groups == ((0,), (1, 2)) and cost == pytest.approx(insertion_cost(p, (0,)) + insertion_cost(p, (1, 2)))
+    asked = []
+
+    def check(group):  # 0 then 1 in one insertion fails, so must 0, 1, 2
+        asked.append(group)
+        return group[:2] != (0, 1)
+
+    first = checked_order(p, check, fixed_order=(0, 1, 2))
+    assert first.groups == ((0,), (1, 2)) and asked == [(0, 1, 2), (0,), (1, 2)]
+    # the verdicts are reused: a second search asks only about insertions not seen yet
+    asked.clear()
+    second = checked_order(p, check, known=first.verdicts)
+    assert not set(asked) & set(first.verdicts)
+    assert all(not (len(g) >= 2 and g[:2] == (0, 1)) for g in asked)
+    assert sorted(k for g in second.groups for k in g) == [0, 1, 2]
+
+
+def test_merging_keeps_a_feasible_grouping_and_only_accepts_faster_merges():
+    from snakeplan.inspection_order import merge_insertions
+
+    p = OrderProblem((0.0, 0.0, 0.0), ((10.0, 0.0, 5.0), (20.0, 0.0, 5.0), (-30.0, 0.0, 5.0)), (False,) * 3, 1e9)
+    asked = []
+
+    def check(group):  # 2 cannot share an insertion
+        asked.append(group)
+        return 2 not in group or len(group) == 1
+
+    merged = merge_insertions(p, ((0,), (1,), (2,)), check, lambda g: insertion_cost(p, g), lambda: 1.0)
+    assert sorted(merged) == [(0, 1), (2,)]  # 0 then 1 saves the most; every merge with 2 is rejected
+    assert asked[0] == (0, 1) and len(asked) == len(set(asked))
+    assert all(check(g) for g in merged)
+    # a merge that is feasible but slower than the two it replaces is not kept
+    slow = merge_insertions(p, ((0,), (1,)), lambda g: True, lambda g: 10.0 * len(g) ** 2, lambda: 1.0)
+    assert sorted(slow) == [(0,), (1,)]
+    # no budget left: the grouping is returned as it is
+    assert merge_insertions(p, ((0,), (1,)), check, lambda g: insertion_cost(p, g), lambda: 0.0) == ((0,), (1,))

@@ -28,6 +28,7 @@ add_library(snakeplan
   src/target_chain_map.cpp
   src/planner_seeds.cpp
   src/route_search.cpp
+  src/via_points.cpp
   src/multi_start.cpp
   src/planner.cpp
   src/tracker.cpp

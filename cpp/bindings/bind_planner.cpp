@@ -184,6 +184,8 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("upper", [](const AffineMap& a) { return doubles(a.upper); })
       .def_readonly("num_segments", &AffineMap::num_segments)
       .def_readonly("order", &AffineMap::order)
+      .def_property_readonly("target_segments", [](const AffineMap& a) { return target_segments(a); },
+                             "The segment ending at each target (more segments than targets with via points).")
       .def_property_readonly("dimension", &AffineMap::dimension)
       .def_property_readonly("variable_names", [](const AffineMap& a) {
             py::tuple names(a.variable_names.size());
@@ -205,8 +207,9 @@ void bind_plan(py::module_& m) {
                         "A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one "
                         "segment of `order` per target; free control points in the box [lower, upper].")
       .def(py::init([](const Array& entrance, const Array& targets, int order, const Array& lower, const Array& upper,
-                       bool tangent_entry, const Array& rail) {
+                       bool tangent_entry, const Array& rail, const std::vector<int>& via_points) {
              ChainSpec spec;
+             spec.via_points = via_points;
              spec.entrance = to_vec3(entrance, "entrance");
              spec.targets = to_points(targets, "targets");
              spec.order = order;
@@ -218,13 +221,15 @@ void bind_plan(py::module_& m) {
            }),
            py::arg("entrance"), py::arg("targets"), py::arg("order") = ChainSpec{}.order,
            py::arg("lower") = from_vec3(ChainSpec{}.lower), py::arg("upper") = from_vec3(ChainSpec{}.upper),
-           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()))
+           py::arg("tangent_entry") = false, py::arg("rail_direction") = from_vec3(Vec3::UnitZ()),
+           py::arg("via_points") = std::vector<int>{})
       .def_property_readonly("entrance", [](const ChainSpec& s) { return from_vec3(s.entrance); })
       .def_property_readonly("targets", [](const ChainSpec& s) { return from_points(s.targets); })
       .def_readonly("order", &ChainSpec::order)
       .def_property_readonly("lower", [](const ChainSpec& s) { return from_vec3(s.lower); })
       .def_property_readonly("upper", [](const ChainSpec& s) { return from_vec3(s.upper); })
       .def_readonly("tangent_entry", &ChainSpec::tangent_entry)
+      .def_readonly("via_points", &ChainSpec::via_points, "Free via points per target (empty: none).")
       .def_property_readonly("rail_direction", [](const ChainSpec& s) { return from_vec3(s.rail_direction); });
 
   m.def("chain_map", [](const ChainSpec& spec) {

@@ -5,6 +5,7 @@
 
 #include "common.hpp"
 #include "snakeplan/route_search.hpp"
+#include "snakeplan/via_points.hpp"
 
 namespace snakeplan::py_bind {
 
@@ -21,7 +22,8 @@ void bind_route(py::module_& m) {
       .def_property_readonly("points", [](const Route& r) { return from_points(r.points); })
       .def_readonly("target_index", &Route::target_index)
       .def_readonly("length", &Route::length)
-      .def_readonly("expansions", &Route::expansions);
+      .def_readonly("expansions", &Route::expansions)
+      .def_readonly("turn_fraction", &Route::turn_fraction, "The search's turn_fraction (1: no bending to spare).");
   m.def(
       "search_route",
       [](const Manipulator& arm, const CollisionWorld& world, const Array& targets, const Array& rail,
@@ -54,6 +56,34 @@ void bind_route(py::module_& m) {
       },
       py::arg("arm"), py::arg("world"), py::arg("map"), py::arg("rail_direction"), py::arg("count") = 4,
       "Route seeds fitted to the map (decision vectors).");
+  py::class_<ViaPointOptions>(m, "ViaPointOptions", "Settings of the automatic via points (defaults documented in C++).")
+      .def(py::init<>())
+      .def_readwrite("max_per_target", &ViaPointOptions::max_per_target, "Via points added per target at most.")
+      .def_readwrite("tolerance", &ViaPointOptions::tolerance, "Largest fit deviation, fraction of a link length.");
+  py::class_<ViaPointChoice>(m, "ViaPointChoice", "The chain spec with the via points the route needs.")
+      .def_readonly("spec", &ViaPointChoice::spec)
+      .def_readonly("added", &ViaPointChoice::added, "Via points added per target.")
+      .def_readonly("route_found", &ViaPointChoice::route_found)
+      .def_readonly("deviation_before", &ViaPointChoice::deviation_before)
+      .def_readonly("deviation_after", &ViaPointChoice::deviation_after)
+      .def_property_readonly("total_added", &ViaPointChoice::total_added);
+  m.def(
+      "choose_via_points",
+      [](const Manipulator& arm, const CollisionWorld& world, const ChainSpec& spec, int max_per_target, double tolerance) {
+        ViaPointOptions options;
+        options.max_per_target = max_per_target;
+        options.tolerance = tolerance;
+        ViaPointChoice choice;
+        {
+          py::gil_scoped_release release;
+          raise_if_error(choose_via_points(arm, world, spec, options, &choice));
+        }
+        return choice;
+      },
+      py::arg("arm"), py::arg("world"), py::arg("spec"), py::arg("max_per_target") = ViaPointOptions{}.max_per_target,
+      py::arg("tolerance") = ViaPointOptions{}.tolerance,
+      "Adds free via points where one segment per target cannot follow the route search's route (tolerance: "
+      "fraction of a link length).");
 }
 
 }  // namespace snakeplan::py_bind

@@ -55,6 +55,16 @@ Outcome validate(const AffineMap& map) {
   }
   for (const ApproachConstraint& c : map.approaches)
     if (Outcome ok = validate(c, map.num_segments); !ok.ok()) return ok;
+  for (size_t k = 0; k < map.target_segments.size(); ++k) {
+    const int s = map.target_segments[k];
+    const int before = k == 0 ? -1 : map.target_segments[k - 1];
+    if (s <= before || s >= map.num_segments)
+      return Outcome::error(Status::ErrorInvalidParameter, "map.target_segments[" + str(k) + "] = " + str(s) +
+                                                               " must increase and be < num_segments " + str(map.num_segments));
+  }
+  if (!map.target_segments.empty() && map.target_segments.back() != map.num_segments - 1)
+    return Outcome::error(Status::ErrorInvalidParameter, "map.target_segments must end with the last segment (" +
+                                                             str(map.num_segments - 1) + ")");
   return Outcome::success();
 }
 
@@ -109,32 +119,52 @@ Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
                                                              "] (an interior control point is needed; got " + str(m) + ")");
   if (spec.tangent_entry && (!detail::finite(spec.rail_direction) || spec.rail_direction.norm() < 1e-12))
     return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
-  const int segments = static_cast<int>(spec.targets.size());
-  if (!spec.approaches.empty() && static_cast<int>(spec.approaches.size()) != segments)
+  const int targets = static_cast<int>(spec.targets.size());
+  if (!spec.approaches.empty() && static_cast<int>(spec.approaches.size()) != targets)
     return Outcome::error(Status::ErrorDimensionMismatch, "approaches must be empty or one per target (got " +
-                                                              str(spec.approaches.size()) + " for " + str(segments) + ")");
+                                                              str(spec.approaches.size()) + " for " + str(targets) + ")");
+  if (!spec.via_points.empty() && static_cast<int>(spec.via_points.size()) != targets)
+    return Outcome::error(Status::ErrorDimensionMismatch, "via_points must be empty or one count per target (got " +
+                                                              str(spec.via_points.size()) + " for " + str(targets) + ")");
+  for (size_t k = 0; k < spec.via_points.size(); ++k)
+    if (spec.via_points[k] < 0 || spec.via_points[k] > kMaxViaPoints)
+      return Outcome::error(Status::ErrorInvalidParameter, "via_points[" + str(k) + "] must be in [0, " + str(kMaxViaPoints) +
+                                                               "] (got " + str(spec.via_points[k]) + ")");
   if (!std::isfinite(spec.min_approach_length) || spec.min_approach_length < 0.0)
     return Outcome::error(Status::ErrorInvalidParameter, "min_approach_length must be finite and >= 0 (got " +
                                                              str(spec.min_approach_length) + ")");
   const TargetApproach none;
   auto approach = [&](int k) -> const TargetApproach& { return spec.approaches.empty() ? none : spec.approaches[k]; };
-  for (int k = 0; k < segments; ++k) {
+  // Segment layout: target k's via points, then the segment ending at target k.
+  std::vector<int> target_of;      // target each segment leads to
+  std::vector<int> via_of;         // via number (from 0) the segment ends at, or -1 at the target
+  std::vector<int> ends;           // the segment ending at each target
+  for (int k = 0; k < targets; ++k) {
+    const int vias = spec.via_points.empty() ? 0 : spec.via_points[k];
+    for (int j = 0; j <= vias; ++j) {
+      target_of.push_back(k);
+      via_of.push_back(j < vias ? j : -1);
+    }
+    ends.push_back(static_cast<int>(target_of.size()) - 1);
+  }
+  const int segments = static_cast<int>(target_of.size());
+  for (int k = 0; k < targets; ++k) {
     const std::string name = "targets[" + str(k) + "]";
     if (Outcome ok = validate(approach(k), name); !ok.ok()) return ok;
-    // The last inner point P_{k,m-1} must be free: with m = 2 it is fixed by C1 (k > 0) or by
-    // the tangent entry (k = 0).
-    if (approach(k).has_direction() && m == 2 && (k > 0 || spec.tangent_entry))
+    // The last inner point P_{k,m-1} must be free: with m = 2 it is fixed by C1 (a segment
+    // after the first) or by the tangent entry (the first).
+    if (approach(k).has_direction() && m == 2 && (ends[k] > 0 || spec.tangent_entry))
       return Outcome::error(Status::ErrorInvalidParameter, name + ": an approach direction needs order >= 3 here " +
                                                                "(with order 2 the segment's only inner point is fixed " +
-                                                               (k > 0 ? "by the C1 junction)" : "by the tangent entry)"));
+                                                               (ends[k] > 0 ? "by the C1 junction)" : "by the tangent entry)"));
   }
 
   AffineMap map;
   map.num_segments = segments;
   map.order = m;
-  map.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(segments) * (m + 1) * 3, 3 * (m - 1) * segments);
+  map.A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(segments) * (m + 1) * 3, 3 * m * segments);
   map.b = Eigen::VectorXd::Zero(map.A.rows());
-  auto row = [m](int k, int i) { return static_cast<Eigen::Index>((k * (m + 1) + i) * 3); };
+  auto row = [m](int s, int i) { return static_cast<Eigen::Index>((s * (m + 1) + i) * 3); };
   int column = 0;
   auto add_variable = [&](const std::string& name, double lower, double upper) {
     map.variable_names.push_back(name);
@@ -142,18 +172,27 @@ Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
     map.upper.push_back(upper);
     return column++;
   };
-  auto point_name = [](int k, int i) { return "P" + str(k + 1) + "," + str(i); };
-  auto free_point = [&](int k, int i) {
-    map.A.block(row(k, i), column, 3, 3).setIdentity();
-    for (int a = 0; a < 3; ++a) add_variable(point_name(k, i) + "." + "xyz"[a], spec.lower[a], spec.upper[a]);
+  auto free_point = [&](int s, int i, const std::string& name) {
+    map.A.block(row(s, i), column, 3, 3).setIdentity();
+    for (int a = 0; a < 3; ++a) add_variable(name + "." + "xyz"[a], spec.lower[a], spec.upper[a]);
   };
   auto tip = [&](int k) { return approach(k).tip_point(spec.targets[k]); };
-  for (int k = 0; k < segments; ++k) {
-    map.b.segment(row(k, 0), 3) = k == 0 ? spec.entrance : tip(k - 1);
+  for (int s = 0; s < segments; ++s) {
+    const int k = target_of[s];
+    // Named by target and the segment's place among target k's pieces (plain chains: Pk,i).
+    const int piece = s - (k == 0 ? 0 : ends[k - 1] + 1);
+    const std::string point_prefix = "P" + str(k + 1) + (piece > 0 ? "." + str(piece + 1) : "") + ",";
+    if (s == 0) {
+      map.b.segment(row(0, 0), 3) = spec.entrance;
+    } else {  // starts where the previous segment ends (a target, or a free via point)
+      map.A.middleRows(row(s, 0), 3) = map.A.middleRows(row(s - 1, m), 3);
+      map.b.segment(row(s, 0), 3) = map.b.segment(row(s - 1, m), 3);
+    }
+    const bool at_target = via_of[s] < 0;
     for (int i = 1; i < m; ++i) {
-      if (i == 1 && k > 0) {  // C1 at the junction (Eq. 18)
-        map.A.middleRows(row(k, 1), 3) = 2.0 * map.A.middleRows(row(k - 1, m), 3) - map.A.middleRows(row(k - 1, m - 1), 3);
-        map.b.segment(row(k, 1), 3) = 2.0 * map.b.segment(row(k - 1, m), 3) - map.b.segment(row(k - 1, m - 1), 3);
+      if (i == 1 && s > 0) {  // C1 at the junction (Eq. 18)
+        map.A.middleRows(row(s, 1), 3) = 2.0 * map.A.middleRows(row(s - 1, m), 3) - map.A.middleRows(row(s - 1, m - 1), 3);
+        map.b.segment(row(s, 1), 3) = 2.0 * map.b.segment(row(s - 1, m), 3) - map.b.segment(row(s - 1, m - 1), 3);
       } else if (i == 1 && spec.tangent_entry) {
         const Vec3 rail = spec.rail_direction.normalized();
         const double reach = ((spec.upper - spec.entrance).cwiseProduct(rail.cwiseAbs())).maxCoeff();
@@ -161,7 +200,7 @@ Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
           return Outcome::error(Status::ErrorInvalidWorkspace, "the box does not extend from the entrance along rail_direction");
         map.A.block(row(0, 1), add_variable("P1,1.h", 0.0, reach), 3, 1) = rail;
         map.b.segment(row(0, 1), 3) = spec.entrance;
-      } else if (i == m - 1 && approach(k).has_direction()) {
+      } else if (i == m - 1 && at_target && approach(k).has_direction()) {
         const TargetApproach& how = approach(k);
         const Vec3 a = how.unit(), end = tip(k);
         double reach = 0.0;  // how far the box extends behind the tip point, against a
@@ -170,26 +209,38 @@ Outcome chain_map(const ChainSpec& spec, AffineMap* out) {
         if (!(reach > 0.0))
           return Outcome::error(Status::ErrorInvalidWorkspace, "targets[" + str(k) + "]: the box does not extend behind "
                                                                "the tip point " + str(end) + " against the approach " + str(a));
-        map.b.segment(row(k, i), 3) = end;
-        map.A.block(row(k, i), add_variable(point_name(k, i) + ".h", std::min(spec.min_approach_length, 0.5 * reach), reach),
-                    3, 1) = -a;
+        const std::string name = point_prefix + str(i);
+        map.b.segment(row(s, i), 3) = end;
+        map.A.block(row(s, i), add_variable(name + ".h", std::min(spec.min_approach_length, 0.5 * reach), reach), 3, 1) = -a;
         if (how.tolerance > 0.0) {
           const Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
           const Vec3 e1 = a.cross(helper).normalized(), e2 = a.cross(e1);
           const double side = reach * std::min(std::tan(how.tolerance), 10.0);
-          map.A.block(row(k, i), add_variable(point_name(k, i) + ".u", -side, side), 3, 1) = e1;
-          map.A.block(row(k, i), add_variable(point_name(k, i) + ".v", -side, side), 3, 1) = e2;
-          map.approaches.push_back(ApproachConstraint{k, a, how.tolerance});
+          map.A.block(row(s, i), add_variable(name + ".u", -side, side), 3, 1) = e1;
+          map.A.block(row(s, i), add_variable(name + ".v", -side, side), 3, 1) = e2;
+          map.approaches.push_back(ApproachConstraint{s, a, how.tolerance});
         }
       } else {
-        free_point(k, i);
+        free_point(s, i, point_prefix + str(i));
       }
     }
-    map.b.segment(row(k, m), 3) = tip(k);
+    if (at_target) {
+      map.b.segment(row(s, m), 3) = tip(k);
+    } else {
+      free_point(s, m, "V" + str(k + 1) + "," + str(via_of[s] + 1));
+    }
   }
   map.A.conservativeResize(Eigen::NoChange, column);
+  if (segments != targets) map.target_segments = ends;
   *out = std::move(map);
   return Outcome::success();
+}
+
+std::vector<int> target_segments(const AffineMap& map) {
+  if (!map.target_segments.empty()) return map.target_segments;
+  std::vector<int> ends(map.num_segments);
+  for (int k = 0; k < map.num_segments; ++k) ends[k] = k;
+  return ends;
 }
 
 Outcome single_target_map(const Vec3& entrance, const Vec3& target, const Vec3& box_min, const Vec3& box_max,

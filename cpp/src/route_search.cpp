@@ -207,39 +207,51 @@ Outcome search_route(const Manipulator& arm, const CollisionWorld& world, const 
     return Outcome::error(Status::ErrorInvalidParameter, "rail_direction must be a finite non-zero vector");
   Searcher searcher(arm, world, targets, rail_direction.normalized(), options);
   *out = searcher.run();
+  out->turn_fraction = options.turn_fraction;
   return Outcome::success();
 }
 
-std::vector<double> fit_route(const AffineMap& map, const Route& route, double* max_deviation) {
+std::vector<double> fit_route(const AffineMap& map, const Route& route, double* max_deviation,
+                              std::vector<double>* target_deviation) {
   constexpr int kSamples = 16;  // per segment, interior
   const int m = map.order, per = m + 1, dim = map.dimension();
-  const int segments = std::min<int>(map.num_segments, static_cast<int>(route.target_index.size()));
+  const std::vector<int> ends = target_segments(map);
+  const int pieces = std::min<int>(static_cast<int>(ends.size()), static_cast<int>(route.target_index.size()));
+  const int segments = pieces > 0 ? ends[pieces - 1] + 1 : 0;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(3 * kSamples * std::max(segments, 1), dim);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(M.rows());
+  std::vector<int> row_piece;  // route piece of each sample (3 rows)
   int row = 0;
-  for (int k = 0; k < segments; ++k) {
+  for (int k = 0; k < pieces; ++k) {
     const int from = k == 0 ? 0 : route.target_index[k - 1];
     const int to = route.target_index[k];
-    for (int s = 1; s <= kSamples; ++s) {
-      const double u = static_cast<double>(s) / (kSamples + 1);
-      const Vec3 want = route_point(route.points, from, to, u);
-      for (int axis = 0; axis < 3; ++axis, ++row) {
-        rhs[row] = want[axis];
-        for (int i = 0; i < per; ++i) {
-          const Eigen::Index r = (static_cast<Eigen::Index>(k) * per + i) * 3 + axis;
-          const double w = bernstein(m, i, u);
-          M.row(row) += w * map.A.row(r);
-          rhs[row] -= w * map.b[r];
+    const int first = k == 0 ? 0 : ends[k - 1] + 1, count = ends[k] - first + 1;
+    // Target k's segments share its route piece at equal arc-length fractions.
+    for (int seg = first; seg <= ends[k]; ++seg) {
+      for (int sample = 1; sample <= kSamples; ++sample) {
+        const double u = static_cast<double>(sample) / (kSamples + 1);
+        const Vec3 want = route_point(route.points, from, to, (seg - first + u) / count);
+        row_piece.push_back(k);
+        for (int axis = 0; axis < 3; ++axis, ++row) {
+          rhs[row] = want[axis];
+          for (int i = 0; i < per; ++i) {
+            const Eigen::Index r = (static_cast<Eigen::Index>(seg) * per + i) * 3 + axis;
+            const double w = bernstein(m, i, u);
+            M.row(row) += w * map.A.row(r);
+            rhs[row] -= w * map.b[r];
+          }
         }
       }
     }
   }
   Eigen::VectorXd x = M.colPivHouseholderQr().solve(rhs);
-  if (max_deviation != nullptr) {
+  if (max_deviation != nullptr || target_deviation != nullptr) {
     const Eigen::VectorXd residual = M * x - rhs;
-    double worst = 0.0;
-    for (Eigen::Index r = 0; r + 2 < residual.size(); r += 3) worst = std::max(worst, residual.segment(r, 3).norm());
-    *max_deviation = worst;
+    std::vector<double> worst(std::max(pieces, 0), 0.0);
+    for (size_t s = 0; s < row_piece.size(); ++s)
+      worst[row_piece[s]] = std::max(worst[row_piece[s]], residual.segment(3 * static_cast<Eigen::Index>(s), 3).norm());
+    if (max_deviation != nullptr) *max_deviation = worst.empty() ? 0.0 : *std::max_element(worst.begin(), worst.end());
+    if (target_deviation != nullptr) *target_deviation = std::move(worst);
   }
   std::vector<double> out(dim);
   for (int j = 0; j < dim; ++j)
@@ -247,27 +259,29 @@ std::vector<double> fit_route(const AffineMap& map, const Route& route, double* 
   return out;
 }
 
-std::vector<std::vector<double>> route_guesses(const Manipulator& arm, const CollisionWorld& world,
-                                               const AffineMap& map, const Vec3& rail_direction, int count,
-                                               long* stats_expansions) {
-  std::vector<std::vector<double>> guesses;
-  if (stats_expansions != nullptr) *stats_expansions = 0;
-  if (count <= 0 || !validate(map).ok()) return guesses;
+std::vector<Vec3> map_targets(const AffineMap& map) {
+  std::vector<Vec3> targets;
+  if (!validate(map).ok()) return targets;
   std::vector<double> middle(map.dimension());
   for (int j = 0; j < map.dimension(); ++j) middle[j] = 0.5 * (map.lower[j] + map.upper[j]);
   BezierChain ends;
-  apply(map, middle.data(), &ends);  // the segment ends, fixed in any sensible map
-  std::vector<Vec3> targets;
-  for (const BezierCurve& s : ends.segments) targets.push_back(s.control_points.back());
+  apply(map, middle.data(), &ends);  // the targets' segment ends, fixed in any sensible map
+  for (const int s : target_segments(map)) targets.push_back(ends.segments[s].control_points.back());
+  return targets;
+}
 
+std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
+                                 const Vec3& rail_direction, int count, long* stats_expansions) {
+  std::vector<Route> routes;
+  if (stats_expansions != nullptr) *stats_expansions = 0;
+  if (count <= 0 || targets.empty()) return routes;
   // The ladder: gentle and roomy first, then tighter turns and less clearance, then shorter.
   const double d = arm.diameter;
   struct Rung { double turn, clearance, weight; };
   const std::array<Rung, 5> ladder = {{{0.8, 0.25 * d, 2.0}, {0.95, 0.05 * d, 2.0}, {0.95, 0.05 * d, 1.2},
                                        {0.7, 0.5 * d, 1.5}, {1.0, 0.0, 3.0}}};
-  std::vector<Points> seen;
   for (const Rung& rung : ladder) {
-    if (static_cast<int>(guesses.size()) >= count) break;
+    if (static_cast<int>(routes.size()) >= count) break;
     RouteSearchOptions o;
     o.turn_fraction = rung.turn;
     o.clearance = rung.clearance;
@@ -277,10 +291,20 @@ std::vector<std::vector<double>> route_guesses(const Manipulator& arm, const Col
     if (!search_route(arm, world, targets, rail_direction, o, &route).ok()) break;
     if (stats_expansions != nullptr) *stats_expansions += route.expansions;
     if (!route.found) continue;
-    if (std::find(seen.begin(), seen.end(), route.points) != seen.end()) continue;
-    seen.push_back(route.points);
-    guesses.push_back(fit_route(map, route));
+    const bool seen = std::any_of(routes.begin(), routes.end(), [&](const Route& r) { return r.points == route.points; });
+    if (!seen) routes.push_back(std::move(route));
   }
+  return routes;
+}
+
+std::vector<std::vector<double>> route_guesses(const Manipulator& arm, const CollisionWorld& world,
+                                               const AffineMap& map, const Vec3& rail_direction, int count,
+                                               long* stats_expansions) {
+  std::vector<std::vector<double>> guesses;
+  if (stats_expansions != nullptr) *stats_expansions = 0;
+  if (count <= 0 || !validate(map).ok()) return guesses;
+  for (const Route& route : search_routes(arm, world, map_targets(map), rail_direction, count, stats_expansions))
+    guesses.push_back(fit_route(map, route));
   return guesses;
 }
 

@@ -239,6 +239,10 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: lis
     table.add_row("total time", _fmt_time(m.get("total_time_s")))
     table.add_row("independent verification", "[green]passed[/]" if report.passed else
                   "[red]FAILED[/]: " + "; ".join(c.name for c in report.failed))
+    via = plan.get("optimizer", {}).get("via_points") or []
+    if sum(via):
+        table.add_row("via points", f"{sum(via)} added ({', '.join(f'target {k}: {v}' for k, v in enumerate(via) if v)}): "
+                      f"one segment per target could not follow the route; {len(plan['segments'])} segments")
     if m.get("stopped_by_user"):
         table.add_row("note", "stopped by the user (Ctrl-C): the best path so far")
     out.print(table)

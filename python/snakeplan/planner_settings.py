@@ -22,7 +22,9 @@ class PlannerSettings:
     clearance demanded during the search only; ``max_attempts`` swarm runs at most while no
     feasible path is found (the deterministic budget); ``objective`` "min-theta" (the paper) or
     "max-clearance" (the most distance to the envelopes subject to theta < theta_max), ``time_limit_s`` wall-clock seconds over
-    all runs (0 = none; it only cuts the search short, and the result says so)."""
+    all runs (0 = none; it only cuts the search short, and the result says so); ``max_via_points``
+    free via points per target the planner may add where one Bezier segment per target cannot
+    follow the route search's route (0 = never; the result's ``via_points`` says how many)."""
 
     bezier_order: int = 4
     portions_per_segment: int = PORTIONS_PER_SEGMENT
@@ -39,6 +41,7 @@ class PlannerSettings:
     objective: str = OBJECTIVES[0]
     max_attempts: int = int(_CORE.max_attempts)
     time_limit_s: float = float(_CORE.time_limit_s)
+    max_via_points: int = int(_core.ViaPointOptions().max_per_target)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

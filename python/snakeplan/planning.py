@@ -147,6 +147,27 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
                              guide=_guide(s))
 
 
+def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.PlanProblem", list[int]]:
+    """The problem with the free via points its route needs (``choose_via_points`` in the engine,
+    at most ``planner.max_via_points`` per target), and the count added per target. Plain chains
+    with the arches initializer only (the route search seeds only those); otherwise unchanged."""
+    p = s.planner
+    none = [0] * len(s.targets.points)
+    if s.targets.has_approaches or p.max_via_points <= 0 or p.initializer != "arches":
+        return problem, none
+    arm = problem.manipulator
+    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    low, high = s.tank.to_core().interior()
+    spec = _core.ChainSpec(np.asarray(s.tank.entrance, dtype=float), np.asarray(s.targets.points, dtype=float),
+                           p.bezier_order, low, high, p.tangent_entry, np.array([0.0, 0.0, 1.0]))
+    choice = _core.choose_via_points(arm, world, spec, p.max_via_points)
+    if choice.total_added == 0:
+        return problem, none
+    return _core.PlanProblem(manipulator=arm, tank=problem.tank, obstacles=problem.obstacles,
+                             safety_margin=problem.safety_margin, map=_core.chain_map(choice.spec),
+                             guide=problem.guide), list(choice.added)
+
+
 def _guide(s: Scenario) -> "_core.GuideOptions":
     return _core.GuideOptions(portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
 
@@ -190,7 +211,7 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
             overrides[name] = value
     if overrides:
         s = s.with_overrides(**overrides)
-    problem = core_problem(s)
+    problem, via_points = with_via_points(s, core_problem(s))
     options = core_options(s)
     budget = options.max_iterations
 
@@ -203,7 +224,7 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
             return keep_going is not False
 
     result = _core.plan(problem, options, callback)
-    return _result(s, options, result)
+    return _result(s, options, result, via_points, list(problem.map.target_segments))
 
 
 def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrides: Any) -> PlanResult:
@@ -255,7 +276,8 @@ def _metrics(s: Scenario, e) -> dict[str, Any]:
     }
 
 
-def _result(s: Scenario, options, r) -> PlanResult:
+def _result(s: Scenario, options, r, via_points: Optional[list[int]] = None,
+            target_segments: Optional[list[int]] = None) -> PlanResult:
     metrics = _metrics(s, r.evaluation)
     metrics.update({
         "evaluations": r.evaluations, "dense_evaluations": r.dense_evaluations,
@@ -274,7 +296,10 @@ def _result(s: Scenario, options, r) -> PlanResult:
                  "iterations_run": r.iterations, "restarts": r.restarts, "stop_reason": r.stop_reason,
                  "bezier_order": s.planner.bezier_order,
                  "portions_per_segment": s.planner.portions_per_segment, "sampling": s.planner.sampling,
-                 "tangent_entry": s.planner.tangent_entry, "decision": list(map(float, r.decision))}
+                 "tangent_entry": s.planner.tangent_entry, "decision": list(map(float, r.decision)),
+                 "max_via_points": s.planner.max_via_points,
+                 "via_points": list(via_points) if via_points else [0] * len(s.targets.points),
+                 "target_segments": list(target_segments) if target_segments else list(range(len(s.targets.points)))}
     motion, path = r.motion, r.path
     initial_theta = np.degrees(r.initial_motion.theta) if r.initial_motion.num_steps else None
     initial_segments = np.asarray(r.initial_chain) if len(r.initial_chain) else None

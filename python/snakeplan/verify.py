@@ -162,18 +162,26 @@ def _targets_check(plan: Mapping[str, Any], joints: np.ndarray, tol: float) -> C
 
 def _segments_check(plan: Mapping[str, Any], tol: float) -> Check:
     segments = [np.asarray(s, dtype=float) for s in plan["segments"]]
+    targets = np.asarray(plan["targets"], dtype=float).reshape(-1, 3)
+    # With via points (optimizer.target_segments) a target is reached by several segments.
+    ends = list((plan.get("optimizer") or {}).get("target_segments") or range(len(segments)))
     start = np.asarray(plan["tank"]["entrance"], dtype=float)
-    for k, (segment, target) in enumerate(zip(segments, np.asarray(plan["targets"], dtype=float))):
-        if np.linalg.norm(segment[0] - start) > tol or np.linalg.norm(segment[-1] - target) > tol:
-            return Check("segments chained", False, f"segment {k} does not run from {start.tolist()} to target {k}")
+    for k, segment in enumerate(segments):
+        if np.linalg.norm(segment[0] - start) > tol:
+            return Check("segments chained", False, f"segment {k} does not start where segment {k - 1} ends")
         if k > 0:
             previous = segments[k - 1]
             out = (len(previous) - 1) * (previous[-1] - previous[-2])
             into = (len(segment) - 1) * (segment[1] - segment[0])
             if np.linalg.norm(out - into) > tol * max(1.0, np.linalg.norm(out)):
                 return Check("segments chained", False, f"first derivatives differ at junction {k}: {out.tolist()} vs {into.tolist()}")
-        start = target
-    return Check("segments chained", True, f"{len(segments)} segment(s), continuous and C1 at the junctions")
+        start = segment[-1]
+    for k, (end, target) in enumerate(zip(ends, targets)):
+        if not 0 <= int(end) < len(segments) or np.linalg.norm(segments[int(end)][-1] - target) > tol:
+            return Check("segments chained", False, f"segment {end} does not end at target {k}")
+    via = len(segments) - len(targets)
+    return Check("segments chained", True, f"{len(segments)} segment(s){f' ({via} via points)' if via else ''}, "
+                 "continuous and C1 at the junctions, through every target")
 
 
 def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length: float, pruned: bool = False):

@@ -12,6 +12,9 @@
 
 namespace snakeplan {
 
+/// Via points per target at most (ChainSpec::via_points).
+constexpr int kMaxViaPoints = 8;
+
 struct AffineMap {
   int num_segments = 1;
   int order = 4;          ///< Each segment has order + 1 control points.
@@ -27,6 +30,10 @@ struct AffineMap {
   /// Angle constraints the linear map cannot express (approach directions with a tolerance,
   /// see ChainSpec::approaches): judged by the evaluation as a graded violation. Empty by default.
   std::vector<ApproachConstraint> approaches;
+  /// Index of the segment that ends at each target, in order (empty: segment k ends at target
+  /// k, one segment per target). A chain with via points (ChainSpec::via_points) has more
+  /// segments than targets; the ends of the others are free via points.
+  std::vector<int> target_segments;
 
   int dimension() const { return static_cast<int>(A.cols()); }
   int num_points() const { return num_segments * (order + 1); }
@@ -35,6 +42,9 @@ struct AffineMap {
 /// Checks sizes, finiteness, bounds (lower < upper) and that consecutive segments share their
 /// junction point for every x (identical rows), and the approach constraints.
 Outcome validate(const AffineMap& map);
+
+/// The segment ending at each target: map.target_segments, or 0..num_segments-1 when empty.
+std::vector<int> target_segments(const AffineMap& map);
 
 /// Writes the chain for decision vector x (dimension() values). `chain` is resized on first
 /// use and then reused without allocation.
@@ -72,6 +82,11 @@ struct ChainSpec {
   /// Lower bound of each approach length h (clipped to half the reach), so the tip runs along
   /// the approach for a while instead of turning onto it at the last instant (a link length).
   double min_approach_length = 0.0;
+  /// Free via points (issue 12): empty (none) or one count per target, each in [0, 8]: target k
+  /// is then reached by via_points[k] + 1 segments, C1 at every junction, the ends before the
+  /// target free points "Vk,j.x/y/z" (k, j from 1) in the box. The chain still passes every
+  /// target exactly; the map's target_segments says which segment ends at which target.
+  std::vector<int> via_points;
 };
 
 /// Builds the chain's map with named variables (layout: columns in the order the free points

@@ -39,6 +39,7 @@ struct Route {
   std::vector<int> target_index;  ///< Index in `points` of each target.
   double length = 0.0;      ///< Polyline length.
   int expansions = 0;       ///< Nodes expanded.
+  double turn_fraction = 0.0;  ///< The search's RouteSearchOptions::turn_fraction (1: no bending to spare).
 };
 
 /// Searches one route: steps of l / 2 from the entrance (heading along the rail),
@@ -51,8 +52,19 @@ Outcome search_route(const Manipulator& arm, const CollisionWorld& world, const 
 /// The decision vector whose chain follows `route` best (least squares over points sampled on
 /// both at matching arc-length fractions within each target's piece), clamped to the map's
 /// bounds. Linear in x since control points are A x + b. `max_deviation` (optional) receives
-/// the largest distance between a route sample and its chain point before clamping.
-std::vector<double> fit_route(const AffineMap& map, const Route& route, double* max_deviation = nullptr);
+/// the largest distance between a route sample and its chain point before clamping, and
+/// `target_deviation` (optional) the same per route piece (one per target). With via points
+/// (map.target_segments) a target's segments share its piece at equal arc-length fractions.
+std::vector<double> fit_route(const AffineMap& map, const Route& route, double* max_deviation = nullptr,
+                              std::vector<double>* target_deviation = nullptr);
+
+/// The targets of a map: the fixed ends of the segments in target_segments(map).
+std::vector<Vec3> map_targets(const AffineMap& map);
+
+/// Up to `count` distinct routes through `targets` from a fixed ladder of search settings
+/// (gentler turns and more clearance first). `stats_expansions` (optional): total expansions.
+std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
+                                 const Vec3& rail_direction, int count, long* stats_expansions = nullptr);
 
 /// Route seeds for the planner: up to `count` routes from a fixed ladder of search settings
 /// (gentler turns and more clearance first), each fitted to `map`; distinct routes only.

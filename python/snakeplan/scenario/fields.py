@@ -181,6 +181,7 @@ PLANNER = (
     Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),
     Field("max_attempts", "integer", _PLANNER.max_attempts, low=1, high=100000),
     Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative),
+    Field("max_via_points", "integer", _PLANNER.max_via_points, low=0, high=8),
 )
 def tolerance_deg(value: float) -> Optional[str]:
     return None if 0.0 <= value <= 90.0 else "must be in [0, 90] degrees"

@@ -38,7 +38,7 @@ Outcome choose_via_points(const Manipulator& arm, const CollisionWorld& world, c
   const std::vector<Route> routes = search_routes(arm, world, map_targets(map), spec.rail_direction, 1);
   choice.route_found = !routes.empty();
   if (choice.route_found) {
-    const double spare = std::clamp((1.0 - routes.front().turn_fraction) / 0.2, 0.0, 1.0);
+    const double spare = std::clamp((1.0 - routes.front().turn_fraction) / 0.05, 0.0, 1.0);
     const double tolerance = options.tolerance * arm.link_length * spare;
     std::vector<double> deviation;
     fit_route(map, routes.front(), &choice.deviation_before, &deviation);

@@ -2,6 +2,8 @@
 // chain, least-squares fitting, and input errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "chain_maps.hpp"
 
 #include "snakeplan/affine_map.hpp"
@@ -158,6 +160,61 @@ TEST(AffineMap, ChainMapsPassEveryTargetAndAreC1ForAnyCount) {
         const std::vector<double> back = fit_decision_vector(map, chain);
         for (int j = 0; j < expected; ++j) EXPECT_NEAR(back[j], x[j], 1e-8 * (1.0 + std::abs(x[j])));
       }
+}
+
+TEST(AffineMap, ViaPointsAddC1SegmentsThatStillPassEveryTargetExactly) {
+  // Issue 12: target k reached by via_points[k] + 1 segments; the via points are free.
+  for (int order = 2; order <= 6; ++order)
+    for (bool tangent : {false, true}) {
+      ChainSpec spec;
+      spec.order = order;
+      spec.tangent_entry = tangent;
+      spec.targets = {Vec3(0, 0, 15), Vec3(-40, 30, 0), Vec3(20, -10, 8)};
+      spec.via_points = {2, 0, 1};
+      AffineMap map;
+      ASSERT_TRUE(chain_map(spec, &map).ok());
+      ASSERT_TRUE(validate(map).ok());
+      ASSERT_EQ(map.num_segments, 6);
+      EXPECT_EQ(map.target_segments, (std::vector<int>{2, 3, 5}));
+      // Per segment its inner points (the first after a junction fixed by C1) plus 3 per via end.
+      const int expected = (tangent ? 1 : 3) + 3 * (order - 2) + 3 * (order - 2) * 5 + 3 * 3;
+      ASSERT_EQ(map.dimension(), expected) << order;
+      EXPECT_EQ(std::count(map.variable_names.begin(), map.variable_names.end(), "V1,2.z"), 1);
+      EXPECT_EQ(std::count(map.variable_names.begin(), map.variable_names.end(), "V3,1.x"), 1);
+      for (int trial = 0; trial < 3; ++trial) {
+        std::vector<double> x(expected);
+        for (int j = 0; j < expected; ++j)
+          x[j] = map.lower[j] + (0.05 + 0.9 * (((j + 3 * trial) * 7) % 13) / 12.0) * (map.upper[j] - map.lower[j]);
+        BezierChain chain;
+        apply(map, x.data(), &chain);
+        ASSERT_TRUE(validate(chain).ok());
+        EXPECT_EQ(chain.segments[0].control_points.front(), spec.entrance);
+        for (int k = 0; k < 3; ++k)  // exactly at every target
+          EXPECT_LT((bezier_point(chain.segments[map.target_segments[k]], 1.0) - spec.targets[k]).norm(), 1e-12);
+        for (int s = 0; s + 1 < map.num_segments; ++s) {
+          // Continuity and C1 checked by finite differences of the curves themselves.
+          const BezierCurve &a = chain.segments[s], &b = chain.segments[s + 1];
+          EXPECT_LT((bezier_point(a, 1.0) - bezier_point(b, 0.0)).norm(), 1e-12);
+          const double h = 1e-6;
+          const Vec3 out = (bezier_point(a, 1.0) - bezier_point(a, 1.0 - h)) / h;
+          const Vec3 in = (bezier_point(b, h) - bezier_point(b, 0.0)) / h;
+          EXPECT_LT((out - in).norm(), 1e-3 * (1.0 + out.norm())) << "junction " << s << " order " << order;
+        }
+        const std::vector<double> back = fit_decision_vector(map, chain);  // x round-trips
+        for (int j = 0; j < expected; ++j) EXPECT_NEAR(back[j], x[j], 1e-8 * (1.0 + std::abs(x[j])));
+      }
+    }
+  ChainSpec bad;
+  bad.targets = {Vec3(1, 2, 3)};
+  AffineMap out;
+  bad.via_points = {1, 1};
+  EXPECT_EQ(chain_map(bad, &out).status, Status::ErrorDimensionMismatch);
+  bad.via_points = {kMaxViaPoints + 1};
+  EXPECT_EQ(chain_map(bad, &out).status, Status::ErrorInvalidParameter);
+  bad.via_points = {0};  // no via points: the plain chain, with no target_segments
+  ASSERT_TRUE(chain_map(bad, &out).ok());
+  EXPECT_TRUE(out.target_segments.empty());
+  EXPECT_EQ(target_segments(out), (std::vector<int>{0}));
 }
 
 TEST(AffineMap, ChainMapRejectsBadSpecs) {

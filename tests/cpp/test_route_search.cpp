@@ -82,6 +82,38 @@ TEST(RouteSearch, StraightRouteFitsTheEvenlySpacedLineExactly) {
   for (int i = 0; i <= 4; ++i) EXPECT_LT((chain.segments[0].control_points[i] - target * (i / 4.0)).norm(), 1e-9) << i;
 }
 
+TEST(RouteSearch, ViaPointsLetTheChainFollowACornerOneSegmentCannot) {
+  // An L-shaped route: up 20, then across 20. One quartic segment cuts the corner; with a via
+  // point the two segments share the route by arc length and follow it much closer, and the via
+  // lands near the corner (the piece's midpoint by arc length). Closed form: the corner is at
+  // (0, 0, 20), half-way along the 40-long route.
+  const Vec3 corner(0, 0, 20), target(20, 0, 20);
+  Route route;
+  route.found = true;
+  for (int i = 0; i <= 8; ++i) route.points.push_back(corner * (i / 8.0));
+  for (int i = 1; i <= 8; ++i) route.points.push_back(corner + (target - corner) * (i / 8.0));
+  route.target_index = {16};
+  ChainSpec spec;
+  spec.targets = {target};
+  AffineMap plain, split;
+  ASSERT_TRUE(chain_map(spec, &plain).ok());
+  spec.via_points = {1};
+  ASSERT_TRUE(chain_map(spec, &split).ok());
+  double one = 0.0, two = 0.0;
+  std::vector<double> pieces;
+  fit_route(plain, route, &one);
+  const std::vector<double> x = fit_route(split, route, &two, &pieces);
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_DOUBLE_EQ(pieces[0], two);
+  EXPECT_GT(one, 1.0);
+  EXPECT_LT(two, 0.5 * one);
+  BezierChain chain;
+  apply(split, x.data(), &chain);
+  EXPECT_LT((chain.segments[0].control_points.back() - corner).norm(), 2.0);
+  EXPECT_LT((chain.segments[1].control_points.back() - target).norm(), 1e-12);
+  EXPECT_EQ(map_targets(split), (std::vector<Vec3>{target}));
+}
+
 TEST(RouteSearch, BadOptionsNameTheField) {
   RouteSearchOptions o;
   o.turn_fraction = 0.0;

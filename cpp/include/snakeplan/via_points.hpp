@@ -17,10 +17,10 @@ struct ViaPointOptions {
   int max_per_target = 1;
   /// A target's piece is split while the least-squares fit of its segments to the route
   /// deviates by more than this fraction of a link length somewhere (> 0), scaled by the
-  /// route's spare bending: min(1, (1 - f) / 0.2) for a route searched with turn_fraction f.
-  /// A route that needed the whole bending budget (f = 1) must be followed closely, so every
-  /// piece of it is split (up to max_per_target); a gentle one (f <= 0.8) is split only where
-  /// it deviates by more than the tolerance.
+  /// route's spare bending: min(1, (1 - f) / 0.05) for a route searched with turn_fraction f.
+  /// A route that needed the whole bending budget (f = 1, the last rung of search_routes) must
+  /// be followed closely, so every piece of it is split (up to max_per_target); one found with
+  /// f <= 0.95 is split only where it deviates by more than the tolerance.
   double tolerance = 0.2;
 };
 

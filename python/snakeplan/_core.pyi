@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -664,6 +664,11 @@ class AffineMap:
     def order(self) -> int:
         ...
     @property
+    def target_segments(self) -> list[int]:
+        """
+        The segment ending at each target (more segments than targets with via points).
+        """
+    @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
@@ -675,7 +680,7 @@ class ChainSpec:
     """
     A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one segment of `order` per target; free control points in the box [lower, upper].
     """
-    def __init__(self, entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: typing.SupportsInt | typing.SupportsIndex = 4, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
+    def __init__(self, entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: typing.SupportsInt | typing.SupportsIndex = 4, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., via_points: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> None:
         ...
     @property
     def entrance(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -698,6 +703,11 @@ class ChainSpec:
     @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    @property
+    def via_points(self) -> list[int]:
+        """
+        Free via points per target (empty: none).
+        """
 class PlanProblem:
     """
     One planning task: arm, tank, obstacles, margin, affine map, guide sampling.
@@ -1179,6 +1189,57 @@ class Route:
     @property
     def target_index(self) -> list[int]:
         ...
+    @property
+    def turn_fraction(self) -> float:
+        """
+        The search's turn_fraction (1: no bending to spare).
+        """
+class ViaPointOptions:
+    """
+    Settings of the automatic via points (defaults documented in C++).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def max_per_target(self) -> int:
+        """
+        Via points added per target at most.
+        """
+    @max_per_target.setter
+    def max_per_target(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        """
+        Largest fit deviation, fraction of a link length.
+        """
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ViaPointChoice:
+    """
+    The chain spec with the via points the route needs.
+    """
+    @property
+    def added(self) -> list[int]:
+        """
+        Via points added per target.
+        """
+    @property
+    def deviation_after(self) -> float:
+        ...
+    @property
+    def deviation_before(self) -> float:
+        ...
+    @property
+    def route_found(self) -> bool:
+        ...
+    @property
+    def spec(self) -> ChainSpec:
+        ...
+    @property
+    def total_added(self) -> int:
+        ...
 def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.
@@ -1200,6 +1261,10 @@ def build_guide_path(segments: typing.Any, manipulator: Manipulator, guide: Guid
 def chain_map(spec: ChainSpec) -> AffineMap:
     """
     The affine map of the C1 chain: P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} at each junction (Eq. 18); free P_{1,1..m-1} and P_{k,2..m-1} (k >= 2), or h for P_{1,1} = entrance + h * rail with tangent_entry.
+    """
+def choose_via_points(arm: Manipulator, world: CollisionWorld, spec: ChainSpec, max_per_target: typing.SupportsInt | typing.SupportsIndex = 1, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> ViaPointChoice:
+    """
+    Adds free via points where one segment per target cannot follow the route search's route (tolerance: fraction of a link length).
     """
 def compute_motion(path: GuidePath, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Motion:
     ...

@@ -273,8 +273,11 @@ def _check_consistency(view: Plan) -> None:
         raise ValueError(f"plan: field 'path.stops' must hold one index into path.points per step ({view.num_steps})")
     if not 0 <= view.entrance_index < len(view.path_points):
         raise ValueError(f"plan: field 'path.entrance_index' must index path.points, got {view.entrance_index}")
-    if len(view.targets) == 0 or len(view.segments) != len(view.targets):
-        raise ValueError("plan: field 'segments' must hold one (m + 1, 3) control-point array per target")
+    ends = (view.optimizer or {}).get("target_segments")  # via points: more segments than targets
+    expected = int(ends[-1]) + 1 if ends and len(ends) == len(view.targets) else len(view.targets)
+    if len(view.targets) == 0 or len(view.segments) != expected:
+        raise ValueError("plan: field 'segments' must hold one (m + 1, 3) control-point array per target "
+                         "(per optimizer.target_segments entry with via points)")
     for name, array in (("motion.joints", view.joints), ("motion.theta_deg", view.theta_deg), ("path.points", view.path_points)):
         if not np.all(np.isfinite(array)):
             raise ValueError(f"plan: field '{name}' contains NaN or infinite values")

@@ -21,6 +21,7 @@ add_library(snakeplan
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp
   src/infeasibility_reason.cpp
+  src/blockers.cpp
   src/pso_options.cpp
   src/pso.cpp
   src/affine_map.cpp

@@ -318,6 +318,7 @@ void bind_plan(py::module_& m) {
   py::class_<PlanResult>(m, "PlanResult", "A plan: best path, motion, dense metrics, history. Angles in radians.")
       .def_readonly("feasible", &PlanResult::feasible, "From the dense re-check.")
       .def_readonly("reason", &PlanResult::reason, "Why not feasible ('' when feasible).")
+      .def_readonly("blockers", &PlanResult::blockers, "What blocks the best attempt (empty when feasible).")
       .def_property_readonly("decision", [](const PlanResult& r) { return doubles(r.decision); })
       .def_property_readonly("chain", [](const PlanResult& r) { return chain_array(r.chain, chain_order(r.chain)); },
                              "Best control points (S, m + 1, 3).")

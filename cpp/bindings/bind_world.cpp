@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "common.hpp"
+#include "snakeplan/blockers.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/world.hpp"
 
@@ -65,6 +66,19 @@ py::dict to_dict(const PathEvaluation& e) {
   d["violation"] = e.violation;
   d["num_poses"] = e.num_poses;
   d["clearance_checks"] = e.clearance_checks;
+  return d;
+}
+
+py::dict blocker_dict(const Blocker& b) {
+  py::dict d;
+  d["kind"] = name_of(kBlockerKindNames, b.kind);
+  d["joint"] = b.joint;
+  d["link"] = b.link;
+  d["obstacle_id"] = b.obstacle_id;
+  d["target"] = b.target;
+  d["pose"] = b.pose;
+  d["excess"] = b.excess;
+  d["value"] = b.value;
   return d;
 }
 
@@ -178,6 +192,21 @@ void bind_world(py::module_& m) {
             return indices;
           }, py::arg("lo"), py::arg("hi"), "Indices of obstacles whose bounding box meets [lo, hi].");
 
+  py::class_<Blocker>(m, "Blocker", "One violated constraint of an infeasible path (find_blockers).")
+      .def_property_readonly("kind", [](const Blocker& b) { return std::string(name_of(kBlockerKindNames, b.kind)); },
+                             "'bend_limit', 'obstacle', 'tank', 'entrance', 'feed' or 'approach'.")
+      .def_readonly("joint", &Blocker::joint, "bend_limit: the joint, base first (-1: n/a).")
+      .def_readonly("link", &Blocker::link, "obstacle, tank, entrance: the link, base first (-1: n/a).")
+      .def_readonly("obstacle_id", &Blocker::obstacle_id, "obstacle: its id (-1: n/a).")
+      .def_readonly("target", &Blocker::target, "approach: the target (-1: n/a).")
+      .def_readonly("pose", &Blocker::pose, "Pose index of the evaluation (time step pose / substeps; -1: n/a).")
+      .def_readonly("excess", &Blocker::excess, "Beyond the limit, >= 0: rad (bend_limit, approach) or length.")
+      .def_readonly("value", &Blocker::value, "The measured value (angle rad, clearance, base rise, excess).")
+      .def("to_dict", &blocker_dict)
+      .def("__repr__", [](const Blocker& b) {
+        return "Blocker(kind='" + std::string(name_of(kBlockerKindNames, b.kind)) + "', excess=" + std::to_string(b.excess) + ")";
+      });
+
   py::class_<PathEvaluation>(m, "PathEvaluation", "Objective and constraints of one path (Eq. 12).")
       .def_property_readonly("status", [](const PathEvaluation& e) { return std::string(status_name(e.status)); })
       .def_readonly("message", &PathEvaluation::message)
@@ -205,6 +234,7 @@ void bind_world(py::module_& m) {
       .def_readonly("num_poses", &PathEvaluation::num_poses)
       .def_readonly("clearance_checks", &PathEvaluation::clearance_checks)
       .def("to_dict", &to_dict)
+      .def("blockers", &find_blockers, py::arg("manipulator"), "What blocks the path (empty if feasible).")
       .def("reason", &infeasibility_reason, py::arg("manipulator"), py::arg("substeps") = 1,
            "Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.")
       .def("__repr__", [](const PathEvaluation& e) {

@@ -207,6 +207,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   r.evaluation = dense.front().evaluate(r.chain);
   r.feasible = r.evaluation.feasible;
   r.reason = infeasibility_reason(r.evaluation, arm, options.dense_substeps);
+  r.blockers = find_blockers(r.evaluation, arm);
   if (Outcome ok = compute_motion(r.chain, arm, guide, options.period, &r.path, &r.motion); !ok.ok() && r.reason.empty()) {
     r.feasible = false;
     r.reason = "no motion: " + ok.message;

@@ -223,6 +223,32 @@ def _fmt_time(value) -> str:
     return "never" if value is None else f"{value * 1000:.1f} ms" if value < 1 else f"{value:.2f} s"
 
 
+def _blocker_text(b: dict) -> str:
+    where = {"bend_limit": f"joint {b['joint']}", "obstacle": f"obstacle {b['obstacle_id']} (link {b['link']})",
+             "tank": f"link {b['link']}", "entrance": f"link {b['link']}", "feed": "the base",
+             "approach": f"target {b.get('target', -1)}"}.get(b["kind"], "")
+    pose = f", pose {b['pose']}" if b.get("pose", -1) >= 0 else ""
+    return f"{b['kind']}: {where}{pose}"
+
+
+def _infeasible_rows(m: dict) -> list[tuple[str, str]]:
+    """'blocked by' and 'would be feasible with' rows of an infeasible plan (none when feasible)."""
+    if m.get("feasible") or not m.get("blockers"):
+        return []
+    rows = [("blocked by", "; ".join(_blocker_text(b) for b in m["blockers"]))]
+    search = m.get("relaxation")
+    if search is not None:
+        found = search.get("found")
+        if found is None:
+            rows.append(("relaxation", f"none found in {search['time_s']:.1f} s "
+                                       f"({len(search['tried'])} tried)"))
+        else:
+            text = (f"{int(found['value'] - found['current'])} more module(s): num_links = {int(found['value'])}"
+                    if found["setting"] == "num_links" else f"{found['setting']} = {found['value']:g} (now {found['current']:g})")
+            rows.append(("would be feasible with", f"{text} [{found['how']}, {search['time_s']:.1f} s]"))
+    return rows
+
+
 def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: list[str]) -> None:
     m = plan["metrics"]
     theta_max = plan["manipulator"]["theta_max_deg"]
@@ -230,6 +256,8 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: lis
     table.add_column("metric", style="bold")
     table.add_column("value")
     table.add_row("feasible", "[green]yes[/]" if m["feasible"] else f"[red]no[/] ({m.get('reason') or 'see metrics'})")
+    for row in _infeasible_rows(m):
+        table.add_row(*row)
     table.add_row("max theta vs theta_max", f"{m['max_theta_deg']:.3f} deg / {theta_max:g} deg "
                   f"(margin {theta_max - m['max_theta_deg']:.2f} deg)")
     clearance = m.get("min_clearance")

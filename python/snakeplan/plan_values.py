@@ -111,6 +111,7 @@ def _check_values(plan: Mapping[str, Any]) -> None:
         _integer(dense, "metrics.dense_substeps", 1, MAX_DENSE_SUBSTEPS)
     for k, obstacle in enumerate(plan["obstacles"]):
         _check_obstacle(obstacle, f"obstacles[{k}]")
+    _check_blockers(plan.get("metrics", {}))
     _check_motion_options(arm, plan.get("limits"), "manipulator", "limits")
     if plan.get("timing") is not None:
         _check_timing(plan["timing"])
@@ -173,6 +174,33 @@ def _check_target_details(details: Any, count: int) -> None:
             _number(detail["approach_tolerance_deg"], f"{where}.approach_tolerance_deg", lambda x: 0 <= x <= 90, "in [0, 90]")
         if detail.get("standoff") is not None:
             _number(detail["standoff"], f"{where}.standoff", non_negative, ">= 0")
+
+
+BLOCKER_KINDS = ("bend_limit", "obstacle", "tank", "entrance", "feed", "approach")
+RELAXED_SETTINGS = ("theta_max_deg", "feed_limit", "num_links")
+
+
+def _check_blockers(metrics: Mapping[str, Any]) -> None:
+    """metrics.blockers (what blocks an infeasible plan) and metrics.relaxation (the relaxation
+    search), both optional."""
+    for k, b in enumerate(metrics.get("blockers") or []):
+        where = f"metrics.blockers[{k}]"
+        if b["kind"] not in BLOCKER_KINDS:
+            _fail(f"{where}.kind", f"must be one of {', '.join(BLOCKER_KINDS)}, got {b['kind']!r}")
+        for key in ("joint", "link", "obstacle_id", "target", "pose"):
+            _integer(b[key], f"{where}.{key}", -1, 2**31 - 1)
+        _number(b["excess"], f"{where}.excess", non_negative, ">= 0")
+        _number(b["value"], f"{where}.value", lambda x: True, "finite")
+    search = metrics.get("relaxation")
+    if search is None:
+        return
+    _number(search["time_s"], "metrics.relaxation.time_s", non_negative, ">= 0")
+    entries = ([("metrics.relaxation.found", search["found"])] if search["found"] is not None else []) + \
+        [(f"metrics.relaxation.tried[{k}]", t) for k, t in enumerate(search["tried"])]
+    for where, entry in entries:
+        if entry["setting"] not in RELAXED_SETTINGS:
+            _fail(f"{where}.setting", f"must be one of {', '.join(RELAXED_SETTINGS)}, got {entry['setting']!r}")
+        _number(entry["value"], f"{where}.value", positive, "> 0")
 
 
 def _all_finite(node: Any, field: str) -> None:

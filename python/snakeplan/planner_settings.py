@@ -39,6 +39,7 @@ class PlannerSettings:
     objective: str = OBJECTIVES[0]
     max_attempts: int = int(_CORE.max_attempts)
     time_limit_s: float = float(_CORE.time_limit_s)
+    relax_time_s: float = 5.0  # seconds for the search of a relaxation when no feasible path is found; 0 = none
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

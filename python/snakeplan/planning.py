@@ -17,6 +17,7 @@ from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap, chain_map
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
+from snakeplan.relaxation import find_relaxation
 from snakeplan.scenario import Scenario, load_scenario
 
 
@@ -203,7 +204,34 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
             return keep_going is not False
 
     result = _core.plan(problem, options, callback)
-    return _result(s, options, result)
+    planned = _result(s, options, result)
+    if not planned.feasible and s.planner.relax_time_s > 0 and planned.metrics["blockers"] and not _stopped(result):
+        search = find_relaxation(s, planned.metrics["blockers"], planned.max_theta_deg, result.evaluation.max_base_s,
+                                 planned.segments, _plan_once, _feasible_segments, s.planner.relax_time_s)
+        planned.metrics["relaxation"] = search.to_dict()
+    return planned
+
+
+def _stopped(result) -> bool:
+    """The caller (or Ctrl-C) stopped the search: no relaxation search then."""
+    return result.stop_reason == "requested" and not result.time_limited
+
+
+def _plan_once(s: Scenario, time_limit_s: float) -> tuple[bool, float, float, np.ndarray]:
+    """A plan to the first feasible path within time_limit_s (for the relaxation search)."""
+    options = core_options(s)
+    options.stop = "first-feasible"
+    options.time_limit_s = min(options.time_limit_s, time_limit_s) if options.time_limit_s > 0 else time_limit_s
+    r = _core.plan(core_problem(s), options, None)
+    return bool(r.feasible), math.degrees(r.evaluation.max_theta), r.evaluation.max_base_s, np.asarray(r.chain)
+
+
+def _feasible_segments(s: Scenario, segments: np.ndarray) -> bool:
+    """Whether the control points pass the dense evaluation in scenario s."""
+    problem = core_problem(s)
+    arm = problem.manipulator
+    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    return bool(_core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps).feasible)
 
 
 def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrides: Any) -> PlanResult:
@@ -224,6 +252,8 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     e = _core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps)
     reason = e.reason(arm, s.planner.dense_substeps)
     metrics = _metrics(s, e)
+    metrics["blockers"] = [b.to_dict() for b in e.blockers(arm)]
+    metrics["relaxation"] = None
     metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,
                    time_to_first_feasible_s=0.0 if e.feasible else None, stop_reason="given path")
     return PlanResult(
@@ -258,6 +288,7 @@ def _metrics(s: Scenario, e) -> dict[str, Any]:
 def _result(s: Scenario, options, r) -> PlanResult:
     metrics = _metrics(s, r.evaluation)
     metrics.update({
+        "blockers": [b.to_dict() for b in r.blockers], "relaxation": None,
         "evaluations": r.evaluations, "dense_evaluations": r.dense_evaluations,
         "evaluations_to_first_feasible": r.evaluations_to_first_feasible,
         "iterations": r.iterations, "restarts": r.restarts,

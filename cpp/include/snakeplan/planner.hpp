@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "snakeplan/affine_map.hpp"
+#include "snakeplan/blockers.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/evaluation_split.hpp"
 #include "snakeplan/motion.hpp"
@@ -94,6 +95,7 @@ Outcome validate(const PlanProblem& problem);
 struct PlanResult {
   bool feasible = false;  ///< From the dense re-check, never from the search's own flag.
   std::string reason;     ///< Why not feasible (empty when feasible).
+  std::vector<Blocker> blockers;  ///< What blocks the best attempt (find_blockers of evaluation; empty when feasible).
   std::vector<double> decision;  ///< Best x.
   BezierChain chain;      ///< Best control points.
   GuidePath path;

@@ -18,6 +18,7 @@
 #include "snakeplan/world.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/evaluation_split.hpp"
+#include "snakeplan/blockers.hpp"
 #include "snakeplan/pso.hpp"
 #include "snakeplan/affine_map.hpp"
 #include "snakeplan/planner_seeds.hpp"

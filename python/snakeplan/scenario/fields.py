@@ -181,6 +181,7 @@ PLANNER = (
     Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),
     Field("max_attempts", "integer", _PLANNER.max_attempts, low=1, high=100000),
     Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative),
+    Field("relax_time_s", "number", _PLANNER.relax_time_s, check=non_negative),
 )
 def tolerance_deg(value: float) -> Optional[str]:
     return None if 0.0 <= value <= 90.0 else "must be in [0, 90] degrees"

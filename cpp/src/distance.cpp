@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace snakeplan {
 namespace {
@@ -27,6 +28,45 @@ double minimize_convex_01(F f) {
     }
   }
   return std::min({f1, f2, f(0.0), f(1.0)});
+}
+
+// Smallest squared distance from the segment a + k d (k in [0, 1]) to the box |x_i| <= half_i,
+// 0 when they meet. Between the (at most 6) values of k where a coordinate crosses a face
+// plane, the set of coordinates outside the slab is fixed, so the squared distance is one
+// quadratic sum (c_i + k d_i)^2 there: minimised in closed form piece by piece.
+double segment_box_outside_squared(const Vec3& a, const Vec3& d, const Vec3& half) noexcept {
+  double ks[8];
+  int n = 0;
+  ks[n++] = 0.0;
+  ks[n++] = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) continue;
+    for (double side : {-1.0, 1.0}) {
+      const double k = (side * half[i] - a[i]) / d[i];
+      if (k > 0.0 && k < 1.0) ks[n++] = k;
+    }
+  }
+  for (int i = 1; i < n; ++i)  // insertion sort of at most 8 values
+    for (int j = i; j > 0 && ks[j] < ks[j - 1]; --j) std::swap(ks[j], ks[j - 1]);
+  double best = std::numeric_limits<double>::infinity();
+  for (int piece = 0; piece + 1 < n; ++piece) {
+    const double k0 = ks[piece], k1 = ks[piece + 1];
+    const double mid = 0.5 * (k0 + k1);
+    double c[3], A = 0.0, B = 0.0;
+    bool out[3];
+    for (int i = 0; i < 3; ++i) {
+      const double x = a[i] + mid * d[i];
+      out[i] = std::abs(x) > half[i];
+      c[i] = a[i] - (x > 0.0 ? half[i] : -half[i]);
+      if (out[i]) { A += d[i] * d[i]; B += c[i] * d[i]; }
+    }
+    const double k = A > 0.0 ? std::clamp(-B / A, k0, k1) : k0;
+    double g = 0.0;
+    for (int i = 0; i < 3; ++i)
+      if (out[i]) g += (c[i] + k * d[i]) * (c[i] + k * d[i]);
+    best = std::min(best, g);
+  }
+  return best;
 }
 
 }  // namespace
@@ -77,6 +117,9 @@ double point_cylinder_signed_distance(const Vec3& p, double radius, double half_
 
 double segment_box_signed_distance(const Vec3& a, const Vec3& b, const Vec3& half) noexcept {
   const Vec3 d = b - a;
+  // Outside the box (the common case) the distance is exact in closed form; a segment that
+  // meets the box gets its (negative) depth from the convex search.
+  if (const double outside = segment_box_outside_squared(a, d, half); outside > 0.0) return std::sqrt(outside);
   return minimize_convex_01([&](double k) { return point_box_signed_distance(a + k * d, half); });
 }
 

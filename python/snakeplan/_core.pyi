@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -264,12 +264,64 @@ class CollisionWorld:
     @property
     def tank(self) -> Tank:
         ...
+class Blocker:
+    """
+    One violated constraint of an infeasible path (find_blockers).
+    """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        ...
+    @property
+    def excess(self) -> float:
+        """
+        Beyond the limit, >= 0: rad (bend_limit, approach) or length.
+        """
+    @property
+    def joint(self) -> int:
+        """
+        bend_limit: the joint, base first (-1: n/a).
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'bend_limit', 'obstacle', 'tank', 'entrance', 'feed' or 'approach'.
+        """
+    @property
+    def link(self) -> int:
+        """
+        obstacle, tank, entrance: the link, base first (-1: n/a).
+        """
+    @property
+    def obstacle_id(self) -> int:
+        """
+        obstacle: its id (-1: n/a).
+        """
+    @property
+    def pose(self) -> int:
+        """
+        Pose index of the evaluation (time step pose / substeps; -1: n/a).
+        """
+    @property
+    def target(self) -> int:
+        """
+        approach: the target (-1: n/a).
+        """
+    @property
+    def value(self) -> float:
+        """
+        The measured value (angle rad, clearance, base rise, excess).
+        """
 class PathEvaluation:
     """
     Objective and constraints of one path (Eq. 12).
     """
     def __repr__(self) -> str:
         ...
+    def blockers(self, manipulator: Manipulator) -> list[Blocker]:
+        """
+        What blocks the path (empty if feasible).
+        """
     def reason(self, manipulator: Manipulator, substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> str:
         """
         Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.
@@ -880,6 +932,11 @@ class PlanResult:
     def attempts(self) -> int:
         """
         Swarm runs made.
+        """
+    @property
+    def blockers(self) -> list[Blocker]:
+        """
+        What blocks the best attempt (empty when feasible).
         """
     @property
     def chain(self) -> numpy.typing.NDArray[numpy.float64]:

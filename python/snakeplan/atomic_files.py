@@ -16,7 +16,7 @@ import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Iterator, Sequence, Union
+from typing import Iterator, Mapping, Sequence, Union
 
 PathLike = Union[str, Path]
 
@@ -56,7 +56,21 @@ def write_text_atomic(path: PathLike, text: str) -> Path:
     return write_bytes_atomic(path, text.encode("utf-8"))
 
 
-OUTPUT_MARKERS = ("plan.json", "report.html", "coverage.json", "trajectory.csv")
+def write_files_atomic(contents: Mapping[Path, bytes]) -> list[Path]:
+    """All of ``contents`` (path -> bytes) or none: every file is written in full next to its
+    target first (a full disk fails here, before any target changes), then all are moved in."""
+    with contextlib.ExitStack() as stack:
+        staged = [(stack.enter_context(atomic_target(path)), data) for path, data in contents.items()]
+        for tmp, data in staged:
+            with open(tmp, "wb") as handle:
+                handle.write(data)
+                handle.flush()
+                os.fsync(handle.fileno())
+    return list(contents)
+
+
+OUTPUT_MARKERS = ("plan.json", "report.html", "coverage.json", "trajectory.csv", "coverage_tasks.jsonl", "sweep.json",
+                  "sweep_tasks.jsonl")
 PREFIX = ".snakeplan."
 
 

@@ -8,13 +8,8 @@ and turns every way a run can end into a documented exit code and one clean line
 SIGTERM and SIGHUP raise ``Terminated`` in the main thread, so the same cleanup that runs on an
 error (staging folders removed, nothing partial left in or beside --out) runs on a signal.
 """
-from __future__ import annotations
 
-import errno
-import os
-import signal
-import sys
-from typing import Optional, Sequence
+import sys  # only what the interpreter has already loaded: see main()
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 CAUGHT_SIGNALS = ("SIGTERM", "SIGHUP")
@@ -24,6 +19,8 @@ class Terminated(BaseException):
     """A termination signal, raised where the main thread is, so cleanup runs."""
 
     def __init__(self, signum: int) -> None:
+        import signal
+
         super().__init__(signal.Signals(signum).name)
         self.signum = signum
 
@@ -34,13 +31,17 @@ def _raise_terminated(signum, frame) -> None:
 
 def fault_message(error: OSError) -> str:
     """One line for a disk or permission fault: the path, the cause and the errno name."""
+    import errno
+
     name = errno.errorcode.get(error.errno or 0, "")
     where = error.filename or "the output"
     return f"cannot write {where}: {error.strerror or error}" + (f" ({name})" if name else "")
 
 
-def run(argv: Optional[Sequence[str]] = None) -> int:
+def run(argv: list[str] | None = None) -> int:
     """Runs the command line; returns the exit code (``main`` exits with it)."""
+    import signal
+
     previous = {}
     for name in CAUGHT_SIGNALS:
         number = getattr(signal, name, None)
@@ -82,6 +83,20 @@ def run(argv: Optional[Sequence[str]] = None) -> int:
 
 
 def main() -> None:
-    code = run()
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while exiting changes nothing
+    """The entry point. Everything is imported inside ``run`` (this module loads nothing the
+    interpreter has not, and ``snakeplan/__init__`` loads nothing), so a Ctrl-C at any moment of
+    start-up lands inside the handlers below: exit 130, no traceback."""
+    try:
+        code = run()
+    except KeyboardInterrupt:  # a Ctrl-C outside run's handlers (start-up): still 130, one line
+        print("interrupted", file=sys.stderr)
+        code = EXIT_INTERRUPTED
+    except Terminated as stop:
+        code = 128 + stop.signum
+    try:
+        import signal
+
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while exiting changes nothing
+    except KeyboardInterrupt:
+        code = EXIT_INTERRUPTED
     sys.exit(code)

@@ -14,7 +14,8 @@ import math
 MAX_JOINT_POSITIONS = 4_000_000
 MAX_TRAJECTORY_ROWS = 2_000_000
 MAX_GRID_CELLS = 2_000_000
-MAX_SWEEP_RUNS = 10_000
+MAX_SWEEP_RUNS = 10_000      # designs in one sweep (and values in one range)
+MAX_TASKS = 1_000_000        # plans in one coverage or sweep (designs x targets)
 MAX_THREADS = 1024
 
 

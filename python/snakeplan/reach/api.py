@@ -74,8 +74,5 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
                 **({"approach": approach} if approach != "free" else {})}
     result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata)
     if out_dir is not None:
-        from snakeplan.reach.plots import draw_coverage_map  # matplotlib only when drawing
-
-        write_coverage(result, out_dir)
-        draw_coverage_map(coverage_document(result), out_dir / "coverage_map.png")
+        write_coverage(result, out_dir, with_map=True)
     return result

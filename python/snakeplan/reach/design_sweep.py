@@ -22,6 +22,7 @@ from snakeplan.reach.runner import run_tasks
 from snakeplan.reach.design import Design
 from snakeplan.reach.tasks import build_tasks
 from snakeplan.scenario import Scenario
+from snakeplan.sizes import MAX_SWEEP_RUNS, check_count
 
 CHECKPOINT_NAME = "sweep_tasks.jsonl"
 SWEEP_FORMAT = "snakeplan.sweep"
@@ -32,6 +33,11 @@ DESIGN_COLUMNS = [("num_links", "i4"), ("link_length", "f8"), ("arm_length", "f8
 
 
 def design_grid(links: Sequence[int], link_lengths: Sequence[float], theta_max_deg: Sequence[float]) -> list[Design]:
+    """Every combination; more than MAX_SWEEP_RUNS is refused (SizeError naming the ranges) before any is made."""
+    for name, values in (("links", links), ("link_lengths (--length)", link_lengths), ("theta_max_deg (--theta-max)", theta_max_deg)):
+        check_count(name, len(values), MAX_SWEEP_RUNS, "values")
+    check_count("links x link_lengths x theta_max_deg (--links, --length, --theta-max)",
+                len(links) * len(link_lengths) * len(theta_max_deg), MAX_SWEEP_RUNS, "designs")
     return [Design(int(n), float(length), float(theta))
             for n, length, theta in itertools.product(links, link_lengths, theta_max_deg)]
 
@@ -123,12 +129,13 @@ def sweep_document(result: SweepResult) -> dict[str, Any]:
 
 
 def write_sweep(result: SweepResult, out_dir: Path) -> None:
-    from snakeplan.reach.sweep_plots import draw_sweep_map  # matplotlib only when drawing
-    from snakeplan.atomic_files import write_text_atomic
+    """sweep.json, sweep.csv, sweep_plans.csv and sweep_map.png: all or none."""
+    from snakeplan.reach.sweep_plots import sweep_map_png  # matplotlib only when drawing
+    from snakeplan.atomic_files import write_files_atomic
 
     out_dir.mkdir(parents=True, exist_ok=True)
     document = sweep_document(result)
-    write_text_atomic(out_dir / "sweep.json", json.dumps(document, indent=1, allow_nan=False))
-    write_text_atomic(out_dir / "sweep.csv", table_csv(result.designs))
-    write_text_atomic(out_dir / "sweep_plans.csv", table_csv(result.tasks))
-    draw_sweep_map(document, out_dir / "sweep_map.png")
+    write_files_atomic({out_dir / "sweep.json": json.dumps(document, indent=1, allow_nan=False).encode("utf-8"),
+                        out_dir / "sweep.csv": table_csv(result.designs).encode("utf-8"),
+                        out_dir / "sweep_plans.csv": table_csv(result.tasks).encode("utf-8"),
+                        out_dir / "sweep_map.png": sweep_map_png(document)})

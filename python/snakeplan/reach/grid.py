@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from snakeplan.reach.envelope import inside_envelopes
+from snakeplan.sizes import MAX_GRID_CELLS, check_count
 
 SURFACES = ("floor", "wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax", "ceiling")
 WALLS = ("wall_xmin", "wall_xmax", "wall_ymin", "wall_ymax")
@@ -136,6 +137,9 @@ def target_grid(scenario: Mapping[str, Any], spacing: float, surface: str | Sequ
     names = resolve_surfaces(surface)
     tank = scenario["tank"]
     surfaces = workspace_surfaces(tank, standoff)
+    cells = sum(max(1.0, math.floor(surfaces[n].u_length / spacing + 1e-9)) *
+                max(1.0, math.floor(surfaces[n].v_length / spacing + 1e-9)) for n in names)
+    check_count(f"spacing (--grid {spacing:g})", cells, MAX_GRID_CELLS, "grid cells")  # before any array
     points, labels, uvs = [], [], []
     for name in names:
         s = surfaces[name]

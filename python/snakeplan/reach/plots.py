@@ -105,6 +105,11 @@ def _hull(points: np.ndarray) -> np.ndarray:
 
 def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
     """Writes the coverage map PNG of a coverage.json document."""
+    return write_bytes_atomic(path, coverage_map_png(document))
+
+
+def coverage_map_png(document: Mapping[str, Any]) -> bytes:
+    """The coverage map of a coverage.json document, as PNG bytes."""
     net = Net(document["tank"])
     spacing = float(document["grid"]["spacing"])
     surfaces = list(document["grid"]["surfaces"])
@@ -197,4 +202,4 @@ def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
                 frameon=False)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
-    return write_bytes_atomic(path, buffer.getvalue())
+    return buffer.getvalue()

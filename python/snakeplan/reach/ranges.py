@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from typing import Callable, TypeVar
 
+from snakeplan.sizes import MAX_SWEEP_RUNS, check_count
+
 Number = TypeVar("Number", int, float)
 
 
@@ -30,6 +32,6 @@ def parse_range(text: str, kind: Callable[[str], Number], name: str) -> list[Num
             raise ValueError(f"{name}: the step in {part!r} must be > 0")
         if stop < start:
             raise ValueError(f"{name}: {part!r} ends before it starts")
-        count = math.floor((stop - start) / step + 1e-9) + 1
+        count = check_count(name, math.floor((stop - start) / step + 1e-9) + 1, MAX_SWEEP_RUNS, "values")
         values.update(kind(round(start + k * step, 10)) if kind is float else start + k * step for k in range(count))
     return sorted(values)

@@ -149,11 +149,20 @@ def coverage_document(result: CoverageResult) -> dict[str, Any]:
     }
 
 
-def write_coverage(result: CoverageResult, out_dir: Path) -> dict[str, Path]:
-    from snakeplan.atomic_files import write_text_atomic
+def write_coverage(result: CoverageResult, out_dir: Path, with_map: bool = False) -> dict[str, Path]:
+    """coverage.json, coverage.csv (and with ``with_map`` coverage_map.png): all or none (a
+    full disk leaves the previous set, never a table without its map)."""
+    from snakeplan.atomic_files import write_files_atomic
 
     out_dir.mkdir(parents=True, exist_ok=True)
+    document = coverage_document(result)
     paths = {"json": out_dir / "coverage.json", "csv": out_dir / "coverage.csv"}
-    write_text_atomic(paths["json"], json.dumps(coverage_document(result), indent=1, allow_nan=False))
-    write_text_atomic(paths["csv"], table_csv(result.table))
+    contents = {paths["json"]: json.dumps(document, indent=1, allow_nan=False).encode("utf-8"),
+                paths["csv"]: table_csv(result.table).encode("utf-8")}
+    if with_map:
+        from snakeplan.reach.plots import coverage_map_png  # matplotlib only when drawing
+
+        paths["map"] = out_dir / "coverage_map.png"
+        contents[paths["map"]] = coverage_map_png(document)
+    write_files_atomic(contents)
     return paths

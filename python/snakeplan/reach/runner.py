@@ -25,20 +25,45 @@ IN_FLIGHT_PER_SLOT = 4  # batches queued per worker slot, so no worker waits for
 MAX_BATCH = 8
 
 
+CHECKPOINT_FIELDS = {"key": str, "index": int, "seed": int, "status": str, "feasible": bool}
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be resumed from; the message names the file, the line and the field."""
+
+
+def _checked_row(row: dict[str, Any], path: Path, number: int) -> dict[str, Any]:
+    for name, kind in CHECKPOINT_FIELDS.items():
+        if name not in row:
+            raise CheckpointError(f"{path}: line {number}: field '{name}' is missing (delete the file to start afresh)")
+        value = row[name]
+        if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
+            raise CheckpointError(f"{path}: line {number}: field '{name}' must be {kind.__name__}, got {value!r} "
+                                  "(delete the file to start afresh)")
+    return row
+
+
 def read_checkpoint(path: Path | None, wanted: set[str]) -> dict[str, dict[str, Any]]:
-    """Results already in the checkpoint for the task keys in ``wanted``; a line cut short by an
-    interruption, or from other inputs, is ignored (that task runs again)."""
+    """Results already in the checkpoint for the task keys in ``wanted``. A line that is not JSON
+    (cut short by an interruption or a full disk) is ignored: that task runs again. A row of this
+    run's tasks with a field missing or of the wrong type, or a checkpoint that is not a regular
+    UTF-8 file, is a CheckpointError naming the file (and the line and field)."""
+    from snakeplan.input_files import InputFileError, read_input_text
+
     done: dict[str, dict[str, Any]] = {}
-    if path is None or not path.exists():
+    if path is None or not (path.exists() or path.is_symlink()):
         return done
-    with path.open(encoding="utf-8") as lines:
-        for line in lines:
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError:
-                continue
-            if isinstance(row, dict) and row.get("key") in wanted:
-                done[row["key"]] = row
+    try:
+        text = read_input_text(path)
+    except InputFileError as error:
+        raise CheckpointError(f"{path}: the checkpoint {error}") from None
+    for number, line in enumerate(text.splitlines(), start=1):
+        try:
+            row = json.loads(line)
+        except (json.JSONDecodeError, RecursionError):
+            continue
+        if isinstance(row, dict) and isinstance(row.get("key"), str) and row["key"] in wanted:
+            done[row["key"]] = _checked_row(row, path, number)
     return done
 
 
@@ -97,13 +122,22 @@ def _run_local(tasks: Sequence[PlanTask], workers: int, function: TaskFunction) 
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _run_dask(tasks: Sequence[PlanTask], address: str, function: TaskFunction) -> Iterator[list[dict[str, Any]]]:
-    from distributed import Client, as_completed
+def dask_client():
+    """(distributed.Client, distributed.as_completed), or a ValueError saying what to install."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise ValueError("scheduler: running on a Dask cluster needs dask.distributed, which is not installed; "
+                         "install it with: pip install 'snakeplan[cluster]'") from None
+    return Client, as_completed
 
+
+def _run_dask(tasks: Sequence[PlanTask], address: str, function: TaskFunction) -> Iterator[list[dict[str, Any]]]:
     if not tasks:
         return
+    client_class, as_completed = dask_client()
     try:
-        client = Client(address, set_as_default=False)
+        client = client_class(address, set_as_default=False)
     except (OSError, TimeoutError, ValueError) as error:
         raise ValueError(f"scheduler: cannot connect to the Dask scheduler at {address!r}: {error}") from None
     with client:
@@ -146,6 +180,8 @@ def run_tasks(tasks: Sequence[PlanTask], *, workers: int | None = None, schedule
     instead. With a ``checkpoint`` file, results already there are reused and new ones appended."""
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
         raise ValueError(f"workers must be a positive integer (got {workers!r})")
+    if scheduler:
+        dask_client()  # a missing dask.distributed is refused before any work
     keys = {task.key for task in tasks}
     done = read_checkpoint(checkpoint, keys)
     pending, queued = [], set()

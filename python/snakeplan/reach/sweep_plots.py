@@ -16,6 +16,11 @@ from snakeplan.figure_output import new_figure, png_bytes
 
 
 def draw_sweep_map(document: Mapping[str, Any], path: Path) -> Path:
+    return write_bytes_atomic(path, sweep_map_png(document))
+
+
+def sweep_map_png(document: Mapping[str, Any]) -> bytes:
+    """The sweep map of a sweep.json document, as PNG bytes."""
     designs = document["designs"]
     links = sorted({d["num_links"] for d in designs})
     lengths = sorted({d["link_length"] for d in designs})
@@ -54,4 +59,4 @@ def draw_sweep_map(document: Mapping[str, Any], path: Path) -> Path:
     count = len(document["targets"])
     figure.suptitle(f"{document['scenario']['name']}: {count} target{'s' if count != 1 else ''} per design; {choice}",
                     fontsize=10)
-    return write_bytes_atomic(path, png_bytes(figure))
+    return png_bytes(figure)

@@ -18,6 +18,7 @@ from typing import Any
 
 from snakeplan.reach.design import Design
 from snakeplan.reach.scenario_dict import plan_metrics
+from snakeplan.sizes import MAX_TASKS, check_count
 
 TIMING_FIELDS = ("time_s", "cpu_s", "plan_time_s")
 STATUS_FEASIBLE, STATUS_INFEASIBLE, STATUS_ERROR = "feasible", "infeasible", "error"
@@ -56,8 +57,9 @@ def build_tasks(scenario: Mapping[str, Any], targets: Iterable[Sequence[float]],
                 approaches: Sequence[Sequence[float]] | None = None) -> list[PlanTask]:
     """Tasks for every design x target, design-major, indexed in that order; ``approaches``
     (one per target) fixes each target's direction of arrival."""
-    scenario_print = fingerprint(scenario)
     points = [tuple(float(c) for c in target) for target in targets]
+    check_count("designs x targets", len(designs) * len(points), MAX_TASKS, "plans")
+    scenario_print = fingerprint(scenario)
     seeds = [target_seed(base_seed, target) for target in points]
     tasks = []
     for design in designs:

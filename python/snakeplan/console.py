@@ -41,6 +41,7 @@ def fault_message(error: OSError) -> str:
 def run(argv: list[str] | None = None) -> int:
     """Runs the command line; returns the exit code (``main`` exits with it)."""
     import signal
+    import warnings
 
     previous = {}
     for name in CAUGHT_SIGNALS:
@@ -53,7 +54,10 @@ def run(argv: list[str] | None = None) -> int:
         from snakeplan.cli import main as group
 
         try:
-            group.main(args=list(argv) if argv is not None else None, prog_name="snakeplan", standalone_mode=False)
+            with warnings.catch_warnings():  # numeric warnings are for developers: results carry the reasons
+                warnings.simplefilter("ignore", RuntimeWarning)
+                group.main(args=list(argv) if argv is not None else None, prog_name="snakeplan",
+                           standalone_mode=False)
             return EXIT_OK
         except click.exceptions.Exit as done:
             return done.exit_code

@@ -10,11 +10,15 @@ from pathlib import Path
 
 import numpy as np
 
+from snakeplan.input_files import read_input_bytes
+
+MAX_VERTEX = 1e12  # as snakeplan.scenario.fields.MAX_MAGNITUDE: beyond that geometry overflows
+
 
 def read_mesh(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """(vertices (V, 3) float, triangles (F, 3) int) of an .stl or .obj file."""
     suffix = path.suffix.lower()
-    data = path.read_bytes()
+    data = read_input_bytes(path)  # a directory, FIFO or device is named as such, never read
     if suffix == ".stl":
         vertices, triangles = _read_stl(data)
     elif suffix == ".obj":
@@ -25,6 +29,12 @@ def read_mesh(path: Path) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError("the mesh has no triangles")
     if not np.all(np.isfinite(vertices)):
         raise ValueError("the mesh has non-finite vertex coordinates")
+    if np.abs(vertices).max() > MAX_VERTEX:
+        raise ValueError(f"the mesh has vertex coordinates larger than {MAX_VERTEX:g}")
+    corners = vertices[triangles]
+    doubled_area = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    if not (doubled_area > 0).any():
+        raise ValueError(f"the mesh is degenerate: all {len(triangles)} triangles have zero area (no surface)")
     return vertices, triangles
 
 

@@ -17,6 +17,9 @@ from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP
 from snakeplan.tank import Tank
 
 Problems = list[tuple[str, str]]
+# Largest size of any number in a scenario (a coordinate, a length, a limit): squares and sums of
+# such values stay far from overflow, in numpy and in the collision library alike.
+MAX_MAGNITUDE = 1e12
 _MISSING = object()
 
 
@@ -103,6 +106,8 @@ class Field:
                 return f"must be a number, got {kind(value)}"
             if not math.isfinite(value):
                 return f"must be {'a finite number' if overriding else 'finite'}, got {float(value)}"
+            if abs(value) > MAX_MAGNITUDE:
+                return f"must be at most {MAX_MAGNITUDE:g} in size (beyond that geometry overflows), got {fmt(float(value))}"
             problem = self.check(float(value)) if self.check else None
             return f"{problem}, got {fmt(float(value))}" if problem else None
         elif self.type == "boolean" and not isinstance(value, bool):
@@ -165,6 +170,9 @@ TANK = (
     Field("wall_clearance", "number", _TANK.wall_clearance, check=non_negative),
 )
 SAFETY_MARGIN = Field("safety_margin", "number", 1.0, check=non_negative)
+# Optional: how many obstacles the file defines. A file cut short between two complete lines
+# can still be valid TOML; with a count, one that lost obstacles is refused (issue 13).
+OBSTACLE_COUNT = Field("count", "integer", None, low=0, high=10_000_000, optional=True)
 PLANNER = (
     Field("bezier_order", "integer", _PLANNER.bezier_order, low=2, high=24),
     Field("portions_per_segment", "integer", _PLANNER.portions_per_segment, low=1, high=100000),

@@ -7,9 +7,10 @@ from typing import Any, Mapping, Optional, Sequence
 
 import numpy as np
 
+from snakeplan.input_files import InputFileError
 from snakeplan.mesh_files import read_mesh
 from snakeplan.obstacle import Obstacle, Obstacles
-from snakeplan.scenario.fields import SAFETY_MARGIN, Field, Problems, fmt, kind, non_negative, positive, read_field
+from snakeplan.scenario.fields import OBSTACLE_COUNT, SAFETY_MARGIN, Field, Problems, fmt, kind, non_negative, positive, read_field
 
 OBSTACLE_KINDS = {"spheres": "sphere", "boxes": "box", "cylinders": "cylinder", "capsules": "capsule", "meshes": "mesh"}
 SHAPE_KEYS = {
@@ -45,6 +46,11 @@ def unknown_keys(data: Mapping[str, Any], prefix: str, known: Sequence[str], pro
 
 def read_obstacles(section: Mapping[str, Any], problems: Problems, base_dir: Optional[Path]) -> Obstacles:
     margin = read_field(section, "obstacles", SAFETY_MARGIN, problems)
+    expected = read_field(section, "obstacles", OBSTACLE_COUNT, problems)
+    listed = sum(len(v) for g, v in section.items() if g in OBSTACLE_KINDS and isinstance(v, list))
+    if expected is not None and listed != expected:
+        problems.append(("obstacles.count", f"the file defines {listed} obstacles, not {expected} "
+                                            "(cut short or edited? fix the file or the count)"))
     items: list[Obstacle] = []
     first_use: dict[int, str] = {}
     for group, shape in OBSTACLE_KINDS.items():
@@ -98,12 +104,14 @@ def _rotation(entry: Mapping[str, Any], name: str, problems: Problems) -> np.nda
         problems.append((f"{name}.axis", "give either axis or rotation_deg, not both"))
         return np.eye(3)
     if "axis" in entry:
-        axis = np.asarray(read_field(entry, name, AXIS, problems))
-        norm = np.linalg.norm(axis)
-        if norm == 0:
-            problems.append((f"{name}.axis", "must be a non-zero direction, got [0, 0, 0]"))
+        axis = np.asarray(read_field(entry, name, AXIS, problems), dtype=float)
+        scale = float(np.abs(axis).max())  # scaled first: [1e-320, 0, 0] is the x direction, not zero
+        if scale == 0:
+            shown = ", ".join(repr(float(v)) for v in axis)  # every digit: a tiny component is not shown as 0
+            problems.append((f"{name}.axis", f"must be a non-zero direction, got [{shown}]"))
             return np.eye(3)
-        return rotation_to_axis(axis / norm)
+        direction = axis / scale
+        return rotation_to_axis(direction / np.linalg.norm(direction))
     return rotation_from_euler_deg(read_field(entry, name, ROTATION_DEG, problems))
 
 
@@ -134,12 +142,12 @@ def _mesh(entry: Mapping[str, Any], name: str, problems: Problems, base_dir: Opt
         problem = "missing (required): path of an .stl or .obj file, relative to the scenario file"
     elif base_dir is None and not Path(file).is_absolute():
         problem = f"'{file}' is relative but this scenario has no directory (load it from a file)"
-    elif not path.is_file():
-        problem = f"no such file: {path}"
     else:
         try:
             vertices, triangles = read_mesh(path)
             return vertices * scale, triangles, file
+        except InputFileError as error:  # missing, a directory, a FIFO or device, too large
+            problem = f"no such file: {path}" if str(error) == "no such file" else f"the mesh file {path} {error}"
         except (ValueError, OSError) as error:
             problem = f"cannot read mesh {path}: {error}"
     problems.append((f"{name}.file", problem))

@@ -19,7 +19,7 @@ from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import PlannerSettings
 from snakeplan.scenario.errors import ScenarioError
 from snakeplan.limits import MotionLimits
-from snakeplan.scenario.fields import (LIMITS, MANIPULATOR, PLANNER, SAFETY_MARGIN, TANK, TARGET_ENTRY, TARGET_ORDER, Field,
+from snakeplan.scenario.fields import (LIMITS, MANIPULATOR, OBSTACLE_COUNT, PLANNER, SAFETY_MARGIN, TANK, TARGET_ENTRY, TARGET_ORDER, Field,
                                       Problems, kind, read_field, read_fields)
 from snakeplan.scenario.geometry_checks import check_geometry
 from snakeplan.scenario.model import Scenario
@@ -101,7 +101,7 @@ def _build(data: Mapping[str, Any], file: str, problems: Problems, base_dir: Opt
                                  Field("units", "text", "cm")), problems)
     arm = read_fields(_table(data, "manipulator", _names(MANIPULATOR), problems), "manipulator", MANIPULATOR, problems)
     tank = read_fields(_table(data, "tank", _names(TANK), problems), "tank", TANK, problems)
-    section = _table(data, "obstacles", (SAFETY_MARGIN.name,) + tuple(OBSTACLE_KINDS), problems)
+    section = _table(data, "obstacles", (SAFETY_MARGIN.name, OBSTACLE_COUNT.name) + tuple(OBSTACLE_KINDS), problems)
     obstacles = read_obstacles(section, problems, base_dir)
     targets = _targets(data, problems)
     points = list(targets.points)

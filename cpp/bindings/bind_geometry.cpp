@@ -114,7 +114,12 @@ void bind_geometry(py::module_& m) {
         return out;
       }, "Joint positions (T, n+1, 3), base first.")
       .def_property_readonly("joint_arcs", [](const Motion& mo) { return from_vector(mo.joint_arcs, {mo.num_steps, mo.num_links + 1}); })
-      .def_property_readonly("theta", [](const Motion& mo) { return from_vector(mo.theta, {mo.num_steps, mo.num_links}); }, "Bending angles (T, n), rad.")
+      .def_property_readonly("theta_rad", [](const Motion& mo) { return from_vector(mo.theta, {mo.num_steps, mo.num_links}); }, "Bending angles (T, n), rad.")
+      .def_property_readonly("theta", [](const Motion& mo) {
+        py::module_::import("warnings").attr("warn")("Motion.theta is deprecated: use Motion.theta_rad (the same radians)",
+                                                     py::module_::import("builtins").attr("DeprecationWarning"), 2);
+        return from_vector(mo.theta, {mo.num_steps, mo.num_links});
+      }, "Deprecated: Motion.theta_rad (bending angles (T, n), rad).")
       .def_property_readonly("phi_relative", [](const Motion& mo) { return from_vector(mo.phi_relative, {mo.num_steps, mo.num_links}); }, "Relative roll (T, n), rad.")
       .def_property_readonly("phi_azimuth", [](const Motion& mo) { return from_vector(mo.phi_azimuth, {mo.num_steps, mo.num_links}); }, "Inertial azimuth, Eq. 7 (T, n), rad.")
       .def_property_readonly("base_s", [](const Motion& mo) { return from_vector(mo.base_s, {mo.num_steps}); })

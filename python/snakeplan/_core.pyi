@@ -143,6 +143,11 @@ class Motion:
     @property
     def theta(self) -> numpy.typing.NDArray[numpy.float64]:
         """
+        Deprecated: Motion.theta_rad (bending angles (T, n), rad).
+        """
+    @property
+    def theta_rad(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
         Bending angles (T, n), rad.
         """
 class Tank:

@@ -71,7 +71,7 @@ def _thin_margin_option(function):
 # plan
 
 
-@main.command("plan")
+@main.command("plan", short_help="Plan a scenario; write plan, trajectory and report.")
 @click.argument("scenario", metavar="SCENARIO|FILE")
 @click.option("--out", "out_dir", required=True, type=click.Path(path_type=Path),
               help="Directory for plan.json, trajectory.csv, the figures and report.html.")
@@ -249,7 +249,7 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: lis
 # scenarios
 
 
-@main.command("scenarios")
+@main.command("scenarios", short_help="List the built-in scenarios, or print one.")
 @click.option("--show", "show", metavar="NAME", help="Print the scenario file of a built-in (copy and edit it).")
 def scenarios_command(show: Optional[str]) -> None:
     """List the built-in scenarios, or print one with --show NAME."""
@@ -285,7 +285,7 @@ def _read(plan_file: Path) -> dict:
         raise BadInput(f"{plan_file}: {error}" if isinstance(error, PlanValueError) else str(error)) from None
 
 
-@main.command("report")
+@main.command("report", short_help="Rebuild the figures and report.html of a plan.")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
 @click.option("--out", "out_dir", required=True, type=click.Path(path_type=Path), help="Directory for the figures and report.html.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
@@ -305,7 +305,7 @@ def report_command(plan_file: Path, out_dir: Path, quiet: bool, thin_margin: flo
     click.echo(f"wrote {len(written)} files into {out_dir}/: " + ", ".join(written))
 
 
-@main.command("verify")
+@main.command("verify", short_help="Re-check a plan independently of the optimiser.")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
 @click.option("--substeps", type=click.IntRange(min=1), help="Poses per portion of the dense replay (default: max(10, the plan's)).")
 def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
@@ -335,7 +335,7 @@ def verify_command(plan_file: Path, substeps: Optional[int]) -> None:
         sys.exit(EXIT_FAILED)
 
 
-@main.command("export")
+@main.command("export", short_help="Write the timed joint trajectory (CSV or JSON).")
 @click.argument("plan_file", metavar="PLAN.json", type=click.Path(path_type=Path))
 @click.option("--format", "fmt", type=click.Choice(export_module.FORMATS), default=None,
               help="csv or json (default: the --out suffix; csv on standard output).")

@@ -67,6 +67,13 @@ class PlanResult:
     def max_theta_deg(self) -> float:
         return float(self.metrics["max_theta_deg"])
 
+    def __repr__(self) -> str:  # the arrays stay out: the full repr ran to 70 kB
+        steps, links = np.shape(self.theta_deg) if np.ndim(self.theta_deg) == 2 else (0, 0)
+        theta = self.metrics.get("max_theta_deg")
+        return (f"PlanResult(scenario={self.scenario.name!r}, feasible={self.feasible}, "
+                f"max_theta_deg={'None' if theta is None else format(float(theta), '.4g')}, steps={steps}, links={links}, "
+                f"segments={len(self.segments)}, reason={self.reason!r})")
+
     def to_dict(self) -> dict[str, Any]:
         """The plan.json dict (see the README's table of fields)."""
         s = self.scenario
@@ -229,7 +236,7 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     return PlanResult(
         scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, path_points=path.points,
         stops=np.asarray(path.stops), entrance_index=path.entrance_index, period=motion.period, joints=motion.joints,
-        theta_deg=np.degrees(motion.theta), phi_relative_deg=np.degrees(motion.phi_relative),
+        theta_deg=np.degrees(motion.theta_rad), phi_relative_deg=np.degrees(motion.phi_relative),
         phi_azimuth_deg=np.degrees(motion.phi_azimuth), base_s=motion.base_s, base_speed=motion.base_speed,
         metrics=metrics, optimizer={"stop": "given path", "seed": None, "threads": 1},
         history_objective_deg=np.array([math.degrees(e.max_theta)]), history_violation=np.array([e.violation]))
@@ -276,12 +283,12 @@ def _result(s: Scenario, options, r) -> PlanResult:
                  "portions_per_segment": s.planner.portions_per_segment, "sampling": s.planner.sampling,
                  "tangent_entry": s.planner.tangent_entry, "decision": list(map(float, r.decision))}
     motion, path = r.motion, r.path
-    initial_theta = np.degrees(r.initial_motion.theta) if r.initial_motion.num_steps else None
+    initial_theta = np.degrees(r.initial_motion.theta_rad) if r.initial_motion.num_steps else None
     initial_segments = np.asarray(r.initial_chain) if len(r.initial_chain) else None
     return PlanResult(
         scenario=s, feasible=bool(r.feasible), reason=r.reason, segments=np.asarray(r.chain),
         path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
-        period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta),
+        period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta_rad),
         phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
         base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
         history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),

@@ -24,7 +24,12 @@ class SizeError(ValueError):
 
 
 def check_count(option: str, count: float, limit: int, what: str) -> int:
-    """``count`` (may be a float or infinite) as an int, or SizeError if it exceeds ``limit``."""
+    """``count`` (may be a float, infinite or an int too large for a float) as an int, or SizeError
+    if it exceeds ``limit``."""
+    try:
+        count = float(count)
+    except OverflowError:
+        count = math.inf
     if not math.isfinite(count) or count > limit:
         shown = "an unbounded number of" if not math.isfinite(count) else f"{count:.4g}"
         raise SizeError(f"{option}: would need {shown} {what} (at most {limit:,}); choose a smaller request")

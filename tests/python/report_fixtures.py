@@ -78,7 +78,7 @@ def _motion_dict(segments, manipulator: snakeplan.Manipulator, period: float):
     motion_dict = {
         "period": period,
         "joints": np.asarray(motion.joints).tolist(),
-        "theta_deg": deg(motion.theta).tolist(),
+        "theta_deg": deg(motion.theta_rad).tolist(),
         "phi_relative_deg": deg(motion.phi_relative).tolist(),
         "phi_azimuth_deg": deg(motion.phi_azimuth).tolist(),
         "base_s": np.asarray(motion.base_s).tolist(),
@@ -86,7 +86,7 @@ def _motion_dict(segments, manipulator: snakeplan.Manipulator, period: float):
     }
     path_dict = {"points": np.asarray(path.points).tolist(), "stops": list(map(int, path.stops)),
                  "entrance_index": int(path.entrance_index)}
-    return motion_dict, path_dict, np.asarray(motion.joints), np.degrees(np.asarray(motion.theta))
+    return motion_dict, path_dict, np.asarray(motion.joints), np.degrees(np.asarray(motion.theta_rad))
 
 
 def _history(iterations: int, final_deg: float, first_feasible: Optional[int], final_violation: float) -> dict:

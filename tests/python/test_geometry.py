@@ -46,7 +46,7 @@ def test_motion_shapes_and_invariants(rng):
         path = snakeplan.build_guide_path(random_tank_curve(rng), arm, portions_per_segment=60)
         motion = snakeplan.compute_motion(path, arm, period=0.1)
         assert motion.joints.shape == (61, 13, 3)
-        assert motion.theta.shape == (61, 12) and motion.phi_relative.shape == (61, 12)
+        assert motion.theta_rad.shape == (61, 12) and motion.phi_relative.shape == (61, 12)
         assert motion.base_s.shape == (61,)
         lengths = np.linalg.norm(np.diff(motion.joints, axis=1), axis=2)
         np.testing.assert_allclose(lengths, 9.0, atol=1e-9)
@@ -64,7 +64,7 @@ def test_round_trip_joint_commands_forward_kinematics(rng):
         for k in range(0, motion.num_steps, 5):
             if motion.base_s[k] > arm.arm_length:
                 continue
-            joints = snakeplan.forward_kinematics(motion.base_s[k], motion.theta[k], motion.phi_relative[k], 7.0, base_rest)
+            joints = snakeplan.forward_kinematics(motion.base_s[k], motion.theta_rad[k], motion.phi_relative[k], 7.0, base_rest)
             np.testing.assert_allclose(joints, motion.joints[k], atol=1e-9)
 
 

@@ -73,9 +73,9 @@ def test_placement_invariants(arm, interior, end, rise, portions, sampling):
         links = np.diff(joints, axis=0)
         incoming = np.vstack([path.rail_direction, links[:-1]])
         eq6 = np.arctan2(np.linalg.norm(np.cross(incoming, links), axis=1), np.einsum("ij,ij->i", incoming, links))
-        np.testing.assert_allclose(motion.theta[k], eq6, atol=1e-9, rtol=0)
+        np.testing.assert_allclose(motion.theta_rad[k], eq6, atol=1e-9, rtol=0)
         if motion.joint_arcs[k][0] <= path.arc[path.entrance_index]:  # base still on the rail
-            rebuilt = snakeplan.forward_kinematics(motion.base_s[k], motion.theta[k], motion.phi_relative[k], l,
+            rebuilt = snakeplan.forward_kinematics(motion.base_s[k], motion.theta_rad[k], motion.phi_relative[k], l,
                                                    base_rest, path.rail_direction)
             np.testing.assert_allclose(rebuilt, joints, atol=1e-9 * max(1.0, arm.arm_length / 100), rtol=0)
 

@@ -29,7 +29,7 @@ def test_tracker_at_the_stops_equals_compute_motion(rng):
                 status = tracker.update(tracker.stop_travel(k) - tracker.travelled)
                 assert status == ("finished" if k == motion.num_steps - 1 else "ok")
             np.testing.assert_allclose(tracker.joints, motion.joints[k], atol=1e-9, rtol=0)
-            np.testing.assert_allclose(tracker.theta, motion.theta[k], atol=1e-9, rtol=0)
+            np.testing.assert_allclose(tracker.theta, motion.theta_rad[k], atol=1e-9, rtol=0)
             assert tracker.base_s == pytest.approx(motion.base_s[k], abs=1e-9)
             assert tracker.base_speed == pytest.approx(motion.base_speed[k], abs=1e-8)
 

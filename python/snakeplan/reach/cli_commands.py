@@ -26,7 +26,8 @@ def _execution_options(command):
         click.option("--iterations", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.iterations."),
         click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="Override the scenario's planner.stop."),
         click.option("--verify", is_flag=True, help="Count a plan as reaching its target only if `snakeplan verify`'s independent re-check also passes it (about 0.4 s more per reached target)."),
-        click.option("--progress/--no-progress", default=True, show_default=True, help="Progress bar with ETA on stderr."),
+        click.option("--quiet", "-q", is_flag=True, help="No progress bar (as for plan and report)."),
+        click.option("--progress/--no-progress", default=True, hidden=True, help="Old spelling: --no-progress is --quiet."),
         click.option("--out", type=click.Path(file_okay=False, path_type=Path), required=True, help="Output directory; rerunning into it resumes from the results already there."),
     ]
     for option in reversed(options):
@@ -45,7 +46,7 @@ def _interrupted(out: Path) -> None:
     sys.exit(130)
 
 
-@click.command("coverage")
+@click.command("coverage", short_help="Share of the tank's surfaces the arm reaches (a grid).")
 @click.argument("scenario")
 @click.option("--grid", "spacing", type=float, default=5.0, show_default=True, help="Grid spacing (scenario units): one target per cell of this side.")
 @click.option("--surface", default="floor", show_default=True, help=SURFACE_HELP)
@@ -57,7 +58,7 @@ def _interrupted(out: Path) -> None:
 @click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
 @_execution_options
 def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg, seed,
-                     workers, scheduler, swarm_size, iterations, stop, verify, progress, out):
+                     workers, scheduler, swarm_size, iterations, stop, verify, quiet, progress, out):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
@@ -70,7 +71,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
                         theta_max_deg if theta_max_deg is not None else arm.theta_max_deg)
         result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
                           swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
-                          scheduler=scheduler, out=out, progress=progress, approach=approach)
+                          scheduler=scheduler, out=out, progress=progress and not quiet, approach=approach)
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:
@@ -91,7 +92,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
         sys.exit(1)
 
 
-@click.command("sweep")
+@click.command("sweep", short_help="Reach of every design; the smallest reaching all.")
 @click.argument("scenario")
 @click.option("--links", default="12:16", show_default=True, help="Module counts: start:stop[:step] (inclusive), values or a comma-separated mix.")
 @click.option("--length", "lengths", default="5:9:1", show_default=True, help="Link lengths: start:stop[:step] (inclusive).")
@@ -101,7 +102,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
 @click.option("--standoff", type=float, default=0.0, show_default=True, help="With --grid: targets this far inside the surfaces.")
 @_execution_options
 def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, seed, workers, scheduler,
-                  swarm_size, iterations, stop, verify, progress, out):
+                  swarm_size, iterations, stop, verify, quiet, progress, out):
     """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
     of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
     sweep_plans.csv and sweep_map.png into --out."""
@@ -112,7 +113,7 @@ def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, 
                        link_lengths=parse_range(lengths, float, "--length"),
                        theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface,
                        standoff=standoff, seed=seed, swarm_size=swarm_size, iterations=iterations, stop=stop,
-                       verify=verify, workers=workers, scheduler=scheduler, out=out, progress=progress)
+                       verify=verify, workers=workers, scheduler=scheduler, out=out, progress=progress and not quiet)
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:

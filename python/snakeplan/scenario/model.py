@@ -28,6 +28,12 @@ class Scenario:
     limits: MotionLimits = MotionLimits()
     source: str = "<memory>"
 
+    def __repr__(self) -> str:  # the obstacles and settings stay out: the full repr ran to 13 kB
+        arm = self.manipulator
+        return (f"Scenario(name={self.name!r}, links={arm.num_links} x {arm.link_length:g} {self.units}, "
+                f"theta_max_deg={arm.theta_max_deg:g}, obstacles={len(self.obstacles.items)}, "
+                f"targets={len(self.targets.points)}, source={self.source!r})")
+
     def with_overrides(self, **overrides: Any) -> "Scenario":
         """A copy with planner settings (``swarm_size=...``) or manipulator fields
         (``theta_max_deg=...``, ``num_links=...``) replaced, checked by the scenario file's

@@ -102,11 +102,18 @@ if TYPE_CHECKING:
 
 
 def __getattr__(name: str) -> object:
-    home = _HOMES.get(name)
-    if home is None:
-        raise AttributeError(f"module 'snakeplan' has no attribute {name!r}")
     from importlib import import_module
 
+    home = _HOMES.get(name)
+    if home is None and name.startswith("__"):
+        raise AttributeError(f"module 'snakeplan' has no attribute {name!r}")
+    if home is None:  # a submodule used as an attribute (``snakeplan.reach``), as before the names were lazy
+        try:
+            return import_module(f"snakeplan.{name}")
+        except ModuleNotFoundError as error:
+            if error.name != f"snakeplan.{name}":
+                raise
+            raise AttributeError(f"module 'snakeplan' has no attribute {name!r}") from None
     value = getattr(import_module(home), name)
     globals()[name] = value
     return value

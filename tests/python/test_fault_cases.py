@@ -183,7 +183,7 @@ SIZE_CASES = [  # (CLI arguments, API call, the option the message names)
      lambda out: sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=list(np.arange(1, 179, 1e-4))),
      "theta"),
     (["sweep", "paper-5.1", "--links", "1:100", "--length", "1:100"],
-     lambda out: sweep("paper-5.1", links=range(1, 101), link_lengths=range(1, 101), theta_max_deg=[30.0]),
+     lambda out: sweep("paper-5.1", links=range(1, 101), link_lengths=range(1, 101), theta_max_deg=[30.0, 40.0]),
      "--links, --length, --theta-max"),
 ]
 
@@ -399,7 +399,8 @@ def test_api_motion_theta_is_a_deprecated_alias_of_theta_rad():
     import snakeplan
 
     arm = snakeplan.Manipulator(num_links=12, link_length=9.0, diameter=4.0, theta_max_deg=30.0)
-    path = snakeplan.guide_path_from_polyline([[0, 0, -108], [0, 0, 0], [10, 5, 20], [40, 20, 10]], arm)
+    control_points = np.array([[0, 0, 0], [0, 0, 20], [20, 10, 25], [40, 25, 20], [50, 30, 0]], float)
+    path = snakeplan.build_guide_path(control_points, arm)
     motion = snakeplan.compute_motion(path, arm)
     with pytest.warns(DeprecationWarning, match="theta_rad"):
         old = motion.theta

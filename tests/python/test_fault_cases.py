@@ -411,7 +411,7 @@ def test_api_motion_theta_is_a_deprecated_alias_of_theta_rad():
 
 
 
-# --- the API side of cases 1, 5, 10 and 11 (their CLI side: test_cli.py, test_faults.py) -------
+# --- the API side of cases 1, 5 and 11 (their CLI side: test_cli.py, test_faults.py; case 10's: test_faults.py) -------
 
 def test_api_a_failing_report_never_costs_the_plan(tmp_path):
     from snakeplan.pipeline import plan_verify_write
@@ -437,22 +437,6 @@ def test_api_a_run_into_an_old_folder_leaves_nothing_stale(tmp_path):
         (out / name).write_text("old")
     plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), out, draw=None)
     assert listing(out) == ["plan.json", "trajectory.csv"] and json.loads((out / "plan.json").read_text())["format"]
-
-
-def test_api_atomic_writes_refuse_what_they_must_not_replace(tmp_path):
-    from snakeplan.atomic_files import OutputError, write_text_atomic
-
-    link = tmp_path / "link.csv"
-    link.symlink_to(tmp_path / "elsewhere.csv")
-    fifo = tmp_path / "fifo"
-    os.mkfifo(fifo)
-    for target, fragment in ((Path("/dev/full"), "not a regular file"), (link, "symbolic link"),
-                             (fifo, "not a regular file"), (tmp_path, "a directory")):
-        with pytest.raises(OutputError, match=fragment):
-            write_text_atomic(target, "x")
-        with pytest.raises(OutputError, match=fragment):
-            write_files_atomic({tmp_path / "fine.txt": b"x", target: b"x"})
-    assert not (tmp_path / "fine.txt").exists() and os.path.exists("/dev/full") and link.is_symlink()
 
 
 @pytest.mark.parametrize("source, fragment", [("/dev/zero", "not a regular file"), ("fifo", "not a regular file"),
@@ -493,7 +477,7 @@ AUDIT = {  # case -> (CLI test, API test), as "file::function"
     7: ("test_fault_cases.py::test_cli_report_coverage_and_export_on_a_full_disk", "test_fault_cases.py::test_api_coverage_and_a_file_set_on_a_full_disk_are_all_or_nothing"),
     8: ("test_faults.py::test_an_unevaluable_scenario_reports_the_planners_reason", "test_hostile_plans.py::test_an_empty_motion_is_a_failed_check_with_the_planners_reason"),
     9: ("test_fault_cases.py::test_cli_requests_that_cannot_fit_are_refused_naming_the_option", "test_fault_cases.py::test_api_requests_that_cannot_fit_raise_size_error_naming_the_option"),
-    10: ("test_faults.py::test_export_refuses_devices_symlinks_fifos_and_its_own_input", "test_fault_cases.py::test_api_atomic_writes_refuse_what_they_must_not_replace"),
+    10: ("test_faults.py::test_export_refuses_devices_symlinks_fifos_and_its_own_input", "test_faults.py::test_api_atomic_writes_refuse_what_they_must_not_replace"),
     11: ("test_fault_cases.py::test_cli_a_broken_checkpoint_names_the_file_and_field", "test_fault_cases.py::test_api_a_broken_checkpoint_names_the_file_and_field"),
     12: ("test_hostile_plans.py::test_cli_verify_and_export_exit_2_naming_the_field", "test_hostile_plans.py::test_api_refuses_a_plan_that_is_not_well_formed"),
     13: ("test_fault_cases.py::test_cli_hostile_scenarios_exit_2_naming_the_file_and_field", "test_fault_cases.py::test_api_hostile_scenarios_raise_naming_the_file_and_field"),

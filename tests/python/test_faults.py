@@ -186,16 +186,33 @@ def test_an_unevaluable_scenario_reports_the_planners_reason(tmp_path):
 
 # --- case 10: atomic writes refuse what they must not replace ------------------------------
 
-def test_export_refuses_devices_symlinks_fifos_and_its_own_input(tmp_path, plan_file):
+def _unreplaceable(tmp_path):
+    """(target, what the refusal says) for a device node, a symbolic link and a FIFO."""
     link = tmp_path / "link.csv"
     link.symlink_to(tmp_path / "elsewhere.csv")
     fifo = tmp_path / "fifo"
     os.mkfifo(fifo)
-    for target, fragment in ((Path("/dev/full"), "not a regular file"), (link, "symbolic link"),
-                             (fifo, "not a regular file"), (plan_file, "is the plan being exported")):
+    return link, fifo, [(Path("/dev/full"), "not a regular file"), (link, "symbolic link"), (fifo, "not a regular file")]
+
+
+def test_export_refuses_devices_symlinks_fifos_and_its_own_input(tmp_path, plan_file):
+    link, fifo, targets = _unreplaceable(tmp_path)
+    for target, fragment in targets + [(plan_file, "is the plan being exported")]:
         clean(snakeplan("export", plan_file, "--out", target), 2, "--out", fragment)
     assert stat.S_ISCHR(os.stat("/dev/full").st_mode) and stat.S_ISFIFO(os.stat(fifo).st_mode) and link.is_symlink()
     assert json.loads(plan_file.read_text())["format"] == "snakeplan.plan"
+
+
+def test_api_atomic_writes_refuse_what_they_must_not_replace(tmp_path):
+    from snakeplan.atomic_files import OutputError, write_files_atomic, write_text_atomic
+
+    link, fifo, targets = _unreplaceable(tmp_path)
+    for target, fragment in targets + [(tmp_path, "a directory")]:
+        with pytest.raises(OutputError, match=fragment):
+            write_text_atomic(target, "x")
+        with pytest.raises(OutputError, match=fragment):
+            write_files_atomic({tmp_path / "fine.txt": b"x", target: b"x"})
+    assert not (tmp_path / "fine.txt").exists() and stat.S_ISCHR(os.stat("/dev/full").st_mode) and link.is_symlink()
 
 
 # --- cases 11, 13: hostile input files -----------------------------------------------------

@@ -42,6 +42,8 @@ _HOMES = {
     "plan_from_segments": "snakeplan.planning",
     "read_plan": "snakeplan.plan_io",
     "write_plan": "snakeplan.plan_io",
+    "Plan": "snakeplan.plan_view",
+    "view_plan": "snakeplan.plan_view",
     "Scenario": "snakeplan.scenario",
     "ScenarioError": "snakeplan.scenario",
     "builtin_names": "snakeplan.scenario",
@@ -86,6 +88,8 @@ if TYPE_CHECKING:
     from snakeplan.planning import plan_from_segments  # noqa: F401
     from snakeplan.plan_io import read_plan  # noqa: F401
     from snakeplan.plan_io import write_plan  # noqa: F401
+    from snakeplan.plan_view import Plan  # noqa: F401
+    from snakeplan.plan_view import view_plan  # noqa: F401
     from snakeplan.scenario import Scenario  # noqa: F401
     from snakeplan.scenario import ScenarioError  # noqa: F401
     from snakeplan.scenario import builtin_names  # noqa: F401
@@ -153,6 +157,6 @@ __all__ = [
     "SweepResult",
     "coverage",
     "sweep",
-    "PlanResult", "Progress", "plan", "plan_from_segments", "read_plan", "write_plan",
+    "Plan", "PlanResult", "Progress", "plan", "plan_from_segments", "read_plan", "view_plan", "write_plan",
     "Scenario", "ScenarioError", "builtin_names", "load_scenario", "verify_plan",
 ]

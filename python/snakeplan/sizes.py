@@ -13,6 +13,9 @@ import math
 # and the clearance check hold a few arrays of that size at once.
 MAX_JOINT_POSITIONS = 4_000_000
 MAX_TRAJECTORY_ROWS = 2_000_000
+MAX_GRID_CELLS = 2_000_000
+MAX_SWEEP_RUNS = 10_000      # designs in one sweep (and values in one range)
+MAX_TASKS = 1_000_000        # plans in one coverage or sweep (designs x targets)
 
 
 class SizeError(ValueError):
@@ -20,7 +23,12 @@ class SizeError(ValueError):
 
 
 def check_count(option: str, count: float, limit: int, what: str) -> int:
-    """``count`` (may be a float or infinite) as an int, or SizeError if it exceeds ``limit``."""
+    """``count`` (may be a float, infinite or an int too large for a float) as an int, or SizeError
+    if it exceeds ``limit``."""
+    try:
+        count = float(count)
+    except OverflowError:
+        count = math.inf
     if not math.isfinite(count) or count > limit:
         shown = "an unbounded number of" if not math.isfinite(count) else f"{count:.4g}"
         raise SizeError(f"{option}: would need {shown} {what} (at most {limit:,}); choose a smaller request")

@@ -26,6 +26,8 @@ bool inside_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   return p.x() >= lo.x() && p.y() >= lo.y() && p.z() >= lo.z() && p.x() <= hi.x() && p.y() <= hi.y() && p.z() <= hi.z();
 }
 
+enum JointPlace { kInside, kOnRail, kElsewhere };
+
 bool near_axis(const Vec3& p, const Vec3& origin, const Vec3& axis, double radius2) {
   const Vec3 v = p - origin;
   const double along = v.dot(axis);
@@ -178,12 +180,24 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   const double allowed = tank.entrance_radius() - world_->link_radius();
   const double allowed2 = allowed * allowed;
   double worst_bend = -1.0, deviation = 0.0;
+  places_.resize(stride);
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
   for (int p = 0; p < poses; ++p) {
     const Vec3* joint = &joints_[p * stride];
     const double* arc = &arcs_[p * stride];
     Vec3 previous = rail;
+    // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
+    // near the rail axis): a link with both ends inside, or both on the rail, is contained
+    // (convexity). The others are measured after the bends.
+    const auto where = [&](const Vec3& q) {
+      if (inside_box(q, lo, hi)) return kInside;
+      if (q.z() < floor && near_axis(q, tank.entrance, rail, allowed2)) return kOnRail;
+      return kElsewhere;
+    };
+    bool any_measured = false;
+    unsigned char* place = places_.data();
+    int here = place[0] = where(joint[0]);
     for (int i = 0; i < n; ++i) {
       const Vec3 u = (joint[i + 1] - joint[i]) * inv_l;
       const double bend = (previous - u).squaredNorm();
@@ -195,13 +209,12 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
       previous = u;
       const double span = arc[i + 1] - arc[i];
       deviation = std::max(deviation, span * span - l2);
-      // Both ends inside the (convex) shrunk box above the floor: the whole link is, and it
-      // does not cross the floor plane.
-      if (inside_box(joint[i], lo, hi) && inside_box(joint[i + 1], lo, hi)) continue;
-      // Both ends below the floor and near the rail axis: the whole link is (convexity).
-      if (joint[i].z() < floor && joint[i + 1].z() < floor && near_axis(joint[i], tank.entrance, rail, allowed2) &&
-          near_axis(joint[i + 1], tank.entrance, rail, allowed2))
-        continue;
+      const int next = place[i + 1] = where(joint[i + 1]);
+      any_measured |= next != here || here == kElsewhere;
+      here = next;
+    }
+    for (int i = 0; i < n && any_measured; ++i) {
+      if (place[i] == place[i + 1] && place[i] != kElsewhere) continue;
       const ContainmentExcess excess = world_->containment_excess(joint[i], joint[i + 1], rail);
       if (excess.workspace > out->workspace_violation) {
         out->workspace_violation = excess.workspace;

@@ -17,6 +17,7 @@ add_library(snakeplan
   src/distance.cpp
   src/collision_world.cpp
   src/triangle_ray_tree.cpp
+  src/triangle_distance_tree.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp

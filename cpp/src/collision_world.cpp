@@ -15,6 +15,7 @@
 
 #include "snakeplan/distance.hpp"
 #include "snakeplan/collision_world.hpp"
+#include "triangle_distance_tree.hpp"
 #include "triangle_ray_tree.hpp"
 #include "validation.hpp"
 
@@ -135,6 +136,7 @@ struct CollisionWorld::Impl {
   std::vector<BoundingSphere> bounds;
   std::vector<char> closed_mesh;
   std::vector<detail::TriangleRayTree> ray_trees;  // per obstacle (empty unless a closed mesh)
+  std::vector<detail::TriangleDistanceTree> distance_trees;  // per obstacle (empty unless a mesh)
   std::vector<std::pair<Vec3, Vec3>> mesh_boxes;    // per obstacle: local AABB centre, half extents
   std::vector<std::pair<int, int>> id_to_index;  // sorted by id
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
@@ -192,6 +194,8 @@ Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles,
     impl->mesh_boxes.emplace_back(0.5 * (lo + hi), 0.5 * (hi - lo));
     impl->ray_trees.push_back(impl->closed_mesh.back() ? detail::TriangleRayTree(o.vertices, o.triangles)
                                                        : detail::TriangleRayTree());
+    impl->distance_trees.push_back(o.type == ObstacleType::Mesh ? detail::TriangleDistanceTree(o.vertices, o.triangles)
+                                                                : detail::TriangleDistanceTree());
     auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(o), pose_of(o));
     object->computeAABB();
     object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(k)));
@@ -238,20 +242,39 @@ double CollisionWorld::link_clearance(const Vec3& a, const Vec3& b, int index) c
       return segment_cylinder_signed_distance(to_local * (a - o.center), to_local * (b - o.center), o.radius,
                                               0.5 * o.length) - inflation;
     }
-    case ObstacleType::Mesh: {
-      const fcl::CollisionObjectd link = link_object(a, b, inflation);
-      const fcl::CollisionObjectd& mesh = *impl_->objects[index];
-      const double apart = fcl_unsigned_distance(link, mesh);
-      if (apart > 0.0) {
-        // Apart from the surface; a link wholly inside a closed mesh is still a collision
-        // (sign exact, depth = distance to the surface, a lower bound of the deepest point).
-        if (impl_->closed_mesh[index] && inside_closed_mesh(o, impl_->ray_trees[index], a)) return -apart - 2.0 * inflation;
-        return apart;
-      }
-      return -fcl_penetration_depth(link, mesh);
-    }
+    case ObstacleType::Mesh:
+      return link_clearance_below(a, b, index, std::numeric_limits<double>::infinity());
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int index, double threshold) const {
+  const Obstacle& o = impl_->obstacles[index];
+  if (o.type != ObstacleType::Mesh) return link_clearance(a, b, index);
+  const double inflation = this->inflation();
+  const Mat3 to_local = o.rotation.transpose();
+  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  const detail::TriangleDistanceTree& tree = impl_->distance_trees[index];
+  // The axis's exact distance to the surface, when below the cutoff (else >= it); the cutoff
+  // stays above the inflation so that an overlap is always told apart.
+  const double cutoff = std::max(threshold + inflation, 2.0 * inflation);
+  double apart = tree.distance(o.vertices, o.triangles, la, lb, cutoff);
+  if (apart <= inflation) {
+    // The capsule overlaps the surface: FCL's penetration depth (EPA), as the exact path has it.
+    const fcl::CollisionObjectd link = link_object(a, b, inflation);
+    return -fcl_penetration_depth(link, *impl_->objects[index]);
+  }
+  // Apart from the surface, so the whole axis is on one side of it; a link wholly inside a closed
+  // mesh is still a collision (depth = distance to the surface, a lower bound of the deepest point).
+  if (impl_->closed_mesh[index]) {
+    const auto& [centre, half] = impl_->mesh_boxes[index];
+    const bool in_box = ((la - centre).cwiseAbs() - half).maxCoeff() <= 0.0;  // else outside the mesh
+    if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) {
+      if (!(apart < cutoff)) apart = tree.distance(o.vertices, o.triangles, la, lb, std::numeric_limits<double>::infinity());
+      return -apart - inflation;
+    }
+  }
+  return apart - inflation;
 }
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {

@@ -103,4 +103,58 @@ bool ray_hits_triangle(const Vec3& origin, const Vec3& dir, const Vec3& t0, cons
   return e2.dot(q) * inv > 0.0;
 }
 
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return ap.norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    return (ap - v * ab).norm();
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    return (ap - w * ac).norm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return (bp - w * (c - b)).norm();
+  }
+  const double sum = va + vb + vc;
+  if (!(std::abs(sum) > 0.0)) {  // degenerate triangle: its edges
+    return std::min({segment_point_distance(a, b, p), segment_point_distance(b, c, p), segment_point_distance(c, a, p)});
+  }
+  const double denom = 1.0 / sum;
+  const double v = vb * denom, w = vc * denom;
+  return (ap - v * ab - w * ac).norm();
+}
+
+double segment_triangle_distance(const Vec3& a, const Vec3& b, const Vec3& t0, const Vec3& t1, const Vec3& t2) noexcept {
+  // Crossing: Moller-Trumbore with the segment's parameter in [0, 1].
+  const Vec3 dir = b - a, e1 = t1 - t0, e2 = t2 - t0;
+  const Vec3 p = dir.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) > 0.0) {
+    const double inv = 1.0 / det;
+    const Vec3 s = a - t0;
+    const double u = s.dot(p) * inv;
+    if (u >= 0.0 && u <= 1.0) {
+      const Vec3 q = s.cross(e1);
+      const double v = dir.dot(q) * inv, t = e2.dot(q) * inv;
+      if (v >= 0.0 && u + v <= 1.0 && t >= 0.0 && t <= 1.0) return 0.0;
+    }
+  }
+  return std::min({point_triangle_distance(a, t0, t1, t2), point_triangle_distance(b, t0, t1, t2),
+                   segment_segment_distance(a, b, t0, t1), segment_segment_distance(a, b, t1, t2),
+                   segment_segment_distance(a, b, t2, t0)});
+}
+
 }  // namespace snakeplan

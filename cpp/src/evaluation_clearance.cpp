@@ -126,15 +126,13 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
       const Vec3* joint = &joints_[p * stride];
       int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
       for (; i < n && arc[i] <= interval.arc_hi; ++i) {
-        // A mesh link provably clear of the mesh's box and no nearer than the best so far cannot
-        // change the minimum (ties keep the earlier link): skip its exact distance. Links that
-        // may touch the box always get the exact one (penetration depths are not bounded so).
-        if (mesh) {
-          const double bound = world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
-          if (bound > 0.0 && bound >= found) continue;
-        }
-        const double clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-                                        : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+        // A mesh link is measured only as far as it matters: below the best clearance so far it
+        // is exact, at or above it (which cannot change the minimum; ties keep the earlier link)
+        // the triangle tree stops early.
+        const double clearance =
+            sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
+            : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, found)
+                   : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
         ++out->clearance_checks;
         if (clearance < found) found = clearance;
         if (clearance < out->min_clearance) {

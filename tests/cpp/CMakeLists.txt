@@ -39,3 +39,4 @@ snakeplan_add_test(test_timed_tracker test_timed_tracker.cpp allocation_counter.
 target_link_options(test_timed_tracker PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=posix_memalign,--wrap=aligned_alloc)
 snakeplan_add_test(test_evaluation_split test_evaluation_split.cpp)
 snakeplan_add_test(test_triangle_ray_tree test_triangle_ray_tree.cpp)
+snakeplan_add_test(test_mesh_clearance test_mesh_clearance.cpp)

@@ -43,8 +43,13 @@ class CollisionWorld {
   /// Signed clearance of the link axis a-b from obstacle `index`'s envelope: distance from the
   /// axis to the obstacle minus inflation() (negative = penetration depth of the axis into the
   /// envelope). Closed forms for spheres and capsules, exact convex minimisation for boxes and
-  /// cylinders, FCL for meshes (unsigned distance when apart; EPA depth when overlapping).
+  /// cylinders; for meshes the exact distance from the axis to the triangles (a triangle tree)
+  /// when the capsule is apart from the surface, FCL's EPA depth when it overlaps.
   double link_clearance(const Vec3& a, const Vec3& b, int index) const;
+  /// link_clearance when it is below `threshold`; otherwise some value >= threshold. For a mesh,
+  /// a link farther than threshold + inflation() from every triangle costs a few box tests of the
+  /// triangle tree (and the inside test if it starts in the mesh's box); other types: exact.
+  double link_clearance_below(const Vec3& a, const Vec3& b, int index, double threshold) const;
   /// A cheap lower bound of link_clearance for a mesh (the link axis's distance to the mesh's
   /// bounding box, minus the inflation and a tolerance far above FCL's); -inf for other types.
   double mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const;

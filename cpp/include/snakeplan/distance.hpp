@@ -35,6 +35,14 @@ double segment_box_signed_distance(const Vec3& a, const Vec3& b, const Vec3& hal
 double segment_cylinder_signed_distance(const Vec3& a, const Vec3& b, double radius,
                                         double half_length) noexcept;
 
+/// Distance from p to the triangle (t0, t1, t2) (Ericson, Real-Time Collision Detection, 5.1.5).
+double point_triangle_distance(const Vec3& p, const Vec3& t0, const Vec3& t1, const Vec3& t2) noexcept;
+
+/// Distance between the segment a-b and the triangle (t0, t1, t2): 0 if the segment crosses it,
+/// else the smallest of the ends' distances to the triangle and the segment's to its edges
+/// (for disjoint convex sets the nearest pair has one point on a boundary feature).
+double segment_triangle_distance(const Vec3& a, const Vec3& b, const Vec3& t0, const Vec3& t1, const Vec3& t2) noexcept;
+
 /// Whether the ray origin + t dir, t > 0, crosses the triangle (t0, t1, t2) (Moller-Trumbore).
 bool ray_hits_triangle(const Vec3& origin, const Vec3& dir, const Vec3& t0, const Vec3& t1,
                        const Vec3& t2) noexcept;

@@ -62,17 +62,25 @@ PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {
 }
 
 void PathEvaluator::measure_approach(const BezierChain& chain, PathEvaluation* out) const {
+  const size_t stride = static_cast<size_t>(arm_.num_links) + 1;
+  const long poses = out->num_poses;
+  measure_approaches(chain, options_.approaches, arm_.num_links,
+                     static_cast<long>(guide_.portions_per_segment) * options_.substeps,
+                     [&](long pose) { return pose < poses ? &joints_[pose * stride] : nullptr; }, out);
+}
+
+void measure_approaches(const BezierChain& chain, const std::vector<ApproachConstraint>& approaches, int num_links,
+                        long poses_per_segment, const std::function<const Vec3*(long pose)>& joints_at,
+                        PathEvaluation* out) {
   // Both the path's end tangent and the tip link (the last link when the tip stops at the end
   // of the segment) must point along the approach: the tangent alone could turn onto it within
   // the last link, leaving the tip link across it.
-  const int n = arm_.num_links;
-  const size_t stride = static_cast<size_t>(n) + 1;
-  for (const ApproachConstraint& c : options_.approaches) {
+  const int n = num_links;
+  for (const ApproachConstraint& c : approaches) {
     const ApproachExcess tangent = approach_excess(chain, {c});
-    const long pose = static_cast<long>(c.segment + 1) * guide_.portions_per_segment * options_.substeps;
+    const long pose = static_cast<long>(c.segment + 1) * poses_per_segment;
     double angle = tangent.angle;
-    if (pose < out->num_poses) {
-      const Vec3* joint = &joints_[pose * stride];
+    if (const Vec3* joint = joints_at(pose)) {
       angle = std::max(angle, angle_between(joint[n] - joint[n - 1], c.direction));
     } else {
       angle = kPi;

@@ -56,15 +56,33 @@ SplitEvaluator::SplitEvaluator(const Manipulator& arm, const CollisionWorld& wor
 PathEvaluation SplitEvaluator::evaluate(const BezierChain& chain, int threads) {
   const PathEvaluator& first = parts_.front();
   if (!first.setup().ok()) return parts_.front().evaluate(chain);  // reports the setup error
-  // Approach checks read the tip link at a target's pose, which one range may not hold: one pass.
-  if (!first.options().approaches.empty()) return parts_.front().evaluate(chain);
   if (Outcome ok = build_guide_path(chain, first.manipulator(), first.guide_options(), &path_); !ok.ok()) {
     PathEvaluation out;
     out.status = ok.status;
     out.message = ok.message;
     return out;
   }
-  return evaluate(path_, threads);
+  PathEvaluation out = evaluate(path_, threads);
+  const std::vector<ApproachConstraint>& approaches = first.options().approaches;
+  if (!approaches.empty() && out.status == Status::Ok) {
+    // Each target's tip link from the range holding its pose (as one pass reads it).
+    const int n = first.manipulator().num_links;
+    const size_t stride = static_cast<size_t>(n) + 1;
+    const long total = static_cast<long>(path_.num_steps() - 1) * first.options().substeps + 1;
+    const int chunks = static_cast<int>(parts_.size());
+    measure_approaches(chain, approaches, n, static_cast<long>(first.guide_options().portions_per_segment) * first.options().substeps,
+                       [&](long pose) -> const Vec3* {
+                         if (pose < 0 || pose >= total) return nullptr;
+                         for (int c = 0; c < chunks; ++c) {
+                           const long begin = total * c / chunks, end = total * (c + 1) / chunks;
+                           if (pose >= begin && pose < end) return &parts_[c].last_joints()[(pose - begin) * stride];
+                         }
+                         return nullptr;
+                       },
+                       &out);
+    finish_evaluation(first.manipulator(), &out);
+  }
+  return out;
 }
 
 PathEvaluation SplitEvaluator::evaluate(const GuidePath& path, int threads) {

@@ -63,6 +63,40 @@ TEST(SplitEvaluation, EqualsOnePassForAnyChunkingAndThreadCount) {
   }
 }
 
+// Approach checks read each target's tip link from the range that holds its pose: the same
+// approach fields as one pass, for chains of two segments (targets at the middle and the end).
+TEST(SplitEvaluation, ApproachesEqualOnePass) {
+  std::mt19937_64 rng(91);
+  const CollisionWorld world = cluttered_world(rng);
+  Manipulator arm;
+  std::uniform_real_distribution<double> tolerance(0.05, 1.2);
+  for (int trial = 0; trial < 4; ++trial) {
+    BezierCurve first = test_support::random_tank_curve(rng), second = test_support::random_tank_curve(rng);
+    const Vec3 shift = first.control_points.back() - second.control_points.front();
+    for (Vec3& p : second.control_points) p += shift;
+    const BezierChain chain{{first, second}};
+    const std::string what = test_support::describe(first) + " then " + test_support::describe(second);
+    for (int substeps : {1, 4}) {
+      EvaluationOptions options{substeps};
+      options.approaches = {{0, Vec3(0, 0, -1), tolerance(rng)}, {1, Vec3(1, 0, 0).normalized(), tolerance(rng)}};
+      PathEvaluator one_pass(arm, world, GuideOptions{}, options);
+      const PathEvaluation expected = one_pass.evaluate(chain);
+      for (int chunks : {1, 3, 7}) {
+        SplitEvaluator split(arm, world, GuideOptions{}, options, chunks);
+        for (int threads : {1, 2}) {
+          const PathEvaluation got = split.evaluate(chain, threads);
+          const std::string where = what + " substeps " + std::to_string(substeps) + " chunks " + std::to_string(chunks) +
+                                    " threads " + std::to_string(threads);
+          expect_same(got, expected, where);
+          EXPECT_EQ(got.approach_excess, expected.approach_excess) << where;
+          EXPECT_EQ(got.approach_target, expected.approach_target) << where;
+          EXPECT_EQ(got.approach_angle, expected.approach_angle) << where;
+        }
+      }
+    }
+  }
+}
+
 TEST(SplitEvaluation, ReportsTheFirstFailingPoseLikeOnePass) {
   GuidePath path;
   ASSERT_TRUE(guide_path_from_polyline({Vec3(0, 0, 0), Vec3(0, 0, 10), Vec3(5, 0, 15), Vec3(5, 0, 80)}, &path).ok());

@@ -1,6 +1,7 @@
 #pragma once
 // Evaluation of a candidate path (Eq. 12): run the whole follow-the-leader motion and measure
 // the objective (largest bending angle) and every constraint, graded.
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -67,6 +68,14 @@ constexpr double kBoundaryViolation = 1e-12;
 /// Sets feed_excess, feasible and violation from the measured fields (the last step of every
 /// evaluation).
 void finish_evaluation(const Manipulator& arm, PathEvaluation* out);
+
+/// The approach fields of `out` (approach_excess, _target, _angle) for a chain's approaches:
+/// target k's tip link is read at pose (k + 1) * poses_per_segment from `joints_at` (that pose's
+/// n + 1 joints, or null if the motion has no such pose: then the angle counts as pi). One pass
+/// and the pose ranges of a split evaluation share it.
+void measure_approaches(const BezierChain& chain, const std::vector<ApproachConstraint>& approaches, int num_links,
+                        long poses_per_segment, const std::function<const Vec3*(long pose)>& joints_at,
+                        PathEvaluation* out);
 
 /// A human-readable reason why an evaluation is not feasible (empty if it is); `substeps` is the
 /// evaluation's, to turn pose indices into time steps.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "snakeplan/types.hpp"
+#include "triangle_tree.hpp"
 
 namespace snakeplan::detail {
 
@@ -19,25 +20,14 @@ class TriangleDistanceTree {
   double distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, const Vec3& a,
                   const Vec3& b, double cutoff) const;
 
-  bool empty() const { return nodes_.empty(); }
 
  private:
-  struct Node {
-    Vec3 lo, hi;
-    int first = 0, count = 0;  // leaf: triangles order_[first, first + count)
-    int left = -1, right = -1;
-  };
-  int build(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, std::vector<Vec3>& centroids,
-            int first, int count);
-
   struct Sphere {
     Vec3 centre;
     double radius;
   };
-  std::vector<Node> nodes_;
-  std::vector<int> order_;
-  std::vector<Sphere> spheres_;  // per position in order_: the triangle's bounding sphere
-  double margin_ = 0.0;
+  TriangleTree tree_;
+  std::vector<Sphere> spheres_;  // per position in tree_.order: the triangle's bounding sphere
 };
 
 }  // namespace snakeplan::detail

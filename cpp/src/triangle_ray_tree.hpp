@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "snakeplan/types.hpp"
+#include "triangle_tree.hpp"
 
 namespace snakeplan::detail {
 
@@ -14,23 +15,13 @@ class TriangleRayTree {
   TriangleRayTree(const Points& vertices, const std::vector<std::array<int, 3>>& triangles);
 
   /// How many triangles ray_hits_triangle(origin, dir, ...) reports hit. A subtree is skipped only
-  /// when the ray misses its box grown by `margin_` (far beyond rounding), so the count equals
+  /// when the ray misses its box grown by the tree's margin (far beyond rounding), so the count equals
   /// the loop over all triangles.
   int count_hits(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, const Vec3& origin,
                  const Vec3& dir) const;
 
  private:
-  struct Node {
-    Vec3 lo, hi;
-    int first = 0, count = 0;  // leaf: triangles order_[first, first + count)
-    int left = -1, right = -1;
-  };
-  int build(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, std::vector<Vec3>& centroids,
-            int first, int count);
-
-  std::vector<Node> nodes_;
-  std::vector<int> order_;
-  double margin_ = 0.0;
+  TriangleTree tree_;
 };
 
 }  // namespace snakeplan::detail

@@ -1,0 +1,33 @@
+#pragma once
+// A bounding-volume tree over a mesh's triangles for the exact distance from a segment (a link
+// axis) to the mesh surface, with a cutoff: subtrees whose box is farther than the best distance
+// so far (or the cutoff) are skipped, so a link far from the mesh costs a few box tests.
+#include <array>
+#include <vector>
+
+#include "snakeplan/types.hpp"
+#include "triangle_tree.hpp"
+
+namespace snakeplan::detail {
+
+class TriangleDistanceTree {
+ public:
+  TriangleDistanceTree() = default;
+  TriangleDistanceTree(const Points& vertices, const std::vector<std::array<int, 3>>& triangles);
+
+  /// min over the triangles of segment_triangle_distance(a, b, triangle) when that is below
+  /// `cutoff`; otherwise some value >= cutoff (the cutoff itself). +inf without triangles.
+  double distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, const Vec3& a,
+                  const Vec3& b, double cutoff) const;
+
+
+ private:
+  struct Sphere {
+    Vec3 centre;
+    double radius;
+  };
+  TriangleTree tree_;
+  std::vector<Sphere> spheres_;  // per position in tree_.order: the triangle's bounding sphere
+};
+
+}  // namespace snakeplan::detail

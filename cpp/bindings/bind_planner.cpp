@@ -302,6 +302,9 @@ void bind_plan(py::module_& m) {
       .def_readwrite("gathered_fraction", &PlannerOptions::gathered_fraction, "Share of a later run gathered round a guess.")
       .def_readwrite("gathered_spread", &PlannerOptions::gathered_spread, "Half-width of the gathering box / bound width.")
       .def_readwrite("time_limit_s", &PlannerOptions::time_limit_s, "Wall-clock limit over all runs (s); 0 = none.")
+      .def_readwrite("initial_guesses", &PlannerOptions::initial_guesses,
+                     "Warm starts: decision vectors placed first in the initial swarm (e.g. AffineMap.fit of a "
+                     "neighbouring target's solution); empty = cold start.")
       .def_property("swarm_size", [](const PlannerOptions& o) { return o.pso.swarm_size; },
                     [](PlannerOptions& o, int v) { o.pso.swarm_size = v; })
       .def_property("max_iterations", [](const PlannerOptions& o) { return o.pso.max_iterations; },

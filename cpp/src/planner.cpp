@@ -87,6 +87,15 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   if (Outcome ok = validate(arm); !ok.ok()) return ok;
   if (Outcome ok = validate(options); !ok.ok()) return ok;
   if (Outcome ok = validate(map); !ok.ok()) return ok;
+  for (size_t g = 0; g < options.initial_guesses.size(); ++g) {
+    const std::vector<double>& x = options.initial_guesses[g];
+    if (static_cast<int>(x.size()) != map.dimension())
+      return Outcome::error(Status::ErrorDimensionMismatch, "initial_guesses[" + str(g) + "] has " + str(x.size()) +
+                                                                " values; the map has " + str(map.dimension()) + " variables");
+    for (double v : x)
+      if (!std::isfinite(v))
+        return Outcome::error(Status::ErrorInvalidParameter, "initial_guesses[" + str(g) + "] has a non-finite value");
+  }
   if (std::abs(world.link_radius() - 0.5 * arm.diameter) > 1e-12 * arm.diameter)
     return Outcome::error(Status::ErrorInvalidParameter, "world.link_radius " + str(world.link_radius()) +
                                                              " does not match manipulator.diameter / 2 = " +
@@ -125,14 +134,20 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;
   const std::vector<std::vector<double>> arches = arch_guesses(map, world.tank(), guide.rail_direction, 15);
-  std::vector<std::vector<double>> guesses;  // for the later runs: route seeds, then arches
+  // Warm starts first (in the first run and as the first centres of later runs).
+  const int warm = std::min(static_cast<int>(options.initial_guesses.size()), options.pso.swarm_size);
+  problem.initial_positions.assign(options.initial_guesses.begin(), options.initial_guesses.begin() + warm);
+  std::vector<std::vector<double>> guesses = problem.initial_positions;  // later runs: warm, routes, arches
+  int routes = 0;
   if (options.initializer == Initializer::Arches) {
-    guesses = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds);
-    const int routes = static_cast<int>(guesses.size());
-    const int seeded = static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size));
-    problem.initial_positions.assign(guesses.begin(), guesses.begin() + std::min(routes, seeded));
+    const std::vector<std::vector<double>> found_routes = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds);
+    routes = static_cast<int>(found_routes.size());
+    const int seeded = std::max(warm, static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size)));
+    for (size_t g = 0; g < found_routes.size() && static_cast<int>(problem.initial_positions.size()) < seeded; ++g)
+      problem.initial_positions.push_back(found_routes[g]);
     for (size_t g = 0; g < arches.size() && static_cast<int>(problem.initial_positions.size()) < seeded; ++g)
       problem.initial_positions.push_back(arches[g]);
+    guesses.insert(guesses.end(), found_routes.begin(), found_routes.end());
     guesses.insert(guesses.end(), arches.begin(), arches.end());
   }
 
@@ -216,7 +231,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
                              : std::string("stopped by the caller")) +
                " before a feasible path was found; best attempt: " + r.reason;
   r.attempts = attempts;
-  r.route_seeds = options.initializer == Initializer::Arches ? static_cast<int>(guesses.size() - arches.size()) : 0;
+  r.route_seeds = routes;
   r.time_limited = time_limited;
 
   if (!arches.empty()) {

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Optional, Union
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
@@ -172,7 +172,8 @@ def core_options(s: Scenario) -> "_core.PlannerOptions":
 
 
 def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, threads: Optional[int] = None,
-         stop: Optional[str] = None, progress: Optional[ProgressCallback] = None, **overrides: Any) -> PlanResult:
+         stop: Optional[str] = None, progress: Optional[ProgressCallback] = None,
+         warm_start: Optional[Sequence[Any]] = None, **overrides: Any) -> PlanResult:
     """Plans ``scenario`` (a Scenario, a built-in name such as ``"paper-5.1"`` or a TOML path).
 
     ``seed``, ``threads`` (0 = all cores) and ``stop`` (``"converged"`` or
@@ -180,6 +181,10 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
     arguments naming planner settings (``swarm_size=...``, ``iterations=...``) or manipulator
     fields (``theta_max_deg=...``, ``num_links=...``). ``progress(Progress)`` is called between
     iterations; returning False stops the search (the best so far is returned).
+
+    ``warm_start``: control points (S, m + 1, 3) of paths to start from (e.g. a neighbouring
+    target's solution moved to this target); each is fitted to the scenario's chain map and
+    placed first in the initial swarm.
 
     An unreachable target is a result (``feasible`` False, ``reason``), not an error; bad input
     raises ``ScenarioError`` / ``ValueError``.
@@ -192,6 +197,9 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
         s = s.with_overrides(**overrides)
     problem = core_problem(s)
     options = core_options(s)
+    if warm_start:
+        options.initial_guesses = [np.asarray(problem.map.fit(np.asarray(segments, dtype=float))).tolist()
+                                   for segments in warm_start]
     budget = options.max_iterations
 
     callback = None

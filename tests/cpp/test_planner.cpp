@@ -236,6 +236,38 @@ TEST(Planner, FirstFeasibleStopRuleStopsEarly) {
   EXPECT_EQ(converged.evaluations_to_first_feasible, first.evaluations_to_first_feasible);
 }
 
+TEST(Planner, WarmStartFromAFeasibleGuessStopsInTheInitialSwarm) {
+  const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
+  PlannerOptions options;
+  options.pso.stop_rule = StopRule::FirstFeasible;
+  PlanResult cold;
+  ASSERT_TRUE(plan(problem, options, nullptr, &cold).ok());
+  ASSERT_TRUE(cold.feasible) << cold.reason;
+  // The solution of a neighbouring target (2 cm away), moved to this target by the same
+  // end-weighted shift the coverage runs use, then fitted to this target's map.
+  const PlanProblem neighbour = paper_problem(Vec3(48, 30, 0));
+  PlanResult near;
+  ASSERT_TRUE(plan(neighbour, options, nullptr, &near).ok());
+  ASSERT_TRUE(near.feasible) << near.reason;
+  BezierChain moved = near.chain;
+  const int m = moved.segments[0].order();
+  for (int i = 0; i <= m; ++i) moved.segments[0].control_points[i] += Vec3(2, 0, 0) * (double(i) / m);
+  options.initial_guesses = {fit_decision_vector(problem.map, moved)};
+  options.pso.seed = 99;  // a seed whose cold run is not the one above
+  PlanResult warm;
+  ASSERT_TRUE(plan(problem, options, nullptr, &warm).ok());
+  ASSERT_TRUE(warm.feasible) << warm.reason;
+  EXPECT_TRUE(independent_check(problem, warm).feasible(problem.manipulator.theta_max));
+  EXPECT_LE(warm.iterations, cold.iterations);
+  EXPECT_LE(warm.evaluations_to_first_feasible, cold.evaluations_to_first_feasible);
+  // Without warm starts the result is the plain planner's, bit for bit.
+  options.initial_guesses.clear();
+  options.pso.seed = 1;
+  PlanResult again;
+  ASSERT_TRUE(plan(problem, options, nullptr, &again).ok());
+  EXPECT_EQ(again.decision, cold.decision);
+}
+
 TEST(Planner, TangentEntryLeavesTheHoleAlongTheRail) {
   const PlanProblem problem = paper_problem(Vec3(50, 30, 0), /*tangent_entry=*/true);
   EXPECT_EQ(problem.map.dimension(), 7);
@@ -277,6 +309,7 @@ TEST(Planner, BadInputNamesTheField) {
   expect_error(good, options_with([](PlannerOptions& o) { o.seeded_fraction = 1.5; }), "seeded_fraction");
   expect_error(good, options_with([](PlannerOptions& o) { o.search_margin = -1; }), "search_margin");
   expect_error(good, options_with([](PlannerOptions& o) { o.period = 0; }), "period");
+  expect_error(good, options_with([](PlannerOptions& o) { o.initial_guesses = {{1.0, 2.0}}; }), "initial_guesses[0]");
   expect_error(good, options_with([](PlannerOptions& o) { o.pso.swarm_size = 0; }), "swarm_size");
   expect_error(good, options_with([](PlannerOptions& o) { o.pso.threads = 0; }), "threads");
   PlannerOptions o;

@@ -268,6 +268,7 @@ def test_local_pool_and_dask_cluster_give_the_same_coverage(tmp_path):
     assert table_without_timings(pooled.table) == table_without_timings(serial.table)
     assert table_without_timings(distributed.table) == table_without_timings(serial.table)
     assert serial.table["feasible"].any()  # the comparison covers reached targets too
+    assert (serial.table["wave"] > 0).any() and (serial.table["warm_seeds"] > 0).any()  # and warm starts
     assert (serial.table["status"] != "error").all()
     assert distributed.summary == serial.summary
 

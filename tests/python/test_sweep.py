@@ -127,9 +127,10 @@ def test_sweep_cli_prints_the_table_and_the_smallest_design(tmp_path):
 
 
 def test_a_sweep_over_a_grid_plans_what_coverage_plans_for_each_design():
+    """Cold (no warm starts across designs): each design's plans are its coverage's."""
     from snakeplan.reach.api import coverage
 
-    kwargs = dict(spacing=40.0, surface="floor", seed=5, workers=2, **FAST)
+    kwargs = dict(spacing=40.0, surface="floor", seed=5, workers=2, warm=False, **FAST)
     result = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 45.0], **kwargs)
     assert len(result.targets) == 6 and len(result.tasks) == 12
     for theta in (30.0, 45.0):
@@ -140,3 +141,27 @@ def test_a_sweep_over_a_grid_plans_what_coverage_plans_for_each_design():
             np.testing.assert_array_equal(mine[column], alone[column], err_msg=column)
     assert result.designs["reached"].tolist() == [int(result.tasks["feasible"][:6].sum()),
                                                    int(result.tasks["feasible"][6:].sum())]
+
+
+def test_a_warm_sweep_starts_each_design_from_the_nearest_one_and_reaches_as_much():
+    kwargs = dict(spacing=40.0, surface="floor", seed=5, workers=2, **FAST)
+    warm = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], **kwargs)
+    first, second = warm.tasks[:6], warm.tasks[6:]
+    reached_first = first["feasible"]
+    assert reached_first.any()
+    # wave 0 of the second design: every target the first reached, seeded with its path there
+    assert (second["wave"][reached_first] == 0).all() and (second["warm_seeds"][reached_first] >= 1).all()
+    assert second["feasible"][reached_first].all()  # a 35 deg arm can follow a 30 deg arm's path
+    cold = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], warm=False, **kwargs)
+    assert int(warm.tasks["feasible"].sum()) >= int(cold.tasks["feasible"].sum())
+    assert warm.tasks["evaluations"][6:].sum() < cold.tasks["evaluations"][6:].sum()
+
+
+def test_nearest_design_weighs_each_variable_by_its_range():
+    from snakeplan.reach.design_sweep import nearest_design
+
+    done = [Design(12, 5.0, 30.0), Design(16, 9.0, 60.0), Design(12, 9.0, 30.0)]
+    assert nearest_design(Design(12, 8.0, 30.0), done, [4, 4, 30]) == 2
+    assert nearest_design(Design(16, 9.0, 55.0), done, [4, 4, 30]) == 1
+    assert nearest_design(Design(12, 7.0, 30.0), done, [4, 4, 30]) == 0  # a tie: the earlier one
+    assert nearest_design(Design(12, 7.0, 30.0), [], [1, 1, 1]) is None

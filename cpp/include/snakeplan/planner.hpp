@@ -84,6 +84,12 @@ struct PlannerOptions {
   /// Wall-clock limit (s) over all runs; 0 = none. It only cuts a run short (the result then
   /// says time_limited): the same seed and threads give the same result whenever no limit hits.
   double time_limit_s = 10.0;
+  /// Warm starts: decision vectors (map dimension each, clamped into the bounds) placed first in
+  /// the initial swarm, before the route seeds and arches (a coverage run passes the solutions
+  /// of solved neighbouring targets fitted to this target's map). They count towards
+  /// seeded_fraction only in that the route seeds and arches fill what is left of it; at most
+  /// swarm_size are used. Later runs gather round them first. Empty by default (cold start).
+  std::vector<std::vector<double>> initial_guesses;
 };
 
 /// Checks every field (and the swarm options); the message names the first bad one.

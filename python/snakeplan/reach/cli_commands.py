@@ -24,7 +24,9 @@ def _execution_options(command):
         click.option("--scheduler", metavar="ADDRESS", default=None, help="Run on the Dask distributed cluster at ADDRESS (e.g. tcp://10.0.0.5:8786) instead of local processes."),
         click.option("--swarm-size", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.swarm_size."),
         click.option("--iterations", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.iterations."),
-        click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="Override the scenario's planner.stop."),
+        click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="first-feasible (default): a target is reached by its first feasible path (densely re-checked); converged: refine each reached target's path."),
+        click.option("--warm/--cold", default=True, show_default=True, help="warm: plan in waves growing from reached cells, each target seeded with its solved neighbours' paths (and, in a sweep, with the nearest design's); cold: every target from scratch."),
+        click.option("--certify/--no-certify", default=True, show_default=True, help="Skip targets a cheap certificate proves unreachable (beyond the feed, or no chain bending at most theta_max per joint ends there); they are reported as certified."),
         click.option("--verify", is_flag=True, help="Count a plan as reaching its target only if `snakeplan verify`'s independent re-check also passes it (about 0.4 s more per reached target)."),
         click.option("--progress/--no-progress", default=True, show_default=True, help="Progress bar with ETA on stderr."),
         click.option("--out", type=click.Path(file_okay=False, path_type=Path), required=True, help="Output directory; rerunning into it resumes from the results already there."),
@@ -57,7 +59,7 @@ def _interrupted(out: Path) -> None:
 @click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
 @_execution_options
 def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg, seed,
-                     workers, scheduler, swarm_size, iterations, stop, verify, progress, out):
+                     workers, scheduler, swarm_size, iterations, stop, warm, certify, verify, progress, out):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
@@ -70,18 +72,21 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
                         theta_max_deg if theta_max_deg is not None else arm.theta_max_deg)
         result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
                           swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
-                          scheduler=scheduler, out=out, progress=progress, approach=approach)
+                          scheduler=scheduler, out=out, progress=progress, approach=approach, warm=warm,
+                          certify=certify)
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:
         _interrupted(out)
     table = Table(title=f"coverage of {base.name} ({design.num_links} x {design.link_length:g}, "
                         f"theta_max {design.theta_max_deg:g} deg, grid {spacing:g})")
-    for column in ("surface", "cells", "targets", "reached", "share of targets", "share of surface", "errors"):
+    for column in ("surface", "cells", "targets", "reached", "certified", "not found", "share of targets",
+                   "share of surface", "errors"):
         table.add_column(column, justify="left" if column == "surface" else "right")
     for name, row in result.summary.items():
-        table.add_row(name, str(row["cells"]), str(row["targets"]), str(row["reached"]),
-                      f"{100 * row['share_of_targets']:.1f} %", f"{100 * row['share_of_surface']:.1f} %", str(row["errors"]))
+        table.add_row(name, str(row["cells"]), str(row["targets"]), str(row["reached"]), str(row["certified"]),
+                      str(row["not_found"]), f"{100 * row['share_of_targets']:.1f} %",
+                      f"{100 * row['share_of_surface']:.1f} %", str(row["errors"]))
     console = Console(highlight=False, soft_wrap=True, markup=False)
     console.print(table)
     console.print(f"wrote {out / 'coverage.json'}, {out / 'coverage.csv'}, {out / 'coverage_map.png'}")
@@ -101,7 +106,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
 @click.option("--standoff", type=float, default=0.0, show_default=True, help="With --grid: targets this far inside the surfaces.")
 @_execution_options
 def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, seed, workers, scheduler,
-                  swarm_size, iterations, stop, verify, progress, out):
+                  swarm_size, iterations, stop, warm, certify, verify, progress, out):
     """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
     of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
     sweep_plans.csv and sweep_map.png into --out."""
@@ -112,7 +117,8 @@ def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, 
                        link_lengths=parse_range(lengths, float, "--length"),
                        theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface,
                        standoff=standoff, seed=seed, swarm_size=swarm_size, iterations=iterations, stop=stop,
-                       verify=verify, workers=workers, scheduler=scheduler, out=out, progress=progress)
+                       verify=verify, workers=workers, scheduler=scheduler, out=out, progress=progress,
+                       warm=warm, certify=certify)
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:

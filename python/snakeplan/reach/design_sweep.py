@@ -4,6 +4,11 @@ targets reached, and the smallest design that reaches them all.
 The targets are the scenario's own (each planned on its own from the entrance) or a coverage
 grid. Tasks run design-major through the same runner as a coverage, with the same per-target
 seeds in every design.
+
+Work shared across designs: the grid and its neighbour lists are built once; the certificates
+(which depend only on the arm) are computed once per distinct arm; designs run one after the
+other in design_grid order, and each starts from the nearest design already run: every target
+that design reached runs in wave 0, seeded with its path there (reach/waves.py).
 """
 from __future__ import annotations
 
@@ -15,12 +20,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from snakeplan.reach.api import prepare_scenario, scenario_metadata, task_scenario
+from snakeplan.reach.api import grid_layout, prepare_scenario, scenario_metadata, task_scenario, wave_runner
+from snakeplan.reach.certificates import certify_unreachable
 from snakeplan.reach.grid import target_grid
 from snakeplan.reach.results import result_table, table_csv, table_records
-from snakeplan.reach.runner import run_tasks
 from snakeplan.reach.design import Design
 from snakeplan.reach.tasks import build_tasks
+from snakeplan.reach.waves import WaveOptions, plan_in_waves
 from snakeplan.scenario import Scenario
 
 CHECKPOINT_NAME = "sweep_tasks.jsonl"
@@ -34,6 +40,16 @@ DESIGN_COLUMNS = [("num_links", "i4"), ("link_length", "f8"), ("arm_length", "f8
 def design_grid(links: Sequence[int], link_lengths: Sequence[float], theta_max_deg: Sequence[float]) -> list[Design]:
     return [Design(int(n), float(length), float(theta))
             for n, length, theta in itertools.product(links, link_lengths, theta_max_deg)]
+
+
+def nearest_design(design: Design, done: Sequence[Design], scale: Sequence[float]) -> int | None:
+    """Index in ``done`` of the design nearest ``design`` (each variable divided by its ``scale``;
+    ties: the earlier one); None if ``done`` is empty."""
+    def distance(other: Design) -> float:
+        return sum(((a - b) / s) ** 2 for a, b, s in zip(
+            (design.num_links, design.link_length, design.theta_max_deg),
+            (other.num_links, other.link_length, other.theta_max_deg), scale))
+    return min(range(len(done)), key=lambda i: (distance(done[i]), i)) if done else None
 
 
 def smallest_design(designs: np.ndarray) -> Design | None:
@@ -84,7 +100,7 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
           standoff: float = 0.0, seed: int | None = None, swarm_size: int | None = None,
           iterations: int | None = None, stop: str | None = None, verify: bool = False,
           workers: int | None = None, scheduler: str | None = None, out: str | Path | None = None,
-          progress: bool = False) -> SweepResult:
+          progress: bool = False, warm: bool = True, certify: bool = True) -> SweepResult:
     """Plans every design x target. Targets: the scenario's, or with ``spacing`` the grid over
     ``surface``. Execution, seeds and resuming as in ``snakeplan.coverage``; with ``out`` the
     tables (sweep.json, sweep.csv, sweep_plans.csv) and sweep_map.png are written there."""
@@ -95,19 +111,41 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
     for design in designs:
         base.with_overrides(**design.as_dict())  # every design is a valid arm, or a clear error now
     plain = task_scenario(base)
+    options = WaveOptions(warm=warm, certify=certify)
+    neighbours = anchors = None
     if spacing is None:
         targets = np.asarray(base.targets.points, dtype=float).reshape(-1, 3)
     else:
-        targets = target_grid(plain, spacing, surface, standoff).targets
+        grid = target_grid(plain, spacing, surface, standoff)
+        targets = grid.targets
+        neighbours, anchors = grid_layout(grid, options)
     base_seed = base.planner.seed if seed is None else int(seed)
     tasks = build_tasks(plain, targets, designs, base_seed, verify=verify)
     out_dir = Path(out) if out is not None else None
-    rows = run_tasks(tasks, workers=workers, scheduler=scheduler, progress=progress, label="sweep",
-                     checkpoint=out_dir / CHECKPOINT_NAME if out_dir else None)
+    count = len(targets)
+    scale = [max(1.0, float(np.ptp([getattr(d, name) for d in designs])))
+             for name in ("num_links", "link_length", "theta_max_deg")]
+    certificates: dict[tuple, list[str]] = {}
+    rows: list[dict[str, Any]] = []
+    with wave_runner(workers=workers, scheduler=scheduler, progress=progress, label="sweep",
+                     checkpoint=out_dir / CHECKPOINT_NAME if out_dir else None) as run:
+        for d, design in enumerate(designs):
+            arm = (design.num_links, design.link_length, design.theta_max_deg)
+            if certify and arm not in certificates:
+                arm_dict = {**plain, "manipulator": {**plain["manipulator"], **design.as_dict()}}
+                certificates[arm] = certify_unreachable(arm_dict, targets)
+            near = nearest_design(design, designs[:d], scale) if warm else None
+            prior = {} if near is None else {
+                k: row["segments"] for k, row in enumerate(rows[near * count:(near + 1) * count])
+                if row.get("feasible") and row.get("segments") is not None}
+            rows.extend(plan_in_waves(tasks[d * count:(d + 1) * count], run,
+                                      certified=certificates.get(arm, [""] * count), neighbours=neighbours,
+                                      anchors=anchors, options=options, prior=prior))
     leading = [("index", "i8"), ("target", "i8"), ("x", "f8"), ("y", "f8"), ("z", "f8")]
     per_task = result_table(rows, leading, [(t.index, t.index % len(targets), *t.target) for t in tasks])
     per_design = design_table(designs, per_task, len(targets))
-    metadata = {**scenario_metadata(plain), "seed": base_seed, "verify": verify,
+    metadata = {**scenario_metadata(plain), "seed": base_seed, "verify": verify, "warm_start": warm,
+                "certificates": certify,
                 "targets_from": "scenario" if spacing is None else {"spacing": spacing, "surface": surface,
                                                                      "standoff": standoff}}
     result = SweepResult(per_design, per_task, targets, smallest_design(per_design), metadata)

@@ -25,11 +25,14 @@ FORMAT_VERSION = 1
 
 RESULT_COLUMNS: list[tuple[str, str]] = [
     ("num_links", "i4"), ("link_length", "f8"), ("theta_max_deg", "f8"), ("seed", "i8"),
-    ("status", "U10"), ("feasible", "?"), ("max_theta_deg", "f8"), ("min_clearance", "f8"),
-    ("evaluations", "i8"), ("verified", "U6"), ("time_s", "f8"), ("cpu_s", "f8"),
-    ("plan_time_s", "f8"),
+    ("status", "U10"), ("outcome", "U9"), ("feasible", "?"), ("max_theta_deg", "f8"), ("min_clearance", "f8"),
+    ("feed_used", "f8"), ("evaluations", "i8"), ("verified", "U6"), ("warm_seeds", "i4"), ("wave", "i4"),
+    ("time_s", "f8"), ("cpu_s", "f8"), ("plan_time_s", "f8"),
 ]
 VERIFIED_TEXT = {None: "", True: "passed", False: "failed"}
+# status -> outcome: reached (a feasible path, densely re-checked), certified (unreachable by a
+# certificate, never planned), not_found (no feasible path within the budget), error
+OUTCOME = {"feasible": "reached", "certified": "certified", "infeasible": "not_found", "error": "error"}
 
 
 def _number(value: Any) -> float:
@@ -45,9 +48,10 @@ def result_table(rows: Sequence[Mapping[str, Any]], leading: list[tuple[str, str
     for i, (row, lead) in enumerate(zip(rows, leading_values)):
         values = list(lead) + [
             row.get("num_links", 0), _number(row.get("link_length")), _number(row.get("theta_max_deg")),
-            row["seed"], row["status"], bool(row["feasible"]), _number(row.get("max_theta_deg")),
-            _number(row.get("min_clearance")), row.get("evaluations", 0), VERIFIED_TEXT[row.get("verified")],
-            _number(row.get("time_s")), _number(row.get("cpu_s")),
+            row["seed"], row["status"], OUTCOME.get(row["status"], row["status"]), bool(row["feasible"]),
+            _number(row.get("max_theta_deg")), _number(row.get("min_clearance")), _number(row.get("feed_used")),
+            row.get("evaluations", 0), VERIFIED_TEXT[row.get("verified")], row.get("warm_seeds", 0),
+            row.get("wave", 0), _number(row.get("time_s")), _number(row.get("cpu_s")),
             _number(row.get("plan_time_s")), str(row.get("reason", "")),
         ]
         table[i] = tuple(values)
@@ -65,7 +69,8 @@ def coverage_table(grid: TargetGrid, rows: Sequence[Mapping[str, Any]]) -> np.nd
 
 
 def surface_summary(grid: TargetGrid, table: np.ndarray) -> dict[str, dict[str, Any]]:
-    """Per surface and in total: cells, targets planned, reached, errors, and the shares.
+    """Per surface and in total: cells, targets, reached, certified unreachable, not found,
+    errors, and the shares.
     ``share_of_targets`` = reached / planned; ``share_of_surface`` = reached / all cells (the cells
     over obstacles and over the hole count as not reached)."""
     summary: dict[str, dict[str, Any]] = {}
@@ -77,6 +82,8 @@ def surface_summary(grid: TargetGrid, table: np.ndarray) -> dict[str, dict[str, 
         summary[name] = {
             "cells": int(cells.sum()), "targets": planned, "reached": reached,
             "errors": int((table["status"][rows] == "error").sum()),
+            "certified": int((table["outcome"][rows] == "certified").sum()),
+            "not_found": int((table["outcome"][rows] == "not_found").sum()),
             "excluded_obstacle": int((grid.excluded[cells] == "obstacle").sum()),
             "excluded_entrance": int((grid.excluded[cells] == "entrance").sum()),
             "share_of_targets": reached / planned if planned else 0.0,

@@ -77,14 +77,21 @@ def available_cores() -> int:
         return os.cpu_count() or 1
 
 
-def _run_local(tasks: Sequence[PlanTask], workers: int, function: TaskFunction) -> Iterator[list[dict[str, Any]]]:
+def process_pool(workers: int) -> cf.ProcessPoolExecutor:
+    """A pool of ``workers`` processes for run_tasks(pool=...), to keep across several calls."""
+    # spawn: forking a process that has started OpenMP threads can deadlock the child
+    return cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                                  initializer=_leave_interrupts_to_the_parent)
+
+
+def _run_local(tasks: Sequence[PlanTask], workers: int, function: TaskFunction,
+               shared: cf.Executor | None = None) -> Iterator[list[dict[str, Any]]]:
     if workers == 1:
         for task in tasks:
             yield [function(task)]
         return
-    # spawn: forking a process that has started OpenMP threads can deadlock the child
-    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                                  initializer=_leave_interrupts_to_the_parent)
+    pool = shared if shared is not None else process_pool(workers)
+    running: set = set()
     try:
         queue = _batches(tasks, batch_size(len(tasks), workers))
         running = {pool.submit(run_batch, batch, function) for batch in itertools.islice(queue, workers * IN_FLIGHT_PER_SLOT)}
@@ -94,7 +101,11 @@ def _run_local(tasks: Sequence[PlanTask], workers: int, function: TaskFunction) 
                 yield future.result()
             running |= {pool.submit(run_batch, batch, function) for batch in itertools.islice(queue, len(finished))}
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+        if shared is None:
+            pool.shutdown(wait=True, cancel_futures=True)
+        else:
+            for future in running:
+                future.cancel()
 
 
 def _run_dask(tasks: Sequence[PlanTask], address: str, function: TaskFunction) -> Iterator[list[dict[str, Any]]]:
@@ -140,10 +151,11 @@ def _progress_bar(label: str, enabled: bool):
 
 def run_tasks(tasks: Sequence[PlanTask], *, workers: int | None = None, scheduler: str | None = None,
               checkpoint: Path | None = None, progress: bool = False, label: str = "planning",
-              function: TaskFunction = run_task) -> list[dict[str, Any]]:
+              function: TaskFunction = run_task, pool: cf.Executor | None = None) -> list[dict[str, Any]]:
     """Every task's result dict, ordered by task index. ``workers`` (default: all cores) sizes the
     local pool; ``scheduler`` (a Dask address such as tcp://host:8786) runs on that cluster
-    instead. With a ``checkpoint`` file, results already there are reused and new ones appended."""
+    instead. With a ``checkpoint`` file, results already there are reused and new ones appended.
+    ``pool`` (from process_pool, with ``workers`` processes) is used instead of a new one."""
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
         raise ValueError(f"workers must be a positive integer (got {workers!r})")
     keys = {task.key for task in tasks}
@@ -156,7 +168,7 @@ def run_tasks(tasks: Sequence[PlanTask], *, workers: int | None = None, schedule
     if scheduler:
         results = _run_dask(pending, scheduler, function)
     else:
-        results = _run_local(pending, workers or available_cores(), function)
+        results = _run_local(pending, workers or available_cores(), function, pool)
     reached = sum(1 for row in done.values() if row.get("feasible"))
     with closing(results), _progress_bar(label, progress) as bar, \
             (_open_checkpoint(checkpoint) if checkpoint else nullcontext()) as out:

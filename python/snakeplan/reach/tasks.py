@@ -21,6 +21,7 @@ from snakeplan.reach.scenario_dict import plan_metrics
 
 TIMING_FIELDS = ("time_s", "cpu_s", "plan_time_s")
 STATUS_FEASIBLE, STATUS_INFEASIBLE, STATUS_ERROR = "feasible", "infeasible", "error"
+STATUS_CERTIFIED = "certified"  # unreachable by a certificate (reach/certificates.py); never planned
 
 
 @dataclass(frozen=True)
@@ -33,10 +34,32 @@ class PlanTask:
     key: str  # identifies the task's inputs across runs (resume matches on it)
     verify: bool = False  # re-check a feasible plan with snakeplan.verify before counting it reached
     approach: tuple[float, float, float] | None = None  # the tip's direction of arrival (None: free)
+    warm_start: tuple = ()  # control points (S, m + 1, 3 nested lists) of paths the swarm starts from
+    wave: int = 0  # the planning wave it ran in (reach/waves.py)
+
+    def warm(self, warm_start: Sequence[Any], wave: int) -> "PlanTask":
+        """This task seeded with ``warm_start`` (its key then covers the seeds too)."""
+        from dataclasses import replace
+
+        seeds = tuple(warm_start)
+        key = self.key if not seeds else fingerprint([self.key, [_rounded(s) for s in seeds]])
+        return replace(self, warm_start=seeds, wave=wave, key=key)
 
 
 def _quantised(value: float) -> str:
     return f"{round(float(value), 6) + 0.0:.6f}"  # + 0.0 turns -0.0 into 0.0
+
+
+def _rounded(segments: Any) -> list:
+    return [round(float(v), 9) + 0.0 for v in _flat(segments)]
+
+
+def _flat(values: Any):
+    if isinstance(values, (list, tuple)):
+        for value in values:
+            yield from _flat(value)
+    else:
+        yield values
 
 
 def target_seed(base_seed: int, target: Sequence[float]) -> int:
@@ -82,16 +105,21 @@ def run_task(task: PlanTask) -> dict[str, Any]:
     if task.design is not None:
         row.update(task.design.as_dict())
     try:
-        metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach)
+        metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach,
+                               task.warm_start)
         row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,
                    feasible=bool(metrics["feasible"]),
                    max_theta_deg=_finite_or_none(metrics["max_theta_deg"]),
                    min_clearance=_finite_or_none(metrics["min_clearance"]),
                    evaluations=int(metrics["evaluations"]), reason=str(metrics["reason"]),
-                   verified=metrics.get("verified"), plan_time_s=float(metrics["total_time_s"]))
+                   verified=metrics.get("verified"), plan_time_s=float(metrics["total_time_s"]),
+                   feed_used=_finite_or_none(metrics.get("max_base_s")),
+                   segments=metrics["segments"] if metrics["feasible"] else None)
     except Exception as error:  # noqa: BLE001 - recorded in the result and reported by the caller
         row.update(status=STATUS_ERROR, feasible=False, max_theta_deg=None, min_clearance=None,
-                   evaluations=0, verified=None, reason=f"{type(error).__name__}: {error}", plan_time_s=None)
+                   evaluations=0, verified=None, reason=f"{type(error).__name__}: {error}", plan_time_s=None,
+                   feed_used=None, segments=None)
+    row.update(warm_seeds=len(task.warm_start), wave=task.wave)
     row["time_s"] = time.perf_counter() - start
     row["cpu_s"] = time.process_time() - cpu_start  # this process's CPU time: the plan runs on one thread
     return row

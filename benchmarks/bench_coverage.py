@@ -1,105 +1,146 @@
-"""Coverage throughput: plans per second for a 5 cm floor grid of paper-5.1 with 1 and 2 local
-worker processes (one planner thread each), and the projected time of a full design sweep
-(12-16 modules x 5-9 cm links x 30-60 deg) at 2 cm on a 100-core cluster.
+"""Coverage, old against new in one run on one machine: today's cold converged coverage (every
+target planned from scratch to convergence) against the new default (first feasible path,
+certificates of unreachability, warm starts in waves growing from reached cells), on paper-5.1's
+floor at 5 cm and on the whole tank (floor, walls, ceiling) at 2 cm; then the projected time of a
+full design sweep (12-16 modules x 5-9 cm x 30-60 deg) at 2 cm on a 100-core Dask cluster.
 
-    python benchmarks/bench_coverage.py [--every K] [--sample N]
+    python benchmarks/bench_coverage.py [--floor-grid 5] [--tank-grid 2] [--workers 1,2]
+        [--old-every K] [--tank-old-every K] [--verify-sample N] [--skip-tank]
 
---every K plans every K-th grid target only (default 1: the whole grid); the projection's time
-per plan comes from N random (design, target) pairs of the full 2 cm sweep, since plans with
-longer arms, more modules or tighter limits do not cost the same as the paper's design.
+The old runs may plan every K-th target only (--old-every, --tank-old-every); their totals are
+then extrapolated (printed as such). Throughput is targets decided per CPU-second of the plans
+(not inflated by other load on the machine); wall times are as measured.
 """
 from __future__ import annotations
 
 import argparse
 import os
-import random
 import time
 
 import numpy as np
 
-from snakeplan.reach.api import prepare_scenario, task_scenario
+from snakeplan.reach.api import coverage, prepare_scenario, task_scenario
+from snakeplan.reach.design_sweep import design_grid
 from snakeplan.reach.grid import target_grid
 from snakeplan.reach.runner import run_tasks
-from snakeplan.reach.design_sweep import design_grid
 from snakeplan.reach.tasks import TIMING_FIELDS, Design, build_tasks
 
 SWEEP = dict(links=range(12, 17), link_lengths=[5.0, 6.0, 7.0, 8.0, 9.0], theta_max_deg=range(30, 61, 5))
 CLUSTER_CORES = 100
+SCENARIO = "paper-5.1"
 
 
-def strip(rows: list[dict]) -> list[dict]:
-    return [{k: v for k, v in r.items() if k not in TIMING_FIELDS} for r in rows]
-
-
-def timed_run(tasks, workers: int) -> tuple[float, list[dict]]:
+def old_run(spacing: float, surface: str, every: int, workers: int) -> dict:
+    """Today's coverage: cold, converged, every (every-th) target planned."""
+    scenario = prepare_scenario(SCENARIO, stop="converged")
+    plain = task_scenario(scenario)
+    arm = scenario.manipulator
+    targets = target_grid(plain, spacing, surface).targets
+    tasks = build_tasks(plain, targets[::every], [Design(arm.num_links, arm.link_length, arm.theta_max_deg)], 1)
     start = time.perf_counter()
     rows = run_tasks(tasks, workers=workers)
-    return time.perf_counter() - start, rows
+    wall = time.perf_counter() - start
+    reached = sum(bool(r["feasible"]) for r in rows)
+    return {"targets": len(targets), "planned": len(tasks), "wall": wall, "cpu": sum(r["cpu_s"] for r in rows),
+            "reached": reached, "certified": 0, "not_found": len(rows) - reached, "rows": rows}
+
+
+def new_run(spacing: float, surface: str, workers: int) -> dict:
+    start = time.perf_counter()
+    result = coverage(SCENARIO, spacing=spacing, surface=surface, seed=1, workers=workers)
+    wall = time.perf_counter() - start
+    table = result.table
+    total = result.summary["total"]
+    return {"targets": len(table), "planned": int((table["outcome"] != "certified").sum()), "wall": wall,
+            "cpu": float(table["cpu_s"].sum()), "reached": total["reached"], "certified": total["certified"],
+            "not_found": total["not_found"], "waves": result.metadata["waves"], "table": table, "result": result}
+
+
+def share(run: dict, key: str) -> str:
+    return f"{100 * run[key] / run['planned' if key != 'certified' else 'targets']:.1f} %" if run["planned"] else "-"
+
+
+def report(label: str, run: dict, workers: int) -> None:
+    scale = run["targets"] / run["planned"] if run["planned"] else 1.0
+    sampled = run.get("table") is None and run["planned"] < run["targets"]
+    wall = run["wall"] * (scale if sampled else 1.0)
+    cpu = run["cpu"] * (scale if sampled else 1.0)
+    note = f" (planned {run['planned']} of {run['targets']}, totals extrapolated x{scale:.1f})" if sampled else ""
+    base = run["targets"] if not sampled else run["planned"]
+    print(f"  {label:<26} {workers} worker{'s' if workers > 1 else ' '}: wall {wall:8.1f} s, CPU {cpu:8.1f} s, "
+          f"{run['targets'] / cpu if cpu else float('inf'):6.2f} targets per CPU-s; reached "
+          f"{100 * run['reached'] / base:.1f} %, certified {100 * run['certified'] / base:.1f} %, not found "
+          f"{100 * run['not_found'] / base:.1f} %" + (f", {run['waves']} waves" if "waves" in run else "") + note)
+
+
+def verify_sample(run: dict, count: int) -> str:
+    """Re-checks the paths of reached cells with snakeplan.verify (numpy, independent of the engine)."""
+    from snakeplan.pipeline import verified_plan
+    from snakeplan.planning import plan_from_segments
+    from snakeplan.reach.scenario_dict import single_target_scenario
+
+    result = run["result"]
+    reached = [k for k in range(len(result.table)) if result.table["feasible"][k]]
+    chosen = reached[:: max(1, len(reached) // max(count, 1))][:count]
+    data = task_scenario(prepare_scenario(SCENARIO))
+    passed = 0
+    start = time.perf_counter()
+    for k in chosen:
+        row = result.table[k]
+        scenario = single_target_scenario(data, (row["x"], row["y"], row["z"]), None, int(row["seed"]))
+        again = plan_from_segments(scenario, np.asarray(result.paths[k]))
+        _, check = verified_plan(again)
+        passed += bool(again.feasible and check.passed)
+    return (f"{passed} of {len(chosen)} reached cells (every {max(1, len(reached) // max(count, 1))}th) pass "
+            f"snakeplan.verify, {time.perf_counter() - start:.1f} s")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--every", type=int, default=1, help="plan every K-th target of the 5 cm grid")
-    parser.add_argument("--sample", type=int, default=48, help="random sweep plans timed for the projection")
+    parser.add_argument("--floor-grid", type=float, default=5.0)
+    parser.add_argument("--tank-grid", type=float, default=2.0)
+    parser.add_argument("--workers", default="1,2", help="worker counts to time, comma-separated")
+    parser.add_argument("--old-every", type=int, default=1, help="old floor run: plan every K-th target")
+    parser.add_argument("--tank-old-every", type=int, default=40, help="old whole-tank run: plan every K-th target")
+    parser.add_argument("--verify-sample", type=int, default=10, help="reached cells re-checked by snakeplan.verify")
+    parser.add_argument("--skip-tank", action="store_true", help="only the floor comparison")
     args = parser.parse_args()
-
-    scenario = prepare_scenario("paper-5.1")
-    plain = task_scenario(scenario)
-    arm = scenario.manipulator
-    grid = target_grid(plain, 5.0, "floor")
-    targets = grid.targets[:: args.every]
-    tasks = build_tasks(plain, targets, [Design(arm.num_links, arm.link_length, arm.theta_max_deg)], base_seed=1)
-    p = scenario.planner
-    print(f"load average at the start: {' '.join(f'{v:.1f}' for v in os.getloadavg())} (other work slows wall times)")
-    print(f"paper-5.1, 5 cm floor grid: {len(grid.targets)} targets, planning {len(tasks)}"
-          + (f" (every {args.every}th)" if args.every > 1 else " (all)")
-          + f"; swarm {p.swarm_size or 'default'}, iterations {p.iterations or 'default'}, stop {p.stop}; "
-          f"{os.cpu_count()} cores")
-    one_s, one = timed_run(tasks, 1)
-    two_s, two = timed_run(tasks, 2)
-    assert strip(one) == strip(two), "1 and 2 workers must give identical results"
-    reached = sum(r["feasible"] for r in one)
-    plan_cpu = np.array([r["cpu_s"] for r in one])
-    print(f"  reached {reached} of {len(tasks)} ({100 * reached / len(tasks):.1f} %); CPU time per plan: "
-          f"mean {plan_cpu.mean() * 1e3:.1f} ms, median {np.median(plan_cpu) * 1e3:.1f} ms, max {plan_cpu.max() * 1e3:.0f} ms")
-    rate_one, rate_two = len(tasks) / one_s, len(tasks) / two_s
-    from distributed import LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster:
-        start = time.perf_counter()
-        on_dask = run_tasks(tasks, scheduler=cluster.scheduler_address)
-        dask_s = time.perf_counter() - start
-    assert strip(on_dask) == strip(one), "Dask must give the same results as the local pool"
-    used = lambda rows, wall: sum(r["cpu_s"] for r in rows) / wall  # noqa: E731 - cores the plans got
-    print(f"  1 worker : {one_s:7.2f} s  {rate_one:7.2f} plans/s  (the plans got {used(one, one_s):.2f} cores)")
-    print(f"  2 workers: {two_s:7.2f} s  {rate_two:7.2f} plans/s  (the plans got {used(two, two_s):.2f} cores)   "
-          f"ratio 2/1 = {rate_two / rate_one:.2f}x")
-    cpu_two = float(np.mean([r["cpu_s"] for r in two]))
-    print(f"  CPU time per plan, 2 workers / 1 worker = {cpu_two * 1e3:.1f} / {plan_cpu.mean() * 1e3:.1f} ms = "
-          f"{cpu_two / plan_cpu.mean():.2f} (about 1: parallel plans do not slow each other down, so the 2/1 "
-          f"wall ratio is bounded by the cores the machine has free, not by the runner)")
-    print(f"  Dask, local cluster of 2 workers: {dask_s:7.2f} s  {len(tasks) / dask_s:7.2f} plans/s   "
-          f"ratio to the 2-process pool = {two_s / dask_s:.2f}x (cluster start-up excluded, client connection included)")
-
+    workers = [int(w) for w in args.workers.split(",")]
+    print(f"load average at the start: {' '.join(f'{v:.1f}' for v in os.getloadavg())} on {os.cpu_count()} cores "
+          "(other work slows wall times; CPU times are the plans' own)")
+    cases = [("floor", args.floor_grid, args.old_every)]
+    if not args.skip_tank:
+        cases.append(("all", args.tank_grid, args.tank_old_every))
+    per_target_cpu = None
+    for surface, spacing, every in cases:
+        print(f"{SCENARIO}, {surface} at {spacing:g} cm:")
+        new_rows = None
+        for w in workers:
+            old = old_run(spacing, surface, every, w)
+            report("old (cold, converged)", old, w)
+            new = new_run(spacing, surface, w)
+            report("new (default)", new, w)
+            strip = [tuple(r[n] for n in new["table"].dtype.names if n not in TIMING_FIELDS) for r in new["table"]]
+            if new_rows is not None:
+                assert strip == new_rows, "1 and 2 workers must give identical coverage"
+            new_rows = strip
+        print(f"  the new default gave identical tables with {args.workers} workers")
+        print(f"  {verify_sample(new, args.verify_sample)}")
+        if surface == "all":
+            per_target_cpu = new["cpu"] / new["targets"]
+            tank_targets = new["targets"]
+    if per_target_cpu is None:
+        return
     designs = design_grid(**SWEEP)
-    full_floor = target_grid(plain, 2.0, "floor").targets
-    full_all = target_grid(plain, 2.0, "all").targets
-    rng = random.Random(7)
-    pairs = [(rng.choice(designs), tuple(full_floor[rng.randrange(len(full_floor))])) for _ in range(args.sample)]
-    sample = [t for d, target in pairs for t in build_tasks(plain, [target], [d], base_seed=1)]
-    sample_s, sample_rows = timed_run(sample, 2)
-    per_plan = float(np.mean([r["cpu_s"] for r in sample_rows]))  # CPU seconds: not inflated by other load
+    plans = len(designs) * tank_targets
+    seconds = plans * per_target_cpu / CLUSTER_CORES
     print(f"projection: {len(designs)} designs ({len(SWEEP['links'])} x {len(SWEEP['link_lengths'])} x "
-          f"{len(SWEEP['theta_max_deg'])}); {len(sample)} random (design, 2 cm floor target) plans: mean CPU time "
-          f"{per_plan:.3f} s per plan (reached {sum(r['feasible'] for r in sample_rows)})")
-    for label, count in (("floor", len(full_floor)), ("all surfaces", len(full_all))):
-        plans = len(designs) * count
-        hours = plans * per_plan / CLUSTER_CORES / 3600
-        print(f"  2 cm {label}: {len(designs)} x {count} = {plans} plans x {per_plan:.3f} CPU-s / "
-              f"{CLUSTER_CORES} cores = {plans * per_plan / CLUSTER_CORES:.0f} s = {hours:.2f} h")
-    print("  (cores as fast as this machine's, one plan per core, no scheduling overhead counted)")
-    print(f"load average at the end: {' '.join(f'{v:.1f}' for v in os.getloadavg())} on {os.cpu_count()} cores")
+          f"{len(SWEEP['theta_max_deg'])}) x {tank_targets} whole-tank targets at {args.tank_grid:g} cm = {plans} "
+          f"targets x {per_target_cpu:.4f} CPU-s (the paper design's measured mean, certified ones included) / "
+          f"{CLUSTER_CORES} cores = {seconds:.0f} s = {seconds / 60:.1f} min")
+    print("  (cores as fast as this machine's; designs with shorter arms certify more and cost less, longer ones "
+          "may cost more; no scheduling overhead counted)")
+    print(f"load average at the end: {' '.join(f'{v:.1f}' for v in os.getloadavg())}")
 
 
 if __name__ == "__main__":

@@ -258,7 +258,9 @@ def test_changed_settings_do_not_reuse_old_results(tmp_path):
 def test_local_pool_and_dask_cluster_give_the_same_coverage(tmp_path):
     from distributed import LocalCluster
 
-    kwargs = dict(spacing=COARSE, surface="floor", seed=3, **FAST)
+    from snakeplan.reach.waves import WaveOptions
+
+    kwargs = dict(spacing=COARSE, surface="floor", seed=3, wave_options=WaveOptions(anchor_stride=2), **FAST)
     serial = coverage("paper-5.1", workers=1, **kwargs)
     pooled = coverage("paper-5.1", workers=2, **kwargs)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",

@@ -81,7 +81,7 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
              swarm_size: int | None = None, iterations: int | None = None, stop: str | None = None,
              verify: bool = False, workers: int | None = None, scheduler: str | None = None,
              out: str | Path | None = None, progress: bool = False, approach: str = "free",
-             warm: bool = True, certify: bool = True) -> CoverageResult:
+             warm: bool = True, certify: bool = True, wave_options: WaveOptions | None = None) -> CoverageResult:
     """Plans to the centre of every ``spacing`` cell of ``surface`` ("floor", "walls",
     "ceiling", "all" or surface names) and returns the table and the share reached.
 
@@ -94,7 +94,8 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
 
     Each target stops at its first feasible path (``stop="converged"`` refines it); targets a
     certificate rules out are not planned (``certify``); with ``warm`` the targets run in waves
-    growing from reached cells, each seeded with its solved neighbours' paths (reach/waves.py)."""
+    growing from reached cells, each seeded with its solved neighbours' paths (reach/waves.py);
+    ``wave_options`` sets every scheduling option at once (then ``warm`` and ``certify`` are ignored)."""
     chosen = prepare_scenario(scenario, swarm_size=swarm_size, iterations=iterations, stop=stop)
     if design is not None:
         chosen = chosen.with_overrides(**design.as_dict())
@@ -108,17 +109,18 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     tasks = build_tasks(plain, grid.targets, [design], base_seed, verify=verify,
                         approaches=grid.target_approaches() if approach == "normal" else None)
     out_dir = Path(out) if out is not None else None
-    options = WaveOptions(warm=warm, certify=certify)
+    options = wave_options or WaveOptions(warm=warm, certify=certify)
     neighbours, anchors = grid_layout(grid, options)
-    certified = certify_unreachable(plain, grid.targets) if certify else [""] * len(tasks)
+    certified = certify_unreachable(plain, grid.targets) if options.certify else [""] * len(tasks)
     with wave_runner(workers=workers, scheduler=scheduler, progress=progress, label="coverage",
                      checkpoint=out_dir / CHECKPOINT_NAME if out_dir else None) as run:
         rows = plan_in_waves(tasks, run, certified=certified, neighbours=neighbours, anchors=anchors, options=options)
     table = coverage_table(grid, rows)
     metadata = {**scenario_metadata(plain), "seed": base_seed, "standoff": float(standoff), "verify": verify,
-                "warm_start": warm, "certificates": certify, "waves": 1 + max([int(r.get("wave", 0)) for r in rows] + [0]),
+                "warm_start": options.warm, "certificates": options.certify, "waves": 1 + max([int(r.get("wave", 0)) for r in rows] + [0]),
                 **({"approach": approach} if approach != "free" else {})}
-    result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata)
+    result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata,
+                            paths=tuple(row.get("segments") for row in rows))
     if out_dir is not None:
         from snakeplan.reach.plots import draw_coverage_map  # matplotlib only when drawing
 

@@ -102,6 +102,7 @@ class CoverageResult:
     grid: TargetGrid
     summary: dict[str, dict[str, Any]]
     metadata: dict[str, Any] = field(default_factory=dict)
+    paths: tuple = ()  # per table row: the reached path's control points (S, m + 1, 3 lists), else None
 
     @property
     def share(self) -> float:

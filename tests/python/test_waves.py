@@ -1,0 +1,95 @@
+"""Wave scheduling of a coverage: neighbours (against brute force), anchors, moved paths, and a
+schedule that depends only on the results (never on the order they come back in)."""
+from __future__ import annotations
+
+import numpy as np
+
+from snakeplan.reach.design import Design
+from snakeplan.reach.tasks import PlanTask
+from snakeplan.reach.waves import (WaveOptions, anchor_mask, moved_segments, neighbour_lists, plan_in_waves)
+
+
+def line_grid(count: int, spacing: float = 2.0) -> np.ndarray:
+    return np.array([[spacing * k, 0.0, 0.0] for k in range(count)])
+
+
+def test_neighbours_are_the_brute_force_ones_nearest_first():
+    rng = np.random.default_rng(3)
+    points = rng.uniform(0, 10, (60, 3))
+    lists = neighbour_lists(points, 2.0, 1.5)
+    for k, near in enumerate(lists):
+        distance = np.linalg.norm(points - points[k], axis=1)
+        expected = {j for j in range(len(points)) if j != k and distance[j] <= 3.0}
+        assert set(near.tolist()) == expected
+        assert np.all(np.diff(distance[near]) >= -1e-12)
+
+
+def test_anchors_are_one_cell_in_stride_squared_per_surface():
+    u, v = np.meshgrid(np.arange(8) * 2.0 + 1.0, np.arange(4) * 2.0 + 1.0, indexing="ij")
+    uv = np.column_stack([u.ravel(), v.ravel()])
+    surface = np.array(["floor"] * len(uv))
+    anchors = anchor_mask(surface, uv, 2.0, 4)
+    assert anchors.sum() == 2 and set(map(tuple, uv[anchors])) == {(5.0, 5.0), (13.0, 5.0)}
+
+
+def test_a_moved_path_keeps_its_start_and_ends_on_the_new_target():
+    segments = [[[0, 0, 0], [0, 0, 10], [10, 0, 20], [20, 0, 10], [30, 0, 0]]]
+    moved = np.array(moved_segments(segments, (30, 0, 0), (32, 1, 0)))
+    assert moved[0, 0].tolist() == [0, 0, 0] and moved[0, -1].tolist() == [32, 1, 0]
+    np.testing.assert_allclose(moved[0, 2], [11, 0.5, 20])
+
+
+def fake_tasks(count: int) -> list[PlanTask]:
+    return [PlanTask(k, {}, (2.0 * k, 0.0, 0.0), Design(12, 9.0, 30.0), k, f"key{k}") for k in range(count)]
+
+
+def fake_run(reachable: set, log: list):
+    """A planner: target k is reached iff k is in ``reachable``; the rows come back reversed (as a
+    scheduler might return them) and the schedule is logged."""
+    def run(tasks, label):
+        log.append([(t.index, len(t.warm_start), t.wave) for t in tasks])
+        rows = [{"key": t.key, "index": t.index, "feasible": t.index in reachable, "status": "feasible",
+                 "segments": [[[0, 0, 0], list(t.target)]] if t.index in reachable else None,
+                 "warm_seeds": len(t.warm_start), "wave": t.wave} for t in reversed(tasks)]
+        return sorted(rows, key=lambda r: [t.index for t in tasks].index(r["index"]))
+    return run
+
+
+def test_waves_grow_from_the_anchors_and_certified_targets_never_run():
+    tasks = fake_tasks(10)
+    points = line_grid(10)
+    neighbours = neighbour_lists(points, 2.0)
+    anchors = np.zeros(10, dtype=bool)
+    anchors[4] = True
+    certified = [""] * 10
+    certified[9] = "feed: too far"
+    log: list = []
+    rows = plan_in_waves(tasks, fake_run({2, 3, 4, 5, 6, 8}, log), certified=certified, neighbours=neighbours,
+                         anchors=anchors)
+    assert [r["index"] for r in rows] == list(range(10))
+    assert rows[9]["status"] == "certified" and rows[9]["reason"] == "unreachable (certified: feed: too far)"
+    assert log[0] == [(4, 0, 0)]
+    assert log[1] == [(3, 1, 1), (5, 1, 1)]
+    assert log[2] == [(2, 1, 2), (6, 1, 2)]
+    assert log[3] == [(1, 1, 3), (7, 1, 3)]  # tried from their reached neighbours, not reached
+    assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold
+    assert len(log) == 5 and all(i != 9 for wave in log for i, _, _ in wave)
+    # the moved seed of target 3 ends on target 3
+    again: list = []
+    plan_in_waves(tasks, fake_run({4}, again), certified=[""] * 10, neighbours=neighbours, anchors=anchors,
+                  options=WaveOptions(max_seeds=1))
+    assert again[1] == [(3, 1, 1), (5, 1, 1)]
+
+
+def test_cold_plans_everything_in_one_wave_and_a_prior_seeds_wave_zero():
+    tasks = fake_tasks(6)
+    neighbours = neighbour_lists(line_grid(6), 2.0)
+    log: list = []
+    plan_in_waves(tasks, fake_run(set(range(6)), log), certified=[""] * 6, neighbours=neighbours,
+                  anchors=np.zeros(6, dtype=bool), options=WaveOptions(warm=False))
+    assert log == [[(k, 0, 0) for k in range(6)]]
+    log = []
+    prior = {1: [[[0, 0, 0], [2, 0, 0]]]}
+    plan_in_waves(tasks, fake_run(set(range(6)), log), certified=[""] * 6, neighbours=neighbours,
+                  anchors=np.zeros(6, dtype=bool), prior=prior)
+    assert log[0] == [(1, 1, 0)] and log[1] == [(0, 1, 1), (2, 1, 1)]

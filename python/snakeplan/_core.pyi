@@ -759,6 +759,14 @@ class PlannerOptions:
     def gathered_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def initial_guesses(self) -> list[list[float]]:
+        """
+        Warm starts: decision vectors placed first in the initial swarm (e.g. AffineMap.fit of a neighbouring target's solution); empty = cold start.
+        """
+    @initial_guesses.setter
+    def initial_guesses(self, arg0: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]]) -> None:
+        ...
+    @property
     def initializer(self) -> str:
         """
         'arches' (part of the swarm seeded with arch-shaped paths) or 'uniform' (the paper).

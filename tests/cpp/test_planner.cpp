@@ -236,27 +236,28 @@ TEST(Planner, FirstFeasibleStopRuleStopsEarly) {
   EXPECT_EQ(converged.evaluations_to_first_feasible, first.evaluations_to_first_feasible);
 }
 
-TEST(Planner, WarmStartFromAFeasibleGuessStopsInTheInitialSwarm) {
+// Plans and checks the plan ran and is feasible (the caller asserts nothing more about it).
+void plan_feasibly(const PlanProblem& problem, const PlannerOptions& options, PlanResult* r) {
+  ASSERT_TRUE(plan(problem, options, nullptr, r).ok());
+  ASSERT_TRUE(r->feasible) << r->reason;
+}
+
+TEST(Planner, WarmStartFromANeighboursPathIsNoSlowerThanCold) {
   const PlanProblem problem = paper_problem(Vec3(50, 30, 0));
   PlannerOptions options;
   options.pso.stop_rule = StopRule::FirstFeasible;
-  PlanResult cold;
-  ASSERT_TRUE(plan(problem, options, nullptr, &cold).ok());
-  ASSERT_TRUE(cold.feasible) << cold.reason;
+  PlanResult cold, near;
+  ASSERT_NO_FATAL_FAILURE(plan_feasibly(problem, options, &cold));
   // The solution of a neighbouring target (2 cm away), moved to this target by the same
   // end-weighted shift the coverage runs use, then fitted to this target's map.
-  const PlanProblem neighbour = paper_problem(Vec3(48, 30, 0));
-  PlanResult near;
-  ASSERT_TRUE(plan(neighbour, options, nullptr, &near).ok());
-  ASSERT_TRUE(near.feasible) << near.reason;
+  ASSERT_NO_FATAL_FAILURE(plan_feasibly(paper_problem(Vec3(48, 30, 0)), options, &near));
   BezierChain moved = near.chain;
   const int m = moved.segments[0].order();
   for (int i = 0; i <= m; ++i) moved.segments[0].control_points[i] += Vec3(2, 0, 0) * (double(i) / m);
   options.initial_guesses = {fit_decision_vector(problem.map, moved)};
   options.pso.seed = 99;  // a seed whose cold run is not the one above
   PlanResult warm;
-  ASSERT_TRUE(plan(problem, options, nullptr, &warm).ok());
-  ASSERT_TRUE(warm.feasible) << warm.reason;
+  ASSERT_NO_FATAL_FAILURE(plan_feasibly(problem, options, &warm));
   EXPECT_TRUE(independent_check(problem, warm).feasible(problem.manipulator.theta_max));
   EXPECT_LE(warm.iterations, cold.iterations);
   EXPECT_LE(warm.evaluations_to_first_feasible, cold.evaluations_to_first_feasible);

@@ -111,7 +111,6 @@ def main() -> None:
     cases = [("floor", args.floor_grid, args.old_every)]
     if not args.skip_tank:
         cases.append(("all", args.tank_grid, args.tank_old_every))
-    per_target_cpu = None
     for surface, spacing, every in cases:
         print(f"{SCENARIO}, {surface} at {spacing:g} cm:")
         new_rows = None
@@ -126,17 +125,16 @@ def main() -> None:
             new_rows = strip
         print(f"  the new default gave identical tables with {args.workers} workers")
         print(f"  {verify_sample(new, args.verify_sample)}")
-        if surface == "all":
-            per_target_cpu = new["cpu"] / new["targets"]
-            tank_targets = new["targets"]
-    if per_target_cpu is None:
-        return
+        per_target_cpu = new["cpu"] / new["targets"]  # the last case's: the whole tank's when it ran
+        source = f"{surface} at {spacing:g} cm"
+    tank_targets = len(target_grid(task_scenario(prepare_scenario(SCENARIO)), args.tank_grid, "all").targets)
     designs = design_grid(**SWEEP)
     plans = len(designs) * tank_targets
     seconds = plans * per_target_cpu / CLUSTER_CORES
     print(f"projection: {len(designs)} designs ({len(SWEEP['links'])} x {len(SWEEP['link_lengths'])} x "
           f"{len(SWEEP['theta_max_deg'])}) x {tank_targets} whole-tank targets at {args.tank_grid:g} cm = {plans} "
-          f"targets x {per_target_cpu:.4f} CPU-s (the paper design's measured mean, certified ones included) / "
+          f"targets x {per_target_cpu:.4f} CPU-s (the paper design's measured mean on {source}, certified ones "
+          f"included) / "
           f"{CLUSTER_CORES} cores = {seconds:.0f} s = {seconds / 60:.1f} min")
     print("  (cores as fast as this machine's; designs with shorter arms certify more and cost less, longer ones "
           "may cost more; no scheduling overhead counted)")

@@ -44,16 +44,19 @@ def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], des
 
 def plan_metrics(data: Mapping[str, Any], target: Sequence[float], design: "Design | None", seed: int,
                  verify: bool = False, approach: Sequence[float] | None = None,
-                 warm_start: Sequence[Any] = ()) -> dict[str, Any]:
+                 warm_start: Sequence[Any] = (), max_attempts: int | None = None) -> dict[str, Any]:
     """Plans to one target with ``snakeplan.plan`` (one thread) and returns its metrics with
     ``feasible`` and ``reason``. With ``verify``, a feasible plan is re-checked by
     ``snakeplan.verify`` (numpy, independent of the optimiser and the C++ engine) and counts as
     feasible only if it passes (``verified`` True / False; None when not checked). ``warm_start``:
-    control points of paths the swarm starts from (``snakeplan.plan``); the plan's own control
-    points are returned as ``segments``."""
+    control points of paths the swarm starts from (``snakeplan.plan``), ``max_attempts`` caps its
+    swarm runs; the plan's own control points are returned as ``segments``."""
     from snakeplan.planning import plan
 
-    result = plan(single_target_scenario(data, target, design, seed, approach), warm_start=list(warm_start) or None)
+    scenario = single_target_scenario(data, target, design, seed, approach)
+    if max_attempts is not None:
+        scenario = scenario.with_overrides(max_attempts=min(int(max_attempts), scenario.planner.max_attempts))
+    result = plan(scenario, warm_start=list(warm_start) or None)
     metrics = {**result.metrics, "feasible": bool(result.feasible), "reason": result.reason, "verified": None,
                "segments": result.segments.tolist()}
     if verify and result.feasible:

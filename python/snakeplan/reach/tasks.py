@@ -36,14 +36,17 @@ class PlanTask:
     approach: tuple[float, float, float] | None = None  # the tip's direction of arrival (None: free)
     warm_start: tuple = ()  # control points (S, m + 1, 3 nested lists) of paths the swarm starts from
     wave: int = 0  # the planning wave it ran in (reach/waves.py)
+    max_attempts: int | None = None  # swarm runs at most (None: the scenario's planner.max_attempts)
 
-    def warm(self, warm_start: Sequence[Any], wave: int) -> "PlanTask":
-        """This task seeded with ``warm_start`` (its key then covers the seeds too)."""
+    def warm(self, warm_start: Sequence[Any], wave: int, max_attempts: int | None = None) -> "PlanTask":
+        """This task seeded with ``warm_start``, with at most ``max_attempts`` swarm runs when
+        seeded (its key then covers the seeds and the limit too)."""
         from dataclasses import replace
 
         seeds = tuple(warm_start)
-        key = self.key if not seeds else fingerprint([self.key, [_rounded(s) for s in seeds]])
-        return replace(self, warm_start=seeds, wave=wave, key=key)
+        attempts = max_attempts if seeds else None
+        key = self.key if not seeds else fingerprint([self.key, [_rounded(s) for s in seeds], attempts])
+        return replace(self, warm_start=seeds, wave=wave, key=key, max_attempts=attempts)
 
 
 def _quantised(value: float) -> str:
@@ -106,7 +109,7 @@ def run_task(task: PlanTask) -> dict[str, Any]:
         row.update(task.design.as_dict())
     try:
         metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach,
-                               task.warm_start)
+                               task.warm_start, task.max_attempts)
         row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,
                    feasible=bool(metrics["feasible"]),
                    max_theta_deg=_finite_or_none(metrics["max_theta_deg"]),

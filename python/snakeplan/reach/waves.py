@@ -4,7 +4,7 @@ Wave 0 plans the anchors (every ``anchor_stride``-th cell in both directions of 
 every target a previous design reached) cold, or from that design's solution. Each later wave
 plans every pending target next to a reached one (the front growing from the reached cells),
 its swarm seeded with the solutions of up to ``max_seeds`` reached neighbours (nearest first,
-ties by index), each moved to the new target. When no pending target touches a reached one,
+ties by index), each moved to the new target, with at most ``warm_attempts`` swarm runs. When no pending target touches a reached one,
 the rest run cold in one last wave (and any that are reached start a new front).
 
 Which targets run in which wave, and with which seeds, depends only on the results of earlier
@@ -35,6 +35,9 @@ class WaveOptions:
     anchor_stride: int = 4   # wave 0 plans one cell in anchor_stride^2
     max_seeds: int = 3       # solved neighbours seeding each target at most
     radius: float = 1.5      # neighbours lie within radius * spacing
+    # swarm runs at most for a seeded target: a target next to reached ones is usually reached
+    # from their paths in the first run, and one that is not rarely is in later runs
+    warm_attempts: int = 2
 
 
 def neighbour_lists(points: np.ndarray, spacing: float, radius: float = 1.5) -> list[np.ndarray]:
@@ -119,7 +122,7 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
                     break
                 if int(j) in solved:
                     seeds.append(moved_segments(solved[int(j)], tasks[int(j)].target, tasks[k].target))
-            wave_tasks.append(tasks[k].warm(seeds, wave))
+            wave_tasks.append(tasks[k].warm(seeds, wave, options.warm_attempts))
         for k, row in zip(batch, run(wave_tasks, f"wave {wave}")):
             rows[k] = row
             left.discard(k)

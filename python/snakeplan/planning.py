@@ -184,7 +184,7 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
 
     ``warm_start``: control points (S, m + 1, 3) of paths to start from (e.g. a neighbouring
     target's solution moved to this target); each is fitted to the scenario's chain map and
-    placed first in the initial swarm.
+    placed first in the initial swarm, instead of the global route search's seeds.
 
     An unreachable target is a result (``feasible`` False, ``reason``), not an error; bad input
     raises ``ScenarioError`` / ``ValueError``.
@@ -197,9 +197,10 @@ def plan(scenario: Union[Scenario, str, Path], *, seed: Optional[int] = None, th
         s = s.with_overrides(**overrides)
     problem = core_problem(s)
     options = core_options(s)
-    if warm_start:
+    if warm_start:  # the given paths replace the global route search's seeds
         options.initial_guesses = [np.asarray(problem.map.fit(np.asarray(segments, dtype=float))).tolist()
                                    for segments in warm_start]
+        options.route_seeds = 0
     budget = options.max_iterations
 
     callback = None

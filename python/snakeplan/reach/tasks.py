@@ -39,14 +39,14 @@ class PlanTask:
     max_attempts: int | None = None  # swarm runs at most (None: the scenario's planner.max_attempts)
 
     def warm(self, warm_start: Sequence[Any], wave: int, max_attempts: int | None = None) -> "PlanTask":
-        """This task seeded with ``warm_start``, with at most ``max_attempts`` swarm runs when
-        seeded (its key then covers the seeds and the limit too)."""
+        """This task seeded with ``warm_start``, with at most ``max_attempts`` swarm runs (None:
+        the scenario's); its key then covers the seeds and the limit too."""
         from dataclasses import replace
 
         seeds = tuple(warm_start)
-        attempts = max_attempts if seeds else None
-        key = self.key if not seeds else fingerprint([self.key, [_rounded(s) for s in seeds], attempts])
-        return replace(self, warm_start=seeds, wave=wave, key=key, max_attempts=attempts)
+        changed = bool(seeds) or max_attempts is not None
+        key = fingerprint([self.key, [_rounded(s) for s in seeds], max_attempts]) if changed else self.key
+        return replace(self, warm_start=seeds, wave=wave, key=key, max_attempts=max_attempts)
 
 
 def _quantised(value: float) -> str:

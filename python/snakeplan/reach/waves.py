@@ -38,6 +38,9 @@ class WaveOptions:
     # swarm runs at most for a seeded target: a target next to reached ones is usually reached
     # from their paths in the first run, and one that is not rarely is in later runs
     warm_attempts: int = 2
+    # swarm runs at most for the targets of a last cold wave (None: the scenario's): they touch
+    # no reached target, so most are unreachable
+    rest_attempts: int | None = 2
 
 
 def neighbour_lists(points: np.ndarray, spacing: float, radius: float = 1.5) -> list[np.ndarray]:
@@ -111,8 +114,10 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
     left = set(pending)
     wave = 0
     while left:
+        rest = False
         if not batch:
             batch = [k for k in sorted(left) if neighbours is not None and any(int(j) in solved for j in neighbours[k])]
+            rest = not batch
             batch = batch or sorted(left)
         wave_tasks = []
         for k in batch:
@@ -122,7 +127,8 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
                     break
                 if int(j) in solved:
                     seeds.append(moved_segments(solved[int(j)], tasks[int(j)].target, tasks[k].target))
-            wave_tasks.append(tasks[k].warm(seeds, wave, options.warm_attempts))
+            attempts = options.warm_attempts if seeds else options.rest_attempts if rest and options.warm else None
+            wave_tasks.append(tasks[k].warm(seeds, wave, attempts))
         for k, row in zip(batch, run(wave_tasks, f"wave {wave}")):
             rows[k] = row
             left.discard(k)

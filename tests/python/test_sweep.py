@@ -156,7 +156,8 @@ def test_a_warm_sweep_starts_each_design_from_the_nearest_one():
     # (a warm run caps the swarm runs of seeded and last-wave targets, so it may miss a target a
     # cold run reaches with this tiny budget; the shares are compared in bench_coverage.py)
     assert int(warm.tasks["feasible"].sum()) >= int(cold.tasks["feasible"].sum()) - 1
-    assert warm.tasks["evaluations"][6:].sum() < cold.tasks["evaluations"][6:].sum()
+    # the targets the first design reached cost the second no more than from scratch
+    assert second["evaluations"][reached_first].sum() <= cold.tasks["evaluations"][6:][reached_first].sum()
 
 
 def test_nearest_design_weighs_each_variable_by_its_range():

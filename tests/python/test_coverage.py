@@ -258,7 +258,9 @@ def test_changed_settings_do_not_reuse_old_results(tmp_path):
 def test_local_pool_and_dask_cluster_give_the_same_coverage(tmp_path):
     from distributed import LocalCluster
 
-    kwargs = dict(spacing=COARSE, surface="floor", seed=3, **FAST)
+    from snakeplan.reach.waves import WaveOptions
+
+    kwargs = dict(spacing=COARSE, surface="floor", seed=3, wave_options=WaveOptions(anchor_stride=2), **FAST)
     serial = coverage("paper-5.1", workers=1, **kwargs)
     pooled = coverage("paper-5.1", workers=2, **kwargs)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
@@ -268,6 +270,7 @@ def test_local_pool_and_dask_cluster_give_the_same_coverage(tmp_path):
     assert table_without_timings(pooled.table) == table_without_timings(serial.table)
     assert table_without_timings(distributed.table) == table_without_timings(serial.table)
     assert serial.table["feasible"].any()  # the comparison covers reached targets too
+    assert (serial.table["wave"] > 0).any() and (serial.table["warm_seeds"] > 0).any()  # and warm starts
     assert (serial.table["status"] != "error").all()
     assert distributed.summary == serial.summary
 

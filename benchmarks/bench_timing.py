@@ -2,7 +2,7 @@
 engine (timing.hpp) vs the toppra package on the same path and grid, and the cost of the timing
 as a share of the planning time.
 
-    PYTHONPATH=python python benchmarks/bench_timing.py [--substeps 16] [--repeat 20]
+    PYTHONPATH=python python benchmarks/bench_timing.py [--substeps 128] [--repeat 20]
 
 Plans paper-5.1, 5.2 and 5.3 with their built-in settings (5.3 pins seed 6), then times the
 continuous commands + timing (C++ through the binding, best of --repeat) and toppra 0.6 on the
@@ -24,7 +24,7 @@ from toppra_reference import toppra_time  # noqa: E402
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--substeps", type=int, default=16)
+    parser.add_argument("--substeps", type=int, default=timing.TIMING_SUBSTEPS)
     parser.add_argument("--repeat", type=int, default=20)
     args = parser.parse_args()
     limits = timing.MotionLimits()

@@ -63,6 +63,7 @@ py::dict sample(const TimedMotion& timed, const Array& times) {
 }  // namespace
 
 void bind_motion(py::module_& m) {
+  m.attr("DEFAULT_TIMING_SUBSTEPS") = kDefaultTimingSubsteps;
   py::class_<MotionLimits>(m, "MotionLimits", "Actuator limits (length/s, length/s^2, rad/s, rad/s^2).")
       .def(py::init<>())
       .def_readwrite("feed_speed", &MotionLimits::feed_speed)
@@ -117,7 +118,7 @@ void bind_motion(py::module_& m) {
         return timed;
       }, py::arg("joints"), py::arg("tip_arc"), py::arg("base_s"), py::arg("base_rest"), py::arg("rail_direction"),
       py::arg("link_length"), py::arg("module") = "roll-bend", py::arg("bend_sign") = "positive",
-      py::arg("limits") = MotionLimits{}, py::arg("substeps") = 16,
+      py::arg("limits") = MotionLimits{}, py::arg("substeps") = kDefaultTimingSubsteps,
       "Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their "
       "time-optimal timing under `limits`.");
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "snakeplan/timed_tracker.hpp"
 #include "snakeplan/tracker.hpp"
 
 namespace snakeplan::py_bind {
@@ -54,6 +55,50 @@ class PyTracker {
   TrackerOutput output_;
 };
 
+// A timed-plan follower with its own output buffers.
+class PyTimedTracker {
+ public:
+  PyTimedTracker(const TimedMotion& timed, double period) {
+    raise_if_error(tracker_.load(timed, period));
+    const size_t n = static_cast<size_t>(timed.num_links());
+    joints_.resize(n + 1);
+    first_.resize(n);
+    second_.resize(n);
+    first_rate_.resize(n);
+    second_rate_.resize(n);
+    output_.joints = joints_.data();
+    output_.first = first_.data();
+    output_.second = second_.data();
+    output_.first_rate = first_rate_.data();
+    output_.second_rate = second_rate_.data();
+    check(tracker_.reset(&output_));
+  }
+
+  std::string update() { return check(tracker_.update(&output_)); }
+  std::string reset() { return check(tracker_.reset(&output_)); }
+
+  const TimedTracker& tracker() const { return tracker_; }
+  const TimedTrackerOutput& output() const { return output_; }
+  Array joints() const { return from_points(joints_); }
+  Array values(const std::vector<double>& v) const { return from_vector(v, {static_cast<py::ssize_t>(v.size())}); }
+  const std::vector<double>& first() const { return first_; }
+  const std::vector<double>& second() const { return second_; }
+  const std::vector<double>& first_rate() const { return first_rate_; }
+  const std::vector<double>& second_rate() const { return second_rate_; }
+
+ private:
+  static std::string check(Status status) {
+    if (status == Status::Ok || status == Status::Finished) return status_name(status);
+    throw py::value_error(std::string("timed tracker: ") + status_name(status) + " (status " +
+                          std::to_string(static_cast<int>(status)) + ")");
+  }
+
+  TimedTracker tracker_;
+  Points joints_;
+  std::vector<double> first_, second_, first_rate_, second_rate_;
+  TimedTrackerOutput output_;
+};
+
 }  // namespace
 
 void bind_tracker(py::module_& m) {
@@ -80,6 +125,36 @@ void bind_tracker(py::module_& m) {
       .def_property_readonly("total_travel", [](const PyTracker& t) { return t.tracker().total_travel(); })
       .def_property_readonly("num_steps", [](const PyTracker& t) { return t.tracker().path().num_steps(); })
       .def_property_readonly("period", [](const PyTracker& t) { return t.tracker().period(); });
+}
+
+// After bind_motion (TimedMotion must be registered first for the signature).
+void bind_timed_tracker(py::module_& m) {
+
+  py::class_<PyTimedTracker>(m, "TimedTracker",
+                             "Real-time follower of a timed plan: each update() advances the clock by the period "
+                             "and writes the continuous commands of the time-optimal timing at that instant (C++ "
+                             "TimedTracker, allocation-free on the tick).")
+      .def(py::init<const TimedMotion&, double>(), py::arg("timed"), py::arg("period"),
+           "Loads `timed` (from timed_motion) for a controller ticking every `period` s; ValueError on "
+           "period <= 0 or an empty plan. Starts at time 0.")
+      .def("update", &PyTimedTracker::update,
+           "time += period (clamped to the end), commands at that time; returns 'ok', or 'finished' at the end.")
+      .def("reset", &PyTimedTracker::reset, "Back to time 0 (tick 0) and that pose; returns 'ok'.")
+      .def_property_readonly("time", [](const PyTimedTracker& t) { return t.output().time; }, "Clock, s.")
+      .def_property_readonly("tick", [](const PyTimedTracker& t) { return t.output().tick; })
+      .def_property_readonly("arc", [](const PyTimedTracker& t) { return t.output().arc; }, "Tip arc from the entrance.")
+      .def_property_readonly("speed", [](const PyTimedTracker& t) { return t.output().speed; }, "Tip speed along the path.")
+      .def_property_readonly("base_s", [](const PyTimedTracker& t) { return t.output().base_s; }, "Base rise s.")
+      .def_property_readonly("base_rate", [](const PyTimedTracker& t) { return t.output().base_rate; }, "s-dot.")
+      .def_property_readonly("first", [](const PyTimedTracker& t) { return t.values(t.first()); },
+                             "Roll phi (roll-bend) or pitch (pitch-yaw) (n,), rad, unwrapped.")
+      .def_property_readonly("second", [](const PyTimedTracker& t) { return t.values(t.second()); },
+                             "Bend theta (roll-bend) or yaw (pitch-yaw) (n,), rad.")
+      .def_property_readonly("first_rate", [](const PyTimedTracker& t) { return t.values(t.first_rate()); }, "(n,), rad/s.")
+      .def_property_readonly("second_rate", [](const PyTimedTracker& t) { return t.values(t.second_rate()); }, "(n,), rad/s.")
+      .def_property_readonly("joints", &PyTimedTracker::joints, "Joint positions (n+1, 3) from the commands' FK, base first.")
+      .def_property_readonly("total_time", [](const PyTimedTracker& t) { return t.tracker().total_time(); }, "s.")
+      .def_property_readonly("period", [](const PyTimedTracker& t) { return t.tracker().period(); }, "s.");
 }
 
 }  // namespace snakeplan::py_bind

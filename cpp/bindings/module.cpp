@@ -12,6 +12,7 @@ void bind_world(py::module_& m);
 void bind_tracker(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_motion(py::module_& m);
+void bind_timed_tracker(py::module_& m);
 void bind_inspection(py::module_& m);
 void bind_route(py::module_& m);
 }  // namespace snakeplan::py_bind
@@ -47,6 +48,7 @@ PYBIND11_MODULE(_core, m) {
   snakeplan::py_bind::bind_tracker(m);
   snakeplan::py_bind::bind_planner(m);
   snakeplan::py_bind::bind_motion(m);
+  snakeplan::py_bind::bind_timed_tracker(m);
   snakeplan::py_bind::bind_inspection(m);  // after bind_planner: extends AffineMap
   snakeplan::py_bind::bind_route(m);
 }

@@ -10,6 +10,10 @@ namespace snakeplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Parts of a grid interval over which the acceleration's Bernstein bound is taken: the bound's
+// excess over the true largest acceleration shrinks with the square of the parts. On the paper
+// cases at 64 substeps, 2 and 4 parts gave the same total times as 1 (to 1 ms) at 2-4x the cost.
+constexpr int kAccelPieces = 1;
 
 // One command curve: values q at the steps of a grid (stride apart in memory) and its slopes.
 struct Curve {
@@ -90,6 +94,44 @@ struct Band {
   int curve;
 };
 
+// Feasible x of the bands at a point: the largest x <= *x_max with upper_i(x) >= lower_j(x) for
+// every pair, i.e. g(x) = min_i (c_i - m_i x) + min_j (c_j + m_j x) >= 0. g is concave with
+// g(0) > 0, so its feasible set is [0, r]; Newton from the right of r converges monotonically
+// (finitely: g is piecewise linear). Falls back to all pairs if it does not settle.
+void band_limit(const Band* bands, int count, double* x_max, int* x_curve) {
+  if (count < 2) return;
+  auto evaluate = [&](double x, int* upper, int* lower) {
+    double best_upper = kInf, best_lower = kInf;
+    for (int i = 0; i < count; ++i) {
+      const double u = bands[i].c - bands[i].m * x, l = bands[i].c + bands[i].m * x;
+      if (u < best_upper) { best_upper = u; *upper = i; }
+      if (l < best_lower) { best_lower = l; *lower = i; }
+    }
+    return best_upper + best_lower;
+  };
+  double x = *x_max;
+  if (std::isfinite(x)) {
+    int upper = 0, lower = 0;
+    for (int iteration = 0; iteration < 64; ++iteration) {
+      const double g = evaluate(x, &upper, &lower);
+      if (g >= 0.0) {
+        if (x < *x_max) { *x_max = x; *x_curve = bands[upper].curve; }
+        return;
+      }
+      const double slope = bands[lower].m - bands[upper].m;  // < 0 right of the root
+      if (!(slope < 0.0)) break;
+      const double next = x - g / slope;
+      x = next < x ? std::max(0.0, next) : std::nextafter(x, 0.0);
+    }
+  }
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < count; ++j)
+      if (bands[i].m > bands[j].m) {
+        const double bound = (bands[i].c + bands[j].c) / (bands[i].m - bands[j].m);
+        if (bound < *x_max) { *x_max = bound; *x_curve = bands[i].curve; }
+      }
+}
+
 }  // namespace
 
 Outcome validate(const MotionLimits& limits) {
@@ -121,8 +163,8 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
                                                              " and " + str(k + 1) + " (" + str(x[k]) + ", " +
                                                              str(x[k + 1]) + ")");
 
-  if (substeps < 1 || substeps > 64)
-    return Outcome::error(Status::ErrorInvalidParameter, "substeps must be in [1, 64] (got " + str(substeps) + ")");
+  if (substeps < 1 || substeps > 256)
+    return Outcome::error(Status::ErrorInvalidParameter, "substeps must be in [1, 256] (got " + str(substeps) + ")");
 
   TimedMotion timed;
   timed.commands = commands;
@@ -189,25 +231,33 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
         if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
       }
       if (k == last) continue;
-      const Hermite h = piece(curve, gx, k);  // right-hand side at the point (the interval u_k acts on)
-      const double a = h.slope(0.0), b = h.curvature(0.0);
-      if (std::abs(a) > 1e-300) {
-        bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
-      } else if (std::abs(b) > 0.0) {
-        const double bound = curve.accel / std::abs(b);
-        if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
+      // The acceleration over the whole interval: q-ddot(t) = x_k F_x(t) + u_k F_u(t), a
+      // quadratic in the local t. Split in kAccelPieces parts, the three Bernstein coefficients
+      // of each part (each linear in x_k and u_k) bound it there (convex hull), so holding them
+      // within +-accel holds the limit everywhere on the interval.
+      const Hermite h = piece(curve, gx, k);
+      const double hk = gx[k + 1] - gx[k];
+      double fx[2 * kAccelPieces + 1], fu[2 * kAccelPieces + 1];
+      for (int e = 0; e <= 2 * kAccelPieces; ++e) {
+        const double t = static_cast<double>(e) / (2 * kAccelPieces);
+        fx[e] = h.curvature(t);
+        fu[e] = h.slope(t) + 2.0 * hk * t * h.curvature(t);
       }
+      auto add = [&](double b, double a) {
+        if (std::abs(a) > 1e-300) {
+          bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
+        } else if (std::abs(b) > 0.0) {
+          const double bound = curve.accel / std::abs(b);
+          if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
+        }
+      };
+      for (int e = 0; e <= 2 * kAccelPieces; e += 2) add(fx[e], fu[e]);  // the values at the part ends
+      for (int e = 1; e < 2 * kAccelPieces; e += 2)                         // the middle coefficients
+        add(2.0 * fx[e] - 0.5 * (fx[e - 1] + fx[e + 1]), 2.0 * fu[e] - 0.5 * (fu[e - 1] + fu[e + 1]));
     }
     band_start[k + 1] = static_cast<int>(bands.size());
   }
-  // Feasible x of the bands: upper_i(x) >= lower_j(x) for every pair.
-  for (int k = 0; k < last; ++k)
-    for (int i = band_start[k]; i < band_start[k + 1]; ++i)
-      for (int j = band_start[k]; j < band_start[k + 1]; ++j)
-        if (bands[i].m > bands[j].m) {
-          const double bound = (bands[i].c + bands[j].c) / (bands[i].m - bands[j].m);
-          if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = bands[i].curve; }
-        }
+  for (int k = 0; k < last; ++k) band_limit(bands.data() + band_start[k], band_start[k + 1] - band_start[k], &x_max[k], &x_curve[k]);
 
   // Backward pass: the largest controllable x at every grid point (end at rest).
   std::vector<double> reach(grid);

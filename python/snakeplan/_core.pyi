@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -1075,6 +1075,85 @@ class TimedMotion:
     @property
     def total_time(self) -> float:
         ...
+class TimedTracker:
+    """
+    Real-time follower of a timed plan: each update() advances the clock by the period and writes the continuous commands of the time-optimal timing at that instant (C++ TimedTracker, allocation-free on the tick).
+    """
+    def __init__(self, timed: TimedMotion, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Loads `timed` (from timed_motion) for a controller ticking every `period` s; ValueError on period <= 0 or an empty plan. Starts at time 0.
+        """
+    def reset(self) -> str:
+        """
+        Back to time 0 (tick 0) and that pose; returns 'ok'.
+        """
+    def update(self) -> str:
+        """
+        time += period (clamped to the end), commands at that time; returns 'ok', or 'finished' at the end.
+        """
+    @property
+    def arc(self) -> float:
+        """
+        Tip arc from the entrance.
+        """
+    @property
+    def base_rate(self) -> float:
+        """
+        s-dot.
+        """
+    @property
+    def base_s(self) -> float:
+        """
+        Base rise s.
+        """
+    @property
+    def first(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Roll phi (roll-bend) or pitch (pitch-yaw) (n,), rad, unwrapped.
+        """
+    @property
+    def first_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n,), rad/s.
+        """
+    @property
+    def joints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint positions (n+1, 3) from the commands' FK, base first.
+        """
+    @property
+    def period(self) -> float:
+        """
+        s.
+        """
+    @property
+    def second(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Bend theta (roll-bend) or yaw (pitch-yaw) (n,), rad.
+        """
+    @property
+    def second_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n,), rad/s.
+        """
+    @property
+    def speed(self) -> float:
+        """
+        Tip speed along the path.
+        """
+    @property
+    def tick(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        Clock, s.
+        """
+    @property
+    def total_time(self) -> float:
+        """
+        s.
+        """
 class ChainTarget:
     """
     A target: `at`, optional `approach` (direction of travel on arrival; zero = free), `tolerance` (rad, [0, pi/2]; 0 = exactly along the approach) and `standoff` (the tip stops that far before `at`, on the approach line).
@@ -1261,8 +1340,9 @@ def target_chain_map(targets: collections.abc.Sequence[ChainTarget], tank: Tank,
     """
     The C1 chain from tank.entrance through the targets' tip points, free points in tank.interior(); an approach fixes each segment's last inner point to its approach line (see target_chain_map.hpp).
     """
-def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 16) -> TimedMotion:
+def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 64) -> TimedMotion:
     """
     Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their time-optimal timing under `limits`.
     """
+DEFAULT_TIMING_SUBSTEPS: int = 64
 __version__: str = '0.1.0'

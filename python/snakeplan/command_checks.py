@@ -12,10 +12,18 @@ from typing import Sequence
 
 import numpy as np
 
+from snakeplan import timing
 from snakeplan.limits import MotionLimits
 
 RAIL_FRAME = np.eye(3)  # the rail is the world z axis; its frame's x is the world x axis
 ACCEL_TOLERANCE = 0.05  # relative: second differences of step commands approximate the acceleration
+# The fine-period check samples the timed motion every FINE_PERIOD s (coarser when that would
+# exceed FINE_MAX_ROWS samples). A function whose derivative (second derivative) stays within a
+# limit has first (second divided) differences within it too, so the only tolerance is rounding.
+FINE_PERIOD = 0.001
+FINE_MAX_ROWS = 400_000
+FINE_RATE_SLACK = 1e-9      # absolute, per sample, as in the step check
+FINE_ACCEL_TOLERANCE = 1e-6  # relative
 
 
 def _rotation(axis: int, angle: np.ndarray) -> np.ndarray:
@@ -139,4 +147,50 @@ def timed_command_checks(plan) -> list[tuple[str, bool, str]]:
     checks.append(("command accelerations", worst <= 1.0 + ACCEL_TOLERANCE,
                    f"largest second difference / limit {worst:.4f} ({label}, step {where}); "
                    f"tolerance {ACCEL_TOLERANCE:.0%}"))
+    return checks
+
+
+def fine_period_checks(plan, period: float = FINE_PERIOD) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail): the engine re-times the plan (it must give plan.json's step times
+    when the table records its grid), then its commands sampled every ``period`` s are checked
+    here against every rate and acceleration limit by finite differences, between the grid
+    points as well as at them."""
+    table = plan.get("timing")
+    if not table:
+        return [("fine-period limits", True, "no timing table in this plan: not checked")]
+    module = table["module"]
+    limits = MotionLimits.from_dict(table["limits"])
+    substeps = table.get("substeps")
+    timed = timing.timed_motion(plan, limits=limits, module=module, bend_sign=table["bend_sign"],
+                                substeps=int(substeps) if substeps else timing.TIMING_SUBSTEPS)
+    checks: list[tuple[str, bool, str]] = []
+    stored = np.asarray(table["time_s"], dtype=float)
+    if substeps and len(stored) == timed.num_steps:
+        error = float(np.abs(stored - timed.time).max())
+        checks.append(("timing reproduces the step times", error <= 1e-9 * max(1.0, timed.total_time),
+                       f"largest |stored time - engine's time| = {error:.3g} s over {len(stored)} steps"))
+    elif substeps:
+        checks.append(("timing reproduces the step times", False,
+                       f"{len(stored)} stored step times for {timed.num_steps} steps"))
+    total = float(timed.total_time)
+    period = max(period, total / FINE_MAX_ROWS)
+    times = np.arange(int(np.floor(total / period)) + 1) * period
+    if total - times[-1] > 1e-12:
+        times = np.append(times, total)
+    sample = timed.sample(times)
+    values = {"s": sample["base_s"], "first": np.degrees(sample["first"]), "second": np.degrees(sample["second"])}
+    rates, accels = [], []
+    for group, label, rate, accel in limits_table(limits.to_dict(), module):
+        worst, where = rate_ratio(values[group], sample["time"], rate, FINE_RATE_SLACK)
+        rates.append((worst, where, label))
+        worst_a, where_a = accel_ratio(values[group], sample["time"], accel)
+        accels.append((worst_a, where_a, label))
+    worst, where, label = max(rates)
+    checks.append(("fine-period rates", worst <= 1.0 + 1e-9,
+                   f"largest |difference| / (limit x span) {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s; "
+                   f"{len(times)} samples every {period * 1e3:g} ms); tolerance {FINE_RATE_SLACK:g} per sample"))
+    worst, where, label = max(accels)
+    checks.append(("fine-period accelerations", worst <= 1.0 + FINE_ACCEL_TOLERANCE,
+                   f"largest second difference / limit {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s); "
+                   f"tolerance {FINE_ACCEL_TOLERANCE:g} relative"))
     return checks

@@ -16,6 +16,9 @@ from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 
 RAIL = np.array([0.0, 0.0, 1.0])
+# The engine's real-time follower of a timed motion (``TimedTracker(timed_motion(plan), period)``).
+TimedTracker = _core.TimedTracker
+TIMING_SUBSTEPS = int(_core.DEFAULT_TIMING_SUBSTEPS)  # timing grid points per plan interval
 
 
 def angle_names(module: str) -> tuple[str, str]:
@@ -37,7 +40,7 @@ def motion_options(plan: Mapping[str, Any]) -> tuple[str, str, MotionLimits]:
 
 
 def timed_motion(plan: Mapping[str, Any], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
-                 bend_sign: Optional[str] = None, substeps: int = 16) -> "_core.TimedMotion":
+                 bend_sign: Optional[str] = None, substeps: int = TIMING_SUBSTEPS) -> "_core.TimedMotion":
     """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
     module, bend sign and limits unless given)."""
     plan_module, plan_sign, plan_limits = motion_options(plan)
@@ -59,7 +62,7 @@ def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, A
     first, second = angle_names(timed.module)
     return {
         "module": timed.module, "bend_sign": timed.bend_sign, "limits": limits.to_dict(),
-        "total_time_s": float(timed.total_time),
+        "total_time_s": float(timed.total_time), "substeps": int(timed.substeps),
         "time_s": timed.time.tolist(), "arc": timed.arc.tolist(), "speed": timed.speed.tolist(),
         f"{first}_deg": np.degrees(timed.first).tolist(), f"{second}_deg": np.degrees(timed.second).tolist(),
         "active_limit": list(timed.active), "active_module": [int(i) for i in timed.active_module],

@@ -109,6 +109,7 @@ def verify_plan(plan: Mapping[str, Any], substeps: int | None = None) -> VerifyR
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
     checks.extend(Check(*check) for check in command_checks.timed_command_checks(plan))
+    checks.extend(Check(*check) for check in command_checks.fine_period_checks(plan))
     if plan.get("target_details"):
         checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 

@@ -8,7 +8,8 @@
 // continuous commands reproduces every step's joints to 1e-9; no roll (pitch) steps by more than
 // a half-turn between plan steps (a quarter-turn for the signed branch and for pitch-yaw), so
 // nothing wraps, and positive bends stay >= 0; and the time-optimal timing sampled every P seconds never moves a command by
-// more than its rate limit x P (+1e-9). Prints the failing path and exits 1 on the first failure.
+// more than its rate limit x P (+1e-9), nor its second difference by more than its acceleration
+// limit x P^2 (+1e-9). Prints the failing path and exits 1 on the first failure.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,34 +37,49 @@ bool fail(const std::string& what, const BezierCurve& curve, int path, long long
   return false;
 }
 
-bool check_rates(const TimedMotion& timed, double period, std::string* what) {
+// Samples every `period` s; first differences within rate x span (+1e-9) and second differences
+// of equally spaced samples within accel x period^2 (+1e-9): a function whose second derivative
+// stays within a moves its second difference by at most a h^2, so this fails if an acceleration
+// limit is broken anywhere between the timing's grid points.
+bool check_limits(const TimedMotion& timed, double period, std::string* what) {
   const int n = timed.num_links();
   const bool roll_bend = timed.commands.model == ModuleModel::RollBend;
-  const double first_rate = roll_bend ? timed.limits.roll_rate : timed.limits.bend_rate;
-  std::vector<double> f0(n), s0(n), f1(n), s1(n);
-  TimedSample a{}, b{};
-  a.first = f0.data(); a.second = s0.data();
-  int hint = 0;
-  sample_timed_motion(timed, 0.0, &a, &hint);
+  const MotionLimits& lim = timed.limits;
+  const double first_rate = roll_bend ? lim.roll_rate : lim.bend_rate;
+  const double first_accel = roll_bend ? lim.roll_accel : lim.bend_accel;
   const int rows = static_cast<int>(std::ceil(timed.total_time() / period)) + 1;
-  for (int r = 1; r < rows; ++r) {
-    b.first = f1.data(); b.second = s1.data();
-    sample_timed_motion(timed, r * period, &b, &hint);
-    const double span = b.time - a.time;
-    if (std::abs(b.base_s - a.base_s) > timed.limits.feed_speed * span + 1e-9) {
-      *what = "feed step at row " + std::to_string(r);
-      return false;
-    }
-    for (int i = 0; i < n; ++i)
-      if (std::abs(f1[i] - f0[i]) > first_rate * span + 1e-9 ||
-          std::abs(s1[i] - s0[i]) > timed.limits.bend_rate * span + 1e-9) {
-        *what = "module " + std::to_string(i) + " steps above its rate limit at row " + std::to_string(r);
+  // Rolling window of three samples: q[0] base, q[1..n] first, q[n+1..2n] second.
+  std::vector<std::vector<double>> q(3, std::vector<double>(2 * n + 1));
+  std::vector<double> times(3);
+  int hint = 0;
+  for (int r = 0; r < rows; ++r) {
+    std::vector<double>& now = q[r % 3];
+    TimedSample sample{};
+    sample.first = now.data() + 1;
+    sample.second = now.data() + 1 + n;
+    sample_timed_motion(timed, r * period, &sample, &hint);
+    now[0] = sample.base_s;
+    times[r % 3] = sample.time;
+    if (r == 0) continue;
+    const std::vector<double>& before = q[(r + 2) % 3];
+    const double span = sample.time - times[(r + 2) % 3];
+    for (int c = 0; c <= 2 * n; ++c) {
+      const double rate = c == 0 ? lim.feed_speed : c <= n ? first_rate : lim.bend_rate;
+      const double accel = c == 0 ? lim.feed_accel : c <= n ? first_accel : lim.bend_accel;
+      if (std::abs(now[c] - before[c]) > rate * span + 1e-9) {
+        *what = "command " + std::to_string(c) + " steps above its rate limit at row " + std::to_string(r);
         return false;
       }
-    a = b;
-    std::swap(f0, f1);
-    std::swap(s0, s1);
-    a.first = f0.data(); a.second = s0.data();
+      if (r >= 2 && std::abs(span - period) < 1e-12 * period + 1e-15) {
+        const double second = now[c] - 2.0 * before[c] + q[(r + 1) % 3][c];
+        if (std::abs(second) > accel * period * period + 1e-9) {
+          *what = "command " + std::to_string(c) + " second difference " + std::to_string(second) +
+                  " above accel x period^2 = " + std::to_string(accel * period * period) + " at row " +
+                  std::to_string(r);
+          return false;
+        }
+      }
+    }
   }
   return true;
 }
@@ -108,7 +124,7 @@ bool check_path(int index, long long seed, double period, bool* used) {
     if (Outcome ok = time_optimal_timing(t, MotionLimits{}, &timed); !ok.ok())
       return fail(name + ": " + ok.message, curve, index, seed);
     std::string what;
-    if (!check_rates(timed, period, &what)) return fail(name + ": " + what, curve, index, seed);
+    if (!check_limits(timed, period, &what)) return fail(name + ": " + what, curve, index, seed);
   }
   return true;
 }

@@ -43,6 +43,63 @@ def test_export_at_10_ms_respects_every_rate_limit_and_never_wraps(paper_plan, t
     assert np.abs(traj.s_dot).max() <= limits.feed_speed + 1e-9
 
 
+def _limit_columns(traj, limits):
+    """(name, values (R, k), rate, accel) of every exported command column, in its file units."""
+    return [("feed", traj.s, limits.feed_speed, limits.feed_accel),
+            ("bend", traj.theta_deg, limits.bend_rate_deg, limits.bend_accel_deg),
+            ("roll", traj.phi_deg, limits.roll_rate_deg, limits.roll_accel_deg)]
+
+
+def test_export_at_1_ms_holds_every_rate_and_acceleration_limit_between_the_grid_points(paper_plan, tmp_path):
+    # The file at 1 ms, read back: finite-difference velocities within limit x span + 1e-9, and
+    # second divided differences (2 q[t0, t1, t2] = an average of q-ddot) within the limit up to
+    # the file's rounding (angles 1e-10 deg, lengths 1e-9 over (1 ms)^2: at most 1e-3 relative).
+    # The last row (the end time, rounded to 1 us, a shorter span) is left out of the second
+    # differences. Timing held the accelerations at the grid points only (before issue 11's
+    # follow-up), which broke this by up to a few %.
+    limits = timing.MotionLimits()
+    traj = export.read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.001), tmp_path / "t.csv"))
+    time = traj.time
+    assert np.allclose(np.diff(time)[:-1], 0.001, atol=1e-9)
+    span = np.diff(time)
+    worst_accel = {}
+    for name, values, rate, accel in _limit_columns(traj, limits):
+        values = np.asarray(values, dtype=float).reshape(len(time), -1)
+        steps = np.abs(np.diff(values, axis=0))
+        assert (steps <= rate * span[:, None] + 1e-9).all(), (name, np.max(steps - rate * span[:, None]))
+        velocity = np.diff(values[:-1], axis=0) / span[:-1, None]
+        second = np.abs(np.diff(velocity, axis=0)) / 0.001
+        assert second.max() <= accel * (1 + 1e-3), (name, second.max() / accel)
+        worst_accel[name] = second.max() / accel
+    # the check has teeth: the timing runs some acceleration at its limit
+    assert max(worst_accel.values()) > 0.999, worst_accel
+    assert np.abs(traj.s_dot).max() <= limits.feed_speed + 1e-9
+
+
+def test_tracker_at_10_ms_reproduces_the_exported_samples(paper_plan):
+    timed = timing.timed_motion(paper_plan)
+    traj = export.trajectory(paper_plan, 0.01)
+    tracker = timing.TimedTracker(timed, 0.01)
+    rows = [(tracker.time, tracker.base_s, *np.degrees(tracker.second), *np.degrees(tracker.first),
+             *tracker.joints[-1])]
+    status = "ok"
+    while status == "ok":
+        status = tracker.update()
+        rows.append((tracker.time, tracker.base_s, *np.degrees(tracker.second), *np.degrees(tracker.first),
+                     *tracker.joints[-1]))
+    assert status == "finished" and tracker.time == pytest.approx(timed.total_time, abs=0)
+    ticks = np.asarray(rows)
+    assert ticks.shape == (len(traj.time), 2 + 2 * timed.num_links + 3)
+    np.testing.assert_allclose(ticks[:, 0], traj.time, atol=1e-12)
+    np.testing.assert_allclose(ticks[:, 1], traj.s, atol=1e-12)
+    np.testing.assert_allclose(ticks[:, 2:2 + timed.num_links], traj.theta_deg, atol=1e-10)
+    np.testing.assert_allclose(ticks[:, 2 + timed.num_links:-3], traj.phi_deg, atol=1e-10)
+    np.testing.assert_allclose(ticks[:, -3:], traj.tip, atol=1e-9)
+    assert tracker.reset() == "ok" and tracker.time == 0.0 and tracker.tick == 0
+    with pytest.raises(ValueError, match="period"):
+        timing.TimedTracker(timed, 0.0)
+
+
 def test_forward_kinematics_of_the_commands_gives_the_plan_joints_at_every_step(paper_plan):
     timed = timing.timed_motion(paper_plan)
     traj = export.trajectory_at(paper_plan, timed, timed.time, 0.01)
@@ -89,11 +146,12 @@ def test_verify_checks_the_timed_commands_and_catches_tampering(paper_plan):
 
     names = {c.name: c for c in verify_plan(paper_plan).checks}
     for name in ("step times", "commands reproduce the joints", "phi continuity", "command rates",
-                 "command accelerations"):
+                 "command accelerations", "timing reproduces the step times", "fine-period rates",
+                 "fine-period accelerations"):
         assert names[name].passed, names[name].detail
     faster = copy.deepcopy(paper_plan)
     faster["timing"]["time_s"] = (np.asarray(faster["timing"]["time_s"]) * 0.8).tolist()
-    assert {"command rates"} <= {c.name for c in verify_plan(faster).failed}
+    assert {"command rates", "timing reproduces the step times"} <= {c.name for c in verify_plan(faster).failed}
     wrapped = copy.deepcopy(paper_plan)
     wrapped["timing"]["phi_deg"][40][5] += 360.0  # the same pose, a wrapped command
     assert {"phi continuity", "command rates"} <= {c.name for c in verify_plan(wrapped).failed}

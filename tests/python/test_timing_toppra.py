@@ -15,7 +15,7 @@ from snakeplan import planning, timing
 from snakeplan.plan_io import dumps_plan
 from toppra_reference import limit_vectors, toppra_time
 
-SUBSTEPS = 64  # a fine common grid: both solutions converge to the continuous optimum
+SUBSTEPS = timing.TIMING_SUBSTEPS  # the default grid: both solutions converge to the continuous optimum
 CONFIGS = [("roll-bend", "positive"), ("roll-bend", "signed"), ("pitch-yaw", "positive")]
 
 

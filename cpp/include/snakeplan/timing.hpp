@@ -8,7 +8,10 @@
 // u_k on each interval (x_{k+1} = x_k + 2 (sigma_{k+1} - sigma_k) u_k):
 //  - rate limits:  |q'(sigma)| sigma-dot <= rate, with q' bounded over both neighbouring
 //    intervals, so the limit holds everywhere between steps, not only at them;
-//  - accel limits: |q'(sigma_k) u_k + q''(sigma_k) x_k| <= accel at every step (collocation);
+//  - accel limits: q-ddot = q'(sigma) u_k + q''(sigma) x(sigma) is a quadratic in sigma on every
+//    grid interval (x is linear there); its three Bernstein coefficients, each linear in
+//    (x_k, u_k), are held within +-accel, so by the convex-hull property the limit holds
+//    everywhere between grid points, not only at them;
 //  - the motion starts and ends at rest.
 // The timing grid splits every plan interval into `substeps` parts (the same cubics). A backward
 // pass computes the largest controllable x at every grid point and a greedy forward pass takes
@@ -17,6 +20,9 @@
 #include "snakeplan/status.hpp"
 
 namespace snakeplan {
+
+/// Default timing grid points per plan interval (see time_optimal_timing).
+inline constexpr int kDefaultTimingSubsteps = 128;
 
 /// Actuator limits. Lengths in the plan's unit (cm for the paper), angles in rad. For pitch-yaw
 /// modules both angles are bends (bend_rate, bend_accel); roll limits apply to roll-bend rolls.
@@ -63,7 +69,7 @@ struct TimedMotion {
   std::vector<ActiveLimit> active;     ///< T, the limit that bounds the motion leaving step k
   std::vector<int> active_module;      ///< T, the module of that limit (-1 for the feed or none)
   MotionLimits limits;
-  int substeps = 16;                   ///< Timing grid points per plan interval
+  int substeps = kDefaultTimingSubsteps;  ///< Timing grid points per plan interval
   std::vector<double> grid_arc;        ///< G = (T - 1) substeps + 1 grid points of sigma
   std::vector<double> grid_time;       ///< G, time at each grid point
   std::vector<double> grid_speed;      ///< G, sigma-dot
@@ -75,10 +81,13 @@ struct TimedMotion {
 };
 
 /// The time-optimal timing of `commands` under `limits` on a grid of `substeps` points per plan
-/// interval (1-64; finer grids lose less to the between-points rate bound). Fails on bad limits,
+/// interval (1-256). Finer grids lose less to the between-points bounds; the totals fall towards
+/// the continuous optimum from above (toppra's collocation, which breaks limits between grid
+/// points, rises towards it from below): at the default 128 the paper cases are within 1 % of
+/// toppra on the same grid. Fails on bad limits,
 /// fewer than 3 steps or a tip arc that does not increase from step to step.
 Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out,
-                            int substeps = 16);
+                            int substeps = kDefaultTimingSubsteps);
 
 /// The commands at time t (clamped to [0, total_time]). Arrays hold num_links values; any pointer
 /// may be null. `hint` (optional) is the interval of the previous call, for O(1) sequential use.

@@ -237,6 +237,9 @@ def _print_summary(out: Console, plan: dict, report, out_dir: Path, written: lis
     table.add_row("evaluations", f"{m.get('evaluations', 0)} (+{m.get('dense_evaluations', 0)} dense)")
     table.add_row("time to first feasible", _fmt_time(m.get("time_to_first_feasible_s")))
     table.add_row("total time", _fmt_time(m.get("total_time_s")))
+    motion = m.get("motion_time_s")
+    table.add_row("motion time", "not timed" + (f" ({m['timing_error']})" if m.get("timing_error") else "")
+                  if motion is None else f"{motion:.1f} s (time-optimal under the limits)")
     table.add_row("independent verification", "[green]passed[/]" if report.passed else
                   "[red]FAILED[/]: " + "; ".join(c.name for c in report.failed))
     if m.get("stopped_by_user"):

@@ -119,8 +119,33 @@ class PlanView:
         return int(self.joints.shape[0])
 
     @property
+    def timed(self) -> bool:
+        """True when the plan carries the time-optimal timing of its steps (plan.json ``timing``)."""
+        return self.timing is not None and len(self.timing.get("time_s") or ()) == self.num_steps
+
+    @property
     def times(self) -> np.ndarray:
+        """The time of every step: the timed clock (``timing.time_s``) when the plan has one, else
+        the untimed ``step x motion.period`` of plans written before timing existed."""
+        if self.timed:
+            return np.asarray(self.timing["time_s"], dtype=float)
         return np.arange(self.num_steps) * self.period
+
+    @property
+    def motion_time_s(self) -> float:
+        return float(self.times[-1]) if self.num_steps else 0.0
+
+    def step_at(self, time_s: float) -> float:
+        """The (fractional) step at ``time_s`` on the same clock as ``times``, linear between steps."""
+        times = self.times
+        if len(times) < 2:
+            return 0.0
+        return float(np.interp(time_s, times, np.arange(len(times), dtype=float)))
+
+    def clock_text(self) -> str:
+        """How the time axis was made, for titles."""
+        return ("time-optimal timing under the limits" if self.timed
+                else f"untimed: {self.period:g} s per step")
 
     @property
     def envelope_inflation(self) -> float:

@@ -119,7 +119,14 @@ def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
         plan["metrics"].update(motion_time_s=None, active_limits={}, timing_error=str(problem))
         return plan
     plan["timing"] = timing.timing_dict(timed, limits)
-    plan["metrics"].update(timing.timing_metrics(timed))
+    metrics = plan["metrics"]
+    metrics.update(timing.timing_metrics(timed))
+    # the instants of the dense maxima on the timed clock (the untimed pose x period before)
+    substeps = max(1, int(metrics.get("dense_substeps") or 1))
+    for key in ("max_theta", "clearance"):
+        pose = metrics.get(f"{key}_pose")
+        if isinstance(pose, int) and not isinstance(pose, bool) and pose >= 0:
+            metrics[f"{key}_time_s"] = timing.time_at_step(timed.time, pose / substeps)
     return plan
 
 

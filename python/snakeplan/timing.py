@@ -69,6 +69,13 @@ def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, A
     }
 
 
+def time_at_step(step_times: Any, step: float) -> float:
+    """The time of a fractional step (a dense pose ``pose / substeps``) on the timed clock,
+    linear between the step times (the inverse of the report's ``PlanView.step_at``)."""
+    times = np.asarray(step_times, dtype=float)
+    return float(np.interp(step, np.arange(len(times), dtype=float), times))
+
+
 def timing_metrics(timed: "_core.TimedMotion") -> dict[str, Any]:
     """Total motion time and, per limit, the share of steps it bounds and their time span."""
     active = list(timed.active)

@@ -169,8 +169,8 @@ def infeasible_plan() -> dict:
 def with_dense_metrics(plan: dict, substeps: int = 10) -> dict:
     """The plan with its max θ and min clearance metrics as a dense re-check finds them: the
     arm replayed at ``substeps`` tip positions per step (independently of the report code), θ
-    from the joints, the clearance to the spheres by brute force; the times are pose / substeps
-    × period, as the engine numbers its dense poses."""
+    from the joints, the clearance to the spheres by brute force; the times are those of pose / substeps
+    on the timed clock (plan.json timing.time_s, linear between steps)."""
     from snakeplan import replay
 
     points = np.asarray(plan["path"]["points"], dtype=float)
@@ -182,9 +182,15 @@ def with_dense_metrics(plan: dict, substeps: int = 10) -> dict:
     pose, joint = np.unravel_index(int(np.argmax(theta)), theta.shape)
     inflation = arm["diameter"] / 2 + plan["safety_margin"]
     clearance, c_pose, link, obstacle = sphere_clearance(dense, plan["obstacles"], inflation)
-    period = plan["motion"]["period"]
+    steps = np.arange(len(stops), dtype=float)
+    clock = (np.asarray(plan["timing"]["time_s"], dtype=float) if plan.get("timing")
+             else steps * plan["motion"]["period"])
+
+    def at(dense_pose: int) -> float:  # the timed clock, linear between steps
+        return float(np.interp(dense_pose / substeps, steps, clock))
+
     plan["metrics"].update(max_theta_deg=float(theta[pose, joint]), max_theta_pose=int(pose),
-                           max_theta_time_s=pose / substeps * period, max_theta_joint=int(joint),
-                           min_clearance=clearance, clearance_pose=c_pose, clearance_time_s=c_pose / substeps * period,
+                           max_theta_time_s=at(pose), max_theta_joint=int(joint),
+                           min_clearance=clearance, clearance_pose=c_pose, clearance_time_s=at(c_pose),
                            clearance_link=link, clearance_obstacle_id=obstacle, dense_substeps=substeps)
     return plan

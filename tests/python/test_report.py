@@ -124,7 +124,10 @@ def test_theta_plot_draws_exactly_the_plan_theta_and_the_limit():
         assert sorted(lines) == list(range(plan["manipulator"]["num_links"]))
         for joint, line in lines.items():
             np.testing.assert_array_equal(line.get_ydata(), expected[:, joint])
-            np.testing.assert_allclose(line.get_xdata(), np.arange(len(expected)) * plan["motion"]["period"])
+            # the optimised path on the timed clock; the initial one was never timed
+            clock = (plan["timing"]["time_s"] if prefix == "theta"
+                     else np.arange(len(expected)) * plan["motion"]["period"])
+            np.testing.assert_allclose(line.get_xdata(), clock)
     limits = [line for ax in figure.axes for line in ax.get_lines() if str(line.get_label()).startswith("θmax")]
     assert len(limits) == 2 and all(np.all(np.asarray(line.get_ydata()) == 30.0) for line in limits)
 
@@ -156,7 +159,10 @@ def test_rotation_and_base_figures_draw_the_plan_data():
     base = make_base_figure(view)
     drawn = {line.get_gid(): line for ax in base.axes for line in ax.get_lines()}
     np.testing.assert_array_equal(drawn["base-s"].get_ydata(), plan["motion"]["base_s"])
-    np.testing.assert_array_equal(drawn["base-speed"].get_ydata(), plan["motion"]["base_speed"])
+    # on the timed clock: the mean speed between timed steps (not the untimed per-portion speed)
+    timed_speed = np.diff(plan["motion"]["base_s"]) / np.diff(plan["timing"]["time_s"])
+    np.testing.assert_allclose(drawn["base-speed"].get_ydata()[:-1], timed_speed)
+    np.testing.assert_array_equal(drawn["base-s"].get_xdata(), plan["timing"]["time_s"])
 
 
 def test_convergence_plots_positive_violation_on_log_scale_and_marks_first_feasible():

@@ -39,7 +39,8 @@ def test_arm_at_a_step_is_the_stored_pose_and_between_steps_a_follow_the_leader_
     view = read_plan(dense_plan)
     for step in (0, 7, view.num_steps - 1):
         np.testing.assert_array_equal(arm_at(view, view.times[step]), view.joints[step])
-    between = arm_at(view, 7.35 * view.period)
+    assert view.timed and not np.allclose(view.times, np.arange(view.num_steps) * view.period)
+    between = arm_at(view, float(np.interp(7.35, np.arange(view.num_steps), view.times)))
     np.testing.assert_allclose(np.linalg.norm(np.diff(between, axis=0), axis=1), view.link_length)
     arc = replay.cumulative_arc(view.path_points)
     tip_arc = arc[view.stops[7]] + 0.35 * (arc[view.stops[8]] - arc[view.stops[7]])

@@ -43,12 +43,16 @@ def make_bending_figure(view: PlanView) -> Figure:
     axes = figure.subplots(1, len(panels), sharey=True, squeeze=False)[0]
     top = max(view.theta_max_deg, *(float(np.nanmax(p[1])) for p in panels), panels[-1][3].value)
     for ax, (title, theta, prefix, peak) in zip(axes, panels):
-        times = np.arange(theta.shape[0]) * view.period
+        # the initial path was never timed: its steps at the untimed period
+        timed = prefix == "theta" and theta.shape[0] == view.num_steps
+        times = view.times if timed else np.arange(theta.shape[0]) * view.period
+        if not timed and view.timed:
+            title += f" (untimed: {view.period:g} s per step)"
         _panel(ax, times, theta, view.theta_max_deg, title, prefix, peak)
     axes[0].set_ylim(0, top * 1.25 + 1)
     for ax in axes:
         ax.axhspan(view.theta_max_deg, top * 1.25 + 1, color=style.LIMIT_COLOR, alpha=0.06, lw=0)
     axes[0].set_ylabel("bending angle θ [deg]")
     add_joint_colorbar(figure, list(axes), view.num_links)
-    figure.suptitle(f"{view.name}: bending angle of every joint (sample period {view.period:g} s)")
+    figure.suptitle(f"{view.name}: bending angle of every joint ({view.clock_text()})")
     return figure

@@ -39,7 +39,7 @@ def tip_arc_at(view: PlanView, time_s: float) -> float:
     at_stops = arc[np.asarray(view.stops, dtype=int)]
     if len(at_stops) == 1:
         return float(at_stops[0])
-    position = min(max(time_s / view.period, 0.0), len(at_stops) - 1.0)
+    position = min(max(view.step_at(time_s), 0.0), len(at_stops) - 1.0)
     k = min(int(np.floor(position)), len(at_stops) - 2)
     fraction = position - k
     return float(at_stops[k] + fraction * (at_stops[k + 1] - at_stops[k]))
@@ -47,7 +47,7 @@ def tip_arc_at(view: PlanView, time_s: float) -> float:
 
 def arm_at(view: PlanView, time_s: float) -> np.ndarray:
     """Joints (n + 1, 3) at any time; at a stored step this is that step's pose."""
-    step = time_s / view.period
+    step = view.step_at(time_s)
     if abs(step - round(step)) < 1e-9 and 0 <= round(step) < view.num_steps:
         return view.joints[int(round(step))]
     arc = replay.cumulative_arc(view.path_points)

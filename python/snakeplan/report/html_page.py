@@ -134,7 +134,7 @@ def scenario_rows(view: PlanView) -> list[tuple[str, str, bool]]:
          False),
         ("targets", targets or "—", False),
         ("path", f"{len(view.segments)} Bézier segment(s) of order {order}, "
-                 f"{view.num_steps} steps of {view.period:g} s", False),
+                 f"{view.num_steps} steps, {view.motion_time_s:.1f} s of motion ({view.clock_text()})", False),
     ]
 
 

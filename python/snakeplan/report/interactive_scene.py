@@ -126,10 +126,11 @@ def _path_traces(view: PlanView) -> list[dict]:
 
 
 def frame_times(view: PlanView, instants: Sequence[CriticalInstant], max_frames: int) -> np.ndarray:
-    """Evenly spread step times (at most ``max_frames``, the last step included) and the
-    critical instants, sorted."""
-    steps = np.unique(np.linspace(0, view.num_steps - 1, min(max_frames, view.num_steps)).round().astype(int))
-    times = np.concatenate([view.times[steps], [i.time_s for i in instants]])
+    """Evenly spread times on the plan's clock (at most ``max_frames``, 0 and the end included:
+    the play button's fixed frame duration then plays the timed motion at a constant speed-up)
+    and the critical instants, sorted."""
+    even = np.linspace(0.0, view.motion_time_s, min(max_frames, view.num_steps))
+    times = np.concatenate([even, [i.time_s for i in instants]])
     return np.unique(np.round(times, 9))
 
 

@@ -120,8 +120,12 @@ void band_limit(const Band* bands, int count, double* x_max, int* x_curve) {
       }
       const double slope = bands[lower].m - bands[upper].m;  // < 0 right of the root
       if (!(slope < 0.0)) break;
-      const double next = x - g / slope;
-      x = next < x ? std::max(0.0, next) : std::nextafter(x, 0.0);
+      const double next = std::max(0.0, x - g / slope);
+      if (!(next < x) || x - next <= 1e-15 * x) {  // at the root up to rounding
+        if (x < *x_max) { *x_max = x; *x_curve = bands[upper].curve; }
+        return;
+      }
+      x = next;
     }
   }
   for (int i = 0; i < count; ++i)

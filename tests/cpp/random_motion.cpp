@@ -10,6 +10,7 @@
 // nothing wraps, and positive bends stay >= 0; and the time-optimal timing sampled every P seconds never moves a command by
 // more than its rate limit x P (+1e-9), nor its second difference by more than its acceleration
 // limit x P^2 (+1e-9). Prints the failing path and exits 1 on the first failure.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -73,9 +74,16 @@ bool check_limits(const TimedMotion& timed, double period, std::string* what) {
       if (r >= 2 && std::abs(span - period) < 1e-12 * period + 1e-15) {
         const double second = now[c] - 2.0 * before[c] + q[(r + 1) % 3][c];
         if (std::abs(second) > accel * period * period + 1e-9) {
+          const auto& gt = timed.grid_time;
+          const int g = static_cast<int>(std::upper_bound(gt.begin(), gt.end(), sample.time) - gt.begin()) - 1;
+          char where[256];
+          std::snprintf(where, sizeof where, " (t %.4f of %.4f s, grid %d of %zu: sigma-dot %.6g -> %.6g, sigma-ddot %.6g)",
+                        sample.time, timed.total_time(), g, gt.size(), timed.grid_speed[std::max(0, g - 1)],
+                        timed.grid_speed[std::min<size_t>(g + 1, gt.size() - 1)],
+                        timed.grid_accel[std::clamp<int>(g, 0, static_cast<int>(gt.size()) - 2)]);
           *what = "command " + std::to_string(c) + " second difference " + std::to_string(second) +
                   " above accel x period^2 = " + std::to_string(accel * period * period) + " at row " +
-                  std::to_string(r);
+                  std::to_string(r) + where;
           return false;
         }
       }
@@ -142,7 +150,8 @@ int main(int argc, char** argv) {
     else { std::fprintf(stderr, "unknown option %s\n", argv[a]); return 2; }
   }
   int used = 0, drawn = 0;
-  for (; used < paths && drawn < 50 * paths; ++drawn) {
+  if (const char* first = std::getenv("RANDOM_MOTION_FIRST")) drawn = std::atoi(first);  // debugging: start there
+  for (const int start = drawn; used < paths && drawn < start + 50 * paths; ++drawn) {
     bool counted = false;
     if (!check_path(drawn, seed, period, &counted)) return 1;
     used += counted;

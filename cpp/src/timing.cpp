@@ -14,6 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // excess over the true largest acceleration shrinks with the square of the parts. On the paper
 // cases at 64 substeps, 2 and 4 parts gave the same total times as 1 (to 1 ms) at 2-4x the cost.
 constexpr int kAccelPieces = 1;
+constexpr double kTinySlope = 1e-9;  // |dq/dsigma| below it: the acceleration is q'' x alone
 
 // One command curve: values q at the steps of a grid (stride apart in memory) and its slopes.
 struct Curve {
@@ -247,11 +248,14 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
         fx[e] = h.curvature(t);
         fu[e] = h.slope(t) + 2.0 * hk * t * h.curvature(t);
       }
+      // |a u + b x| <= accel. For |a| below kTinySlope the band's c and m are huge and c - m x
+      // cancels catastrophically (a garbage bound on u): hold |b| x <= accel (1 - 1e-6) instead,
+      // the 1e-6 covering |a u|.
       auto add = [&](double b, double a) {
-        if (std::abs(a) > 1e-300) {
+        if (std::abs(a) > kTinySlope) {
           bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
         } else if (std::abs(b) > 0.0) {
-          const double bound = curve.accel / std::abs(b);
+          const double bound = curve.accel * (1.0 - 1e-6) / std::abs(b);
           if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
         }
       };

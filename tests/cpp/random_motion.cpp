@@ -81,6 +81,15 @@ bool check_limits(const TimedMotion& timed, double period, std::string* what) {
                         sample.time, timed.total_time(), g, gt.size(), timed.grid_speed[std::max(0, g - 1)],
                         timed.grid_speed[std::min<size_t>(g + 1, gt.size() - 1)],
                         timed.grid_accel[std::clamp<int>(g, 0, static_cast<int>(gt.size()) - 2)]);
+          if (std::getenv("RANDOM_MOTION_DEBUG")) {
+            for (int gg = std::max(0, g - 3); gg <= std::min<int>(g + 3, static_cast<int>(gt.size()) - 2); ++gg)
+              std::printf("grid %d arc %.9g t %.6f sd %.9g sdd %.9g\n", gg, timed.grid_arc[gg], gt[gg], timed.grid_speed[gg], timed.grid_accel[gg]);
+            for (int d = -3; d <= 3; ++d) {
+              TimedSample probe{}; std::vector<double> f(n), q(n); probe.first = f.data(); probe.second = q.data();
+              sample_timed_motion(timed, sample.time + d * 0.002, &probe);
+              std::printf("t %.4f arc %.9g speed %.9g s %.12g s_rate %.9g\n", probe.time, probe.arc, probe.speed, probe.base_s, probe.base_rate);
+            }
+          }
           *what = "command " + std::to_string(c) + " second difference " + std::to_string(second) +
                   " above accel x period^2 = " + std::to_string(accel * period * period) + " at row " +
                   std::to_string(r) + where;

@@ -98,6 +98,21 @@ def limits_table(limits: dict, module: str) -> Sequence[tuple[str, str, float, f
     return (("s", "feed", limits["feed_speed"], limits["feed_accel"]), ("first", *first), ("second", *second))
 
 
+Worst = tuple[float, int, str]  # (ratio to the limit, where, which limit)
+
+
+def worst_ratios(values: dict, time: np.ndarray, limits: MotionLimits, module: str,
+                 slack: float = 1e-9) -> tuple[Worst, Worst]:
+    """The largest rate and acceleration ratios over the feed ("s"), first and second angles."""
+    rates, accels = [], []
+    for group, label, rate, accel in limits_table(limits.to_dict(), module):
+        worst, where = rate_ratio(values[group], time, rate, slack)
+        rates.append((worst, where, label))
+        worst_a, where_a = accel_ratio(values[group], time, accel)
+        accels.append((worst_a, where_a, label))
+    return max(rates), max(accels)
+
+
 def timed_command_checks(plan: Plan) -> list[tuple[str, bool, str]]:
     """(name, passed, detail) checks of the plan's timing table: step times, FK of the commands back to
     the plan's joints (1e-9), roll continuity, rates (finite differences over the step times, which
@@ -131,16 +146,10 @@ def timed_command_checks(plan: Plan) -> list[tuple[str, bool, str]]:
                    f"largest step between plan steps {step:.3f} deg (<= {bound:g}: unwrapped, no +-180 wrap)"))
 
     values = {"s": base_s, "first": first, "second": second}
-    rates, accels = [], []
-    for group, label, rate, accel in limits_table(MotionLimits.from_dict(table["limits"]).to_dict(), module):
-        worst, where = rate_ratio(values[group], time, rate)
-        rates.append((worst, where, label))
-        worst_a, where_a = accel_ratio(values[group], time, accel)
-        accels.append((worst_a, where_a, label))
-    worst, where, label = max(rates)
+    (worst, where, label), accel_worst = worst_ratios(values, time, MotionLimits.from_dict(table["limits"]), module)
     checks.append(("command rates", worst <= 1.0 + 1e-9,
                    f"largest mean rate / limit {worst:.4f} ({label}, step {where}); tolerance 1e-9"))
-    worst, where, label = max(accels)
+    worst, where, label = accel_worst
     checks.append(("command accelerations", worst <= 1.0 + ACCEL_TOLERANCE,
                    f"largest second difference / limit {worst:.4f} ({label}, step {where}); "
                    f"tolerance {ACCEL_TOLERANCE:.0%}"))
@@ -176,17 +185,11 @@ def fine_period_checks(plan: Plan, period: float = FINE_PERIOD) -> list[tuple[st
         times = np.append(times, total)
     sample = timed.sample(times)
     values = {"s": sample["base_s"], "first": np.degrees(sample["first"]), "second": np.degrees(sample["second"])}
-    rates, accels = [], []
-    for group, label, rate, accel in limits_table(limits.to_dict(), module):
-        worst, where = rate_ratio(values[group], sample["time"], rate, FINE_RATE_SLACK)
-        rates.append((worst, where, label))
-        worst_a, where_a = accel_ratio(values[group], sample["time"], accel)
-        accels.append((worst_a, where_a, label))
-    worst, where, label = max(rates)
+    (worst, where, label), accel_worst = worst_ratios(values, sample["time"], limits, module, FINE_RATE_SLACK)
     checks.append(("fine-period rates", worst <= 1.0 + 1e-9,
                    f"largest |difference| / (limit x span) {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s; "
                    f"{len(times)} samples every {period * 1e3:g} ms); tolerance {FINE_RATE_SLACK:g} per sample"))
-    worst, where, label = max(accels)
+    worst, where, label = accel_worst
     checks.append(("fine-period accelerations", worst <= 1.0 + FINE_ACCEL_TOLERANCE,
                    f"largest second difference / limit {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s); "
                    f"tolerance {FINE_ACCEL_TOLERANCE:g} relative"))

@@ -10,6 +10,13 @@
 namespace snakeplan::py_bind {
 namespace {
 
+// 'ok' / 'finished', or ValueError naming the status.
+std::string tracker_status(Status status, const char* who, const char* note) {
+  if (status == Status::Ok || status == Status::Finished) return status_name(status);
+  throw py::value_error(std::string(who) + ": " + status_name(status) + " (status " +
+                        std::to_string(static_cast<int>(status)) + ")" + note);
+}
+
 // A tracker with its own output buffers (the C++ API leaves them to the caller).
 class PyTracker {
  public:
@@ -43,11 +50,7 @@ class PyTracker {
   Array phi_azimuth() const { return from_vector(phi_azimuth_, {static_cast<py::ssize_t>(theta_.size())}); }
 
  private:
-  static std::string check(Status status) {
-    if (status == Status::Ok || status == Status::Finished) return status_name(status);
-    throw py::value_error(std::string("tracker: ") + status_name(status) + " (status " +
-                          std::to_string(static_cast<int>(status)) + "); the pose is held");
-  }
+  static std::string check(Status status) { return tracker_status(status, "tracker", "; the pose is held"); }
 
   Tracker tracker_;
   Points joints_;
@@ -87,11 +90,7 @@ class PyTimedTracker {
   const std::vector<double>& second_rate() const { return second_rate_; }
 
  private:
-  static std::string check(Status status) {
-    if (status == Status::Ok || status == Status::Finished) return status_name(status);
-    throw py::value_error(std::string("timed tracker: ") + status_name(status) + " (status " +
-                          std::to_string(static_cast<int>(status)) + ")");
-  }
+  static std::string check(Status status) { return tracker_status(status, "timed tracker", ""); }
 
   TimedTracker tracker_;
   Points joints_;

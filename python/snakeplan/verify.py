@@ -105,6 +105,7 @@ def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = Non
     checks.append(_targets_check(plan, joints, tol))
     checks.append(_segments_check(plan, tol))
     checks.extend(Check(*check) for check in command_checks.timed_command_checks(plan))
+    checks.extend(Check(*check) for check in command_checks.fine_period_checks(plan))
     if plan.target_details:
         checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 

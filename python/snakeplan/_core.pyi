@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'SnakeplanError', 'Tank', 'TimedMotion', 'Tracker', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'Manipulator', 'Motion', 'MotionLimits', 'OBSTACLE_TYPES', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'STATUS_CODES', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -16,7 +16,9 @@ class Manipulator:
     The arm: n links of length l, diameter d, bend limit (rad).
     """
     def __init__(self, num_links: typing.SupportsInt | typing.SupportsIndex = 12, link_length: typing.SupportsFloat | typing.SupportsIndex = 9.0, diameter: typing.SupportsFloat | typing.SupportsIndex = 4.0, theta_max: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, feed_limit: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
+        """
+        An arm of num_links links (feed_limit 0: n * l); raises SnakeplanError naming a bad field.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -42,7 +44,9 @@ class GuideOptions:
     How a chain is sampled into the guide path the arm follows.
     """
     def __init__(self, portions_per_segment: typing.SupportsInt | typing.SupportsIndex = 60, sampling: str = 'uniform_t', max_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
-        ...
+        """
+        Guide sampling options (defaults from the C++ GuideOptions).
+        """
     @property
     def max_spacing(self) -> float:
         """
@@ -155,7 +159,9 @@ class Tank:
     Tank box with the entrance hole in its floor (z = min_corner.z).
     """
     def __init__(self, min_corner: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., max_corner: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., entrance_diameter: typing.SupportsFloat | typing.SupportsIndex = 10.0, wall_clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
+        """
+        A tank box (raises SnakeplanError naming a bad field).
+        """
     def interior(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         """
         (min_corner, max_corner) of the region the link axes may occupy above the floor: the box shrunk by wall_clearance at the sides and ceiling, the floor exempt.
@@ -181,7 +187,9 @@ class Obstacle:
     """
     @staticmethod
     def box(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], half_extents: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
-        ...
+        """
+        A box of `half_extents` (local frame) about `center`, turned by `rotation` (local -> world).
+        """
     @staticmethod
     def capsule(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], radius: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> Obstacle:
         """
@@ -199,7 +207,9 @@ class Obstacle:
         """
     @staticmethod
     def sphere(id: typing.SupportsInt | typing.SupportsIndex, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], radius: typing.SupportsFloat | typing.SupportsIndex) -> Obstacle:
-        ...
+        """
+        A sphere of `radius` about `center`.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -234,19 +244,25 @@ class CollisionWorld:
     Tank + obstacles in an FCL broadphase; thread-safe queries.
     """
     def __init__(self, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], link_radius: typing.SupportsFloat | typing.SupportsIndex, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
+        """
+        The world of `obstacles` in `tank` for links of `link_radius` kept `safety_margin` away.
+        """
     def containment_excess(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> tuple[float, float]:
         """
         (workspace excess, entrance excess) of the link axis a-b, both >= 0.
         """
     def index_of_id(self, id: typing.SupportsInt | typing.SupportsIndex) -> int:
-        ...
+        """
+        Index of the obstacle with `id` (-1 if none).
+        """
     def link_clearance(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], index: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
         Signed clearance of the link axis a-b from obstacle `index`'s envelope.
         """
     def link_clearance_fcl(self, a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], index: typing.SupportsInt | typing.SupportsIndex) -> float:
-        ...
+        """
+        link_clearance computed by FCL (the cross-check).
+        """
     def query_box(self, lo: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], hi: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> list[int]:
         """
         Indices of obstacles whose bounding box meets [lo, hi].
@@ -332,7 +348,9 @@ class PathEvaluation:
         Why the path is not feasible ('' if it is); substeps: the evaluation's poses per portion.
         """
     def to_dict(self) -> dict:
-        ...
+        """
+        The evaluation's fields as a dict (angles also in degrees).
+        """
     @property
     def approach_angle(self) -> float:
         """
@@ -419,7 +437,9 @@ class PathEvaluator:
     Reusable evaluator (scratch buffers); one per thread.
     """
     def __init__(self, manipulator: Manipulator, world: typing.Any, guide: GuideOptions = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
+        """
+        An evaluator of paths for `manipulator` in `world`; `substeps` poses per portion.
+        """
     def evaluate(self, segments: typing.Any) -> PathEvaluation:
         """
         Evaluates one segment (m+1, 3) or a chain; ValueError on invalid input.
@@ -438,7 +458,9 @@ class Tracker:
     Real-time follow-the-leader tracker: each update() advances the tip by the feed.
     """
     def __init__(self, segments: typing.Any, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex, guide: GuideOptions = ..., max_links: typing.SupportsInt | typing.SupportsIndex = 256, max_path_points: typing.SupportsInt | typing.SupportsIndex = 65536) -> None:
-        ...
+        """
+        A tracker along `segments` (buffers sized here: no allocation in update()).
+        """
     def reset(self) -> str:
         """
         Tip back at the entrance; returns 'ok'.
@@ -500,7 +522,9 @@ class PsoOptions:
     Particle swarm settings (Eq. 13; paper: inertia 0.8, c1 = c2 = 2).
     """
     def __init__(self) -> None:
-        ...
+        """
+        The C++ defaults.
+        """
     def __repr__(self) -> str:
         ...
     def validate(self) -> None:
@@ -688,7 +712,9 @@ class AffineMap:
     Decision vector x -> control points: points = A @ x + b, lower <= x <= upper. Rows of A are the chain's control points flattened segment-major: ((k * (order + 1) + i) * 3 + axis).
     """
     def __init__(self, A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], lower: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], upper: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], num_segments: typing.SupportsInt | typing.SupportsIndex = 1, order: typing.SupportsInt | typing.SupportsIndex = 4, variable_names: collections.abc.Sequence[str] = []) -> None:
-        ...
+        """
+        A map from its matrices and bounds (checked: sizes agree, bounds ordered).
+        """
     def fit(self, segments: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         The x in the bounds whose chain best matches `segments` (least squares).
@@ -721,6 +747,11 @@ class AffineMap:
     def order(self) -> int:
         ...
     @property
+    def target_segments(self) -> list[int]:
+        """
+        The segment ending at each target (more segments than targets with via points).
+        """
+    @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
@@ -732,8 +763,10 @@ class ChainSpec:
     """
     A C1 chain of Bezier segments from the entrance through the targets (Sec. 5.2), one segment of `order` per target; free control points in the box [lower, upper].
     """
-    def __init__(self, entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: typing.SupportsInt | typing.SupportsIndex = 4, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> None:
-        ...
+    def __init__(self, entrance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: typing.SupportsInt | typing.SupportsIndex = 4, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tangent_entry: bool = False, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., via_points: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> None:
+        """
+        A chain from `entrance` through `targets` (k, 3), with `via_points[i]` free via points before target i.
+        """
     @property
     def entrance(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
@@ -755,12 +788,19 @@ class ChainSpec:
     @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    @property
+    def via_points(self) -> list[int]:
+        """
+        Free via points per target (empty: none).
+        """
 class PlanProblem:
     """
     One planning task: arm, tank, obstacles, margin, affine map, guide sampling.
     """
     def __init__(self, manipulator: Manipulator, tank: Tank, obstacles: collections.abc.Sequence[Obstacle], map: AffineMap, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, guide: GuideOptions = ...) -> None:
-        ...
+        """
+        A planning task (validated: raises SnakeplanError naming a bad field).
+        """
     @property
     def guide(self) -> GuideOptions:
         ...
@@ -788,9 +828,13 @@ class PlannerOptions:
     """
     pso: PsoOptions
     def __init__(self) -> None:
-        ...
+        """
+        The C++ defaults.
+        """
     def validate(self) -> None:
-        ...
+        """
+        Raises ValueError naming a bad field.
+        """
     @property
     def dense_substeps(self) -> int:
         """
@@ -1046,7 +1090,9 @@ class MotionLimits:
     Actuator limits (length/s, length/s^2, rad/s, rad/s^2).
     """
     def __init__(self) -> None:
-        ...
+        """
+        The C++ defaults.
+        """
     @property
     def bend_accel(self) -> float:
         ...
@@ -1145,12 +1191,93 @@ class TimedMotion:
     @property
     def total_time(self) -> float:
         ...
+class TimedTracker:
+    """
+    Real-time follower of a timed plan: each update() advances the clock by the period and writes the continuous commands of the time-optimal timing at that instant (C++ TimedTracker, allocation-free on the tick).
+    """
+    def __init__(self, timed: TimedMotion, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Loads `timed` (from timed_motion) for a controller ticking every `period` s; ValueError on period <= 0 or an empty plan. Starts at time 0.
+        """
+    def reset(self) -> str:
+        """
+        Back to time 0 (tick 0) and that pose; returns 'ok'.
+        """
+    def update(self) -> str:
+        """
+        time += period (clamped to the end), commands at that time; returns 'ok', or 'finished' at the end.
+        """
+    @property
+    def arc(self) -> float:
+        """
+        Tip arc from the entrance.
+        """
+    @property
+    def base_rate(self) -> float:
+        """
+        s-dot.
+        """
+    @property
+    def base_s(self) -> float:
+        """
+        Base rise s.
+        """
+    @property
+    def first(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Roll phi (roll-bend) or pitch (pitch-yaw) (n,), rad, unwrapped.
+        """
+    @property
+    def first_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n,), rad/s.
+        """
+    @property
+    def joints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint positions (n+1, 3) from the commands' FK, base first.
+        """
+    @property
+    def period(self) -> float:
+        """
+        s.
+        """
+    @property
+    def second(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Bend theta (roll-bend) or yaw (pitch-yaw) (n,), rad.
+        """
+    @property
+    def second_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n,), rad/s.
+        """
+    @property
+    def speed(self) -> float:
+        """
+        Tip speed along the path.
+        """
+    @property
+    def tick(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        Clock, s.
+        """
+    @property
+    def total_time(self) -> float:
+        """
+        s.
+        """
 class ChainTarget:
     """
     A target: `at`, optional `approach` (direction of travel on arrival; zero = free), `tolerance` (rad, [0, pi/2]; 0 = exactly along the approach) and `standoff` (the tip stops that far before `at`, on the approach line).
     """
     def __init__(self, at: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], approach: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.0, standoff: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
+        """
+        A target (validated: raises SnakeplanError naming a bad field).
+        """
     @property
     def approach(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
@@ -1189,7 +1316,9 @@ class RouteSearchOptions:
     Settings of the global route search.
     """
     def __init__(self) -> None:
-        ...
+        """
+        The C++ defaults.
+        """
     @property
     def azimuths(self) -> int:
         """
@@ -1249,12 +1378,65 @@ class Route:
     @property
     def target_index(self) -> list[int]:
         ...
+    @property
+    def turn_fraction(self) -> float:
+        """
+        The search's turn_fraction (1: no bending to spare).
+        """
+class ViaPointOptions:
+    """
+    Settings of the automatic via points (defaults documented in C++).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def max_per_target(self) -> int:
+        """
+        Via points added per target at most.
+        """
+    @max_per_target.setter
+    def max_per_target(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        """
+        Largest fit deviation, fraction of a link length.
+        """
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ViaPointChoice:
+    """
+    The chain spec with the via points the route needs.
+    """
+    @property
+    def added(self) -> list[int]:
+        """
+        Via points added per target.
+        """
+    @property
+    def deviation_after(self) -> float:
+        ...
+    @property
+    def deviation_before(self) -> float:
+        ...
+    @property
+    def route_found(self) -> bool:
+        ...
+    @property
+    def spec(self) -> ChainSpec:
+        ...
+    @property
+    def total_added(self) -> int:
+        ...
 def arch_guesses(map: AffineMap, tank: Tank = ..., count: typing.SupportsInt | typing.SupportsIndex = 15, rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> numpy.typing.NDArray[numpy.float64]:
     """
     The arch-shaped initial guesses (count, dimension) the planner seeds its swarm with.
     """
 def bezier_arc_length(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, t1: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> float:
-    ...
+    """
+    Arc length of the Bezier curve between parameters t0 and t1.
+    """
 def bezier_derivatives(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     B'(t) (Eq. 14) -> (k, 3).
@@ -1271,8 +1453,14 @@ def chain_map(spec: ChainSpec) -> AffineMap:
     """
     The affine map of the C1 chain: P_{k+1,1} = 2 P_{k,m} - P_{k,m-1} at each junction (Eq. 18); free P_{1,1..m-1} and P_{k,2..m-1} (k >= 2), or h for P_{1,1} = entrance + h * rail with tangent_entry.
     """
+def choose_via_points(arm: Manipulator, world: CollisionWorld, spec: ChainSpec, max_per_target: typing.SupportsInt | typing.SupportsIndex = 1, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> ViaPointChoice:
+    """
+    Adds free via points where one segment per target cannot follow the route search's route (tolerance: fraction of a link length).
+    """
 def compute_motion(path: GuidePath, manipulator: Manipulator, period: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> Motion:
-    ...
+    """
+    Follow-the-leader motion of the arm along the guide path, one step per stop, `period` s apart.
+    """
 def end_direction(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Unit direction of travel at the end of one Bezier segment (m+1, 3).
@@ -1290,7 +1478,9 @@ def forward_kinematics(base_s: typing.SupportsFloat | typing.SupportsIndex, thet
     Joint positions (n+1, 3) from (s, theta, phi).
     """
 def forward_kinematics_model(module: str, base_s: typing.SupportsFloat | typing.SupportsIndex, first: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], second: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
-    ...
+    """
+    Joints (n+1, 3) of the commands `first`, `second` (rad) of a `module` model with the base at `base_s`.
+    """
 def guide_path_from_polyline(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> GuidePath:
     """
     A guide path from a raw polyline (k, 3); no rail is added.
@@ -1331,8 +1521,11 @@ def target_chain_map(targets: collections.abc.Sequence[ChainTarget], tank: Tank,
     """
     The C1 chain from tank.entrance through the targets' tip points, free points in tank.interior(); an approach fixes each segment's last inner point to its approach line (see target_chain_map.hpp).
     """
-def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 16) -> TimedMotion:
+def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tip_arc: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], base_rest: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rail_direction: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], link_length: typing.SupportsFloat | typing.SupportsIndex, module: str = 'roll-bend', bend_sign: str = 'positive', limits: MotionLimits = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 128) -> TimedMotion:
     """
     Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their time-optimal timing under `limits`.
     """
+DEFAULT_TIMING_SUBSTEPS: int = 128
+OBSTACLE_TYPES: tuple = ('sphere', 'box', 'cylinder', 'capsule', 'mesh')
+STATUS_CODES: dict = {'ok': 0, 'finished': 1, 'non-finite value': -100, 'invalid number of links': -101, 'invalid link length': -102, 'invalid diameter': -103, 'theta_max out of range': -104, 'too few control points': -105, 'invalid number of portions': -106, 'invalid parameter': -107, 'discontinuous chain': -108, 'invalid workspace': -109, 'invalid obstacle': -110, 'dimension mismatch': -111, 'degenerate path': -200, 'path too short': -201, 'feed limit exceeded': -202, 'capacity exceeded': -300, 'not initialized': -301, 'callback failed': -400}
 __version__: str = '0.1.0'

@@ -40,6 +40,7 @@ PYBIND11_MODULE(_core, m) {
   py::list types;
   for (const auto& entry : snakeplan::kObstacleTypeNames) types.append(entry.name);
   m.attr("OBSTACLE_TYPES") = py::tuple(types);
+  m.attr("MAX_MAGNITUDE") = snakeplan::kMaxMagnitude;  // largest |coordinate| or size the engine accepts (cm)
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -15,9 +15,12 @@ Outcome bad(const Obstacle& o, Status status, const std::string& what) {
 
 bool finite(const Mat3& m) { return m.allFinite(); }
 
+std::string too_large() { return "is larger than " + detail::str(kMaxMagnitude) + " (cm), where distances overflow"; }
+
 Outcome check_size(const Obstacle& o, const char* field, double value) {
   if (!std::isfinite(value)) return bad(o, Status::ErrorNonFinite, std::string(field) + " is not finite");
   if (value < 0.0) return bad(o, Status::ErrorInvalidObstacle, std::string(field) + " must be >= 0 (got " + str(value) + ")");
+  if (value > kMaxMagnitude) return bad(o, Status::ErrorInvalidObstacle, std::string(field) + " " + too_large());
   return Outcome::success();
 }
 
@@ -78,6 +81,7 @@ Obstacle Obstacle::mesh(int id, Points vertices, std::vector<std::array<int, 3>>
 Outcome validate(const Obstacle& o) {
   if (o.id < 0) return bad(o, Status::ErrorInvalidObstacle, "id must be >= 0 (got " + str(o.id) + "; -1 means 'none' in results)");
   if (!detail::finite(o.center)) return bad(o, Status::ErrorNonFinite, "center is not finite");
+  if (!detail::bounded(o.center)) return bad(o, Status::ErrorInvalidObstacle, "center " + too_large());
   if (!finite(o.rotation)) return bad(o, Status::ErrorNonFinite, "rotation is not finite");
   const double orthogonality = (o.rotation.transpose() * o.rotation - Mat3::Identity()).cwiseAbs().maxCoeff();
   if (orthogonality > 1e-9 || o.rotation.determinant() < 0.0)
@@ -89,6 +93,7 @@ Outcome validate(const Obstacle& o) {
       for (int c = 0; c < 3; ++c) {
         const char* field[] = {"half_extents.x", "half_extents.y", "half_extents.z"};
         if (!std::isfinite(o.half_extents[c])) return bad(o, Status::ErrorNonFinite, std::string(field[c]) + " is not finite");
+        if (o.half_extents[c] > kMaxMagnitude) return bad(o, Status::ErrorInvalidObstacle, std::string(field[c]) + " " + too_large());
         if (o.half_extents[c] < 0.0)
           return bad(o, Status::ErrorInvalidObstacle,
                      std::string(field[c]) + " must be >= 0 (got " + str(o.half_extents[c]) +
@@ -104,6 +109,7 @@ Outcome validate(const Obstacle& o) {
       if (o.triangles.empty()) return bad(o, Status::ErrorInvalidObstacle, "a mesh needs at least 1 triangle");
       for (size_t v = 0; v < o.vertices.size(); ++v)
         if (!detail::finite(o.vertices[v])) return bad(o, Status::ErrorNonFinite, "vertices[" + str(v) + "] is not finite");
+        else if (!detail::bounded(o.vertices[v])) return bad(o, Status::ErrorInvalidObstacle, "vertices[" + str(v) + "] " + too_large());
       const int count = static_cast<int>(o.vertices.size());
       for (size_t t = 0; t < o.triangles.size(); ++t) {
         const auto& tri = o.triangles[t];

@@ -27,12 +27,17 @@ Outcome validate(const Tank& tank) {
   if (!detail::finite(tank.min_corner)) return bad(Status::ErrorNonFinite, "min_corner is not finite");
   if (!detail::finite(tank.max_corner)) return bad(Status::ErrorNonFinite, "max_corner is not finite");
   if (!detail::finite(tank.entrance)) return bad(Status::ErrorNonFinite, "entrance is not finite");
+  const std::string too_large = " is larger than " + str(kMaxMagnitude) + " (cm), where distances overflow";
+  if (!detail::bounded(tank.min_corner)) return bad(Status::ErrorInvalidWorkspace, "min_corner" + too_large);
+  if (!detail::bounded(tank.max_corner)) return bad(Status::ErrorInvalidWorkspace, "max_corner" + too_large);
+  if (!detail::bounded(tank.entrance)) return bad(Status::ErrorInvalidWorkspace, "entrance" + too_large);
   for (int c = 0; c < 3; ++c)
     if (!(tank.max_corner[c] > tank.min_corner[c]))
       return bad(Status::ErrorInvalidWorkspace, std::string("max_corner.") + axis[c] + " (" + str(tank.max_corner[c]) +
                                                     ") must be > min_corner." + axis[c] + " (" + str(tank.min_corner[c]) +
                                                     "): the tank box is empty or inverted");
   if (!std::isfinite(tank.entrance_diameter)) return bad(Status::ErrorNonFinite, "entrance_diameter is not finite");
+  if (tank.entrance_diameter > kMaxMagnitude) return bad(Status::ErrorInvalidWorkspace, "entrance_diameter" + too_large);
   if (!(tank.entrance_diameter > 0.0))
     return bad(Status::ErrorInvalidWorkspace, "entrance_diameter must be > 0 (got " + str(tank.entrance_diameter) + ")");
   if (!std::isfinite(tank.wall_clearance)) return bad(Status::ErrorNonFinite, "wall_clearance is not finite");

@@ -10,6 +10,9 @@ namespace snakeplan::detail {
 
 inline bool finite(const Vec3& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
 
+/// Finite and within kMaxMagnitude in every coordinate.
+inline bool bounded(const Vec3& p) { return finite(p) && p.cwiseAbs().maxCoeff() <= kMaxMagnitude; }
+
 template <class T>
 std::string str(const T& value) {
   std::ostringstream out;

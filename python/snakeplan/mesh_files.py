@@ -10,9 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
+from snakeplan import _core
 from snakeplan.input_files import read_input_bytes
 
-MAX_VERTEX = 1e12  # as snakeplan.scenario.fields.MAX_MAGNITUDE: beyond that geometry overflows
+MAX_VERTEX = float(_core.MAX_MAGNITUDE)  # the engine's bound: beyond it geometry overflows
 
 
 def read_mesh(path: Path) -> tuple[np.ndarray, np.ndarray]:

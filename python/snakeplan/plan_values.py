@@ -13,11 +13,13 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
+from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.plan_view import OBSTACLE_TYPES
 
 MAX_LINKS = 10_000  # also the cap of the scenario reader
 MAX_DENSE_SUBSTEPS = 10_000
+MAX_MAGNITUDE = float(_core.MAX_MAGNITUDE)  # as the scenario reader: beyond it geometry overflows
 
 
 class PlanValueError(ValueError):
@@ -34,6 +36,8 @@ def _number(value: Any, field: str, test: Callable[[float], bool], wanted: str) 
     number = float(value)
     if not (math.isfinite(number) and test(number)):
         _fail(field, f"must be a finite number {wanted}, got {value!r}")
+    if abs(number) > MAX_MAGNITUDE:
+        _fail(field, f"must be at most {MAX_MAGNITUDE:g} in size (beyond that geometry overflows), got {value!r}")
     return number
 
 
@@ -52,6 +56,8 @@ def _array(value: Any, field: str, shape_tail: tuple[int, ...] = (3,)) -> np.nda
         _fail(field, f"must end in shape {shape_tail}, got {array.shape}")
     if not np.isfinite(array).all():
         _fail(field, "contains NaN or infinite values")
+    if array.size and np.abs(array).max() > MAX_MAGNITUDE:
+        _fail(field, f"contains values larger than {MAX_MAGNITUDE:g} (beyond that geometry overflows)")
     return array
 
 

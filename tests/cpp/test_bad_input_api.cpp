@@ -160,6 +160,9 @@ const std::vector<BadCase>& cases() {
       {"planner period 0", [] { return validate(quick_options([](PlannerOptions& o) { o.period = 0; })); }, Status::ErrorInvalidParameter, "period"},
       {"plan() with swarm size 0", [] { return plan_with(paper_problem(Vec3(50, 30, 0)), quick_options([](PlannerOptions& o) { o.pso.swarm_size = 0; })); }, Status::ErrorInvalidParameter, "swarm_size"},
       {"plan() with NaN obstacle", [] { PlanProblem p = paper_problem(Vec3(50, 30, 0)); p.obstacles[4].radius = kNaN; return plan_with(p, quick_options()); }, Status::ErrorNonFinite, "obstacle 4"},
+      {"plan() with a huge obstacle centre", [] { PlanProblem p = paper_problem(Vec3(50, 30, 0)); p.obstacles[2].center = Vec3(1e300, -1e300, 1e300); return plan_with(p, quick_options()); }, Status::ErrorInvalidObstacle, "center"},
+      {"plan() with a huge radius", [] { PlanProblem p = paper_problem(Vec3(50, 30, 0)); p.obstacles[2].radius = 1e300; return plan_with(p, quick_options()); }, Status::ErrorInvalidObstacle, "radius"},
+      {"plan() with a huge tank", [] { PlanProblem p = paper_problem(Vec3(50, 30, 0)); p.tank.max_corner.x() = 1e300; return plan_with(p, quick_options()); }, Status::ErrorInvalidWorkspace, "max_corner"},
       {"plan() with an empty map", [] { PlanProblem p = paper_problem(Vec3(50, 30, 0)); p.map = AffineMap{}; return plan_with(p, quick_options()); }, Status::ErrorDimensionMismatch, "map"},
       {"evaluation substeps 0", [] { return evaluate_with(EvaluationOptions{0}); }, Status::ErrorInvalidParameter, "substeps"},
       // tracker

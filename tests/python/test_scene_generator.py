@@ -58,8 +58,5 @@ def test_every_feasible_plan_on_a_sample_passes_verify(scenes):
         if r.feasible:
             solved += 1
             report = verify_plan(r.to_dict(), substeps=10)
-            # "command accelerations" (the timing's second differences, 5 % tolerance) is left out:
-            # scene 4's plan reaches 1.055 x the feed acceleration limit, a timing matter, not the path's
-            failed = [c for c in report.failed if c.name != "command accelerations"]
-            assert not failed, (g.seed, [c.detail for c in failed])
+            assert report.passed, (g.seed, [c.detail for c in report.failed])
     assert solved >= len(scenes) - 1  # feasible by construction; the planner solves nearly all

@@ -150,12 +150,15 @@ def test_a_warm_sweep_starts_each_design_from_the_nearest_one():
     reached_first = first["feasible"]
     assert reached_first.any()
     # wave 0 of the second design: every target the first reached, seeded with its path there
-    assert (second["wave"][reached_first] == 0).all() and (second["warm_seeds"][reached_first] >= 1).all()
+    # (a target that seeded run misses is planned again cold in the final wave)
+    seeded = second["warm_seeds"][reached_first] >= 1
+    assert ((second["wave"][reached_first] == 0) & seeded | (~seeded & (second["wave"][reached_first] > 0))).all()
+    assert seeded.sum() >= reached_first.sum() - 1
     assert second["feasible"][reached_first].all()  # a 35 deg arm can follow a 30 deg arm's path
     cold = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], warm=False, **kwargs)
-    # (a warm run caps the swarm runs of seeded and last-wave targets, so it may miss a target a
-    # cold run reaches with this tiny budget; the shares are compared in bench_coverage.py)
-    assert int(warm.tasks["feasible"].sum()) >= int(cold.tasks["feasible"].sum()) - 1
+    # a target a seeded or capped run misses is planned again as the cold run plans it, so a warm
+    # sweep reaches every target the cold one reaches
+    assert not (cold.tasks["feasible"] & ~warm.tasks["feasible"]).any()
     # the targets the first design reached cost the second no more than from scratch
     assert second["evaluations"][reached_first].sum() <= cold.tasks["evaluations"][6:][reached_first].sum()
 

@@ -5,7 +5,9 @@ every target a previous design reached) cold, or from that design's solution. Ea
 plans every pending target next to a reached one (the front growing from the reached cells),
 its swarm seeded with the solutions of up to ``max_seeds`` reached neighbours (nearest first,
 ties by index), each moved to the new target, with at most ``warm_attempts`` swarm runs. When no pending target touches a reached one,
-the rest run cold in one last wave (and any that are reached start a new front).
+the rest run cold in one last wave (and any that are reached start a new front). A target that a
+seeded or capped run missed is planned once more as the cold run plans it (same seed, full
+budget) in a final wave, so a warm coverage reaches every target a cold one reaches.
 
 Which targets run in which wave, and with which seeds, depends only on the results of earlier
 waves, never on how many workers ran them or in which order they finished; each task keeps its
@@ -42,6 +44,8 @@ class WaveOptions:
     # swarm runs at most for the targets of a last cold wave (None: the scenario's): they touch
     # no reached target, so most are unreachable
     rest_attempts: int | None = 2
+    # a target a seeded or capped run missed is planned again as in a cold run (a final wave)
+    retry_cold: bool = True
 
 
 def neighbour_lists(points: np.ndarray, spacing: float, radius: float = 1.5) -> list[np.ndarray]:
@@ -113,6 +117,7 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
     else:
         batch = [k for k in pending if anchors is None or anchors[k] or k in prior]
     left = set(pending)
+    altered: set[int] = set()  # targets run seeded or capped: not as a cold run would
     wave = 0
     while left:
         rest = False
@@ -130,6 +135,8 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
                     seeds.append(moved_segments(solved[int(j)], tasks[int(j)].target, tasks[k].target))
             attempts = options.warm_attempts if seeds else options.rest_attempts if rest and options.warm else None
             wave_tasks.append(tasks[k].warm(seeds, wave, attempts))
+            if seeds or attempts is not None:
+                altered.add(k)
         for k, row in zip(batch, run(wave_tasks, f"wave {wave}")):
             rows[k] = row
             left.discard(k)
@@ -137,4 +144,8 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
                 solved[k] = row["segments"]
         wave += 1
         batch = []
+    retry = sorted(k for k in altered if options.retry_cold and not rows[k].get("feasible"))
+    if retry:
+        for k, row in zip(retry, run([tasks[k].warm([], wave) for k in retry], f"wave {wave} (cold retry)")):
+            rows[k] = row
     return [row for row in rows if row is not None]

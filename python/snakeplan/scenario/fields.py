@@ -11,6 +11,7 @@ import numbers
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Optional, Sequence
 
+from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.manipulator import Manipulator
 from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP_RULES, PlannerSettings
@@ -19,7 +20,7 @@ from snakeplan.tank import Tank
 Problems = list[tuple[str, str]]
 # Largest size of any number in a scenario (a coordinate, a length, a limit): squares and sums of
 # such values stay far from overflow, in numpy and in the collision library alike.
-MAX_MAGNITUDE = 1e12
+MAX_MAGNITUDE = float(_core.MAX_MAGNITUDE)  # the engine's bound: beyond it squared distances overflow
 _MISSING = object()
 
 

@@ -289,12 +289,12 @@ def test_coverage_writes_tables_and_map_and_resumes_from_its_checkpoint(tmp_path
     assert (tmp_path / "a" / "coverage_map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     # an interrupted run: its checkpoint holds the first 10 results and half a line
     lines = (tmp_path / "a" / "coverage_tasks.jsonl").read_text().splitlines()
-    assert len(lines) == 24
+    assert 24 <= len(lines) <= 48 and len({json.loads(line)["key"] for line in lines}) == len(lines)
     (tmp_path / "b").mkdir()
     (tmp_path / "b" / "coverage_tasks.jsonl").write_text("\n".join(lines[:10]) + "\n" + lines[10][:40])
     resumed = coverage("paper-5.1", out=tmp_path / "b", **kwargs)
     after = (tmp_path / "b" / "coverage_tasks.jsonl").read_text().splitlines()
-    assert len(after) == 10 + 1 + 14  # only the 14 missing plans ran (the cut line stays, ignored)
+    assert len(after) == len(lines) + 1  # only the missing plans ran (the cut line stays, ignored)
     assert table_without_timings(resumed.table) == table_without_timings(first.table)
 
 

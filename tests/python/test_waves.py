@@ -73,7 +73,8 @@ def test_waves_grow_from_the_anchors_and_certified_targets_never_run():
     assert log[2] == [(2, 1, 2), (6, 1, 2)]
     assert log[3] == [(1, 1, 3), (7, 1, 3)]  # tried from their reached neighbours, not reached
     assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold
-    assert len(log) == 5 and all(i != 9 for wave in log for i, _, _ in wave)
+    assert log[5] == [(0, 0, 5), (1, 0, 5), (7, 0, 5)]  # missed by a seeded or capped run: again, as cold
+    assert len(log) == 6 and all(i != 9 for wave in log for i, _, _ in wave)
     # the moved seed of target 3 ends on target 3
     again: list = []
     plan_in_waves(tasks, fake_run({4}, again), certified=[""] * 10, neighbours=neighbours, anchors=anchors,

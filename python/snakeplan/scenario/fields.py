@@ -55,6 +55,10 @@ def non_negative(value: float) -> Optional[str]:
     return None if value >= 0 else "must be >= 0 (a length cannot be negative)"
 
 
+def non_negative_duration(value: float) -> Optional[str]:
+    return None if value >= 0 else "must be >= 0 (a duration cannot be negative; 0 = none)"
+
+
 def theta(value: float) -> Optional[str]:
     return None if 0 < value < 180 else "must be in (0, 180) degrees"
 
@@ -189,9 +193,9 @@ PLANNER = (
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),
     Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),
     Field("max_attempts", "integer", _PLANNER.max_attempts, low=1, high=100000),
-    Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative),
+    Field("time_limit_s", "number", _PLANNER.time_limit_s, check=non_negative_duration),
     Field("max_via_points", "integer", _PLANNER.max_via_points, low=0, high=8),
-    Field("relax_time_s", "number", _PLANNER.relax_time_s, check=non_negative),
+    Field("relax_time_s", "number", _PLANNER.relax_time_s, check=non_negative_duration),
 )
 def tolerance_deg(value: float) -> Optional[str]:
     return None if 0.0 <= value <= 90.0 else "must be in [0, 90] degrees"

@@ -86,10 +86,11 @@ def run(argv: list[str] | None = None) -> int:
             signal.signal(number, handler)
 
 
-def main() -> None:
-    """The entry point. Everything is imported inside ``run`` (this module loads nothing the
-    interpreter has not, and ``snakeplan/__init__`` loads nothing), so a Ctrl-C at any moment of
-    start-up lands inside the handlers below: exit 130, no traceback."""
+def exit_code() -> int:
+    """Runs the command line and returns its exit code, a Ctrl-C at any moment included. Everything
+    is imported inside ``run`` (this module loads nothing the interpreter has not, and
+    ``snakeplan/__init__`` loads nothing), so a Ctrl-C during start-up lands inside the handlers
+    below: 130, no traceback."""
     try:
         code = run()
     except KeyboardInterrupt:  # a Ctrl-C outside run's handlers (start-up): still 130, one line
@@ -103,4 +104,26 @@ def main() -> None:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while exiting changes nothing
     except KeyboardInterrupt:
         code = EXIT_INTERRUPTED
-    sys.exit(code)
+    return code
+
+
+def leave(code: int) -> None:
+    """Exits with ``code``. An interrupt leaves through ``os._exit`` once stdio is flushed: under
+    ``python -m``, CPython exits by re-raising SIGINT (status -2, not 130) whenever a
+    KeyboardInterrupt once escaped a string run by ``exec`` (dataclasses and namedtuples make
+    those), even though it was caught; cleanup has already run by then."""
+    if code != EXIT_INTERRUPTED:
+        sys.exit(code)
+    import os
+
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(code)
+
+
+def main() -> None:
+    """The ``snakeplan`` console script (``python -m snakeplan`` runs the same)."""
+    leave(exit_code())

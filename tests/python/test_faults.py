@@ -132,6 +132,23 @@ def test_a_signal_cleans_up_and_exits_with_its_code(tmp_path, signum, code):
     assert listing(out) in ([], ["plan.json", "trajectory.csv"]) or "report.html" in listing(out)
 
 
+def test_an_interrupt_exits_130_under_python_m_even_after_a_keyboard_interrupt_left_an_exec(tmp_path):
+    """CPython run with ``-m`` re-raises SIGINT at exit (status -2) once a KeyboardInterrupt has
+    escaped any ``exec`` of a string, caught or not; a Ctrl-C landing in a dataclass's generated
+    ``__init__`` did that in CI. ``leave`` must still give 130."""
+    (tmp_path / "probe.py").write_text(
+        "try:\n    exec('raise KeyboardInterrupt')\nexcept KeyboardInterrupt:\n    pass\n"
+        "from snakeplan.console import EXIT_INTERRUPTED, leave\nleave(EXIT_INTERRUPTED)\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), *sys.path]))
+    bare = subprocess.run([sys.executable, "-m", "probe"], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)
+    assert bare.returncode == 130, bare.stderr
+    (tmp_path / "plain.py").write_text(
+        "import sys\ntry:\n    exec('raise KeyboardInterrupt')\nexcept KeyboardInterrupt:\n    pass\nsys.exit(130)\n")
+    without = subprocess.run([sys.executable, "-m", "plain"], cwd=tmp_path, env=env, capture_output=True)
+    assert without.returncode in (-signal.SIGINT, 130)  # -2 on the CPython versions with the quirk
+
+
 # --- case 7: full and read-only disks (a real 64 kB tmpfs when this runs as root) ----------
 
 @pytest.fixture

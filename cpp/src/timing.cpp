@@ -10,13 +10,12 @@ namespace snakeplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Parts of a grid interval over which the acceleration's Bernstein bound is taken: the bound's
-// excess over the true largest acceleration shrinks with the square of the parts. On the paper
-// cases at 64 substeps, 2 and 4 parts gave the same total times as 1 (to 1 ms) at 2-4x the cost.
-constexpr int kAccelPieces = 1;
-constexpr double kTinySlope = 1e-9;  // |dq/dsigma| below it: the acceleration is q'' x alone
+constexpr double kTinySlope = 1e-9;
+// The forward pass's x stays within the backward pass's reach up to rounding; the kept bands
+// cover a little more (beyond it, the forward pass takes all bands again).
+constexpr double kEnvelopeSlack = 1.0 + 1e-9;  // |dq/dsigma| below it: the acceleration is q'' x alone
 
-// One command curve: values q at the steps of a grid (stride apart in memory) and its slopes.
+// One command curve: values q at the plan's steps (stride apart in memory) and its slopes.
 struct Curve {
   const double* q;
   double* d;
@@ -89,24 +88,235 @@ Hermite piece(const Curve& c, const std::vector<double>& x, int k) {
   return {c.q[a], c.q[b], c.d[a], c.d[b], x[k + 1] - x[k]};
 }
 
-// Acceleration constraint of one curve at a step, as u in [-c - m x, c - m x].
-struct Band {
-  double c, m;
-  int curve;
+// The curves on the timing grid, evaluated a grid point at a time (nothing is materialised):
+// value and slope of the plan interval's cubic at the point, the step value itself at a step.
+// A curve that holds still over a plan interval (equal step values, zero slopes) is `idle`
+// there: its value is the step value exactly and its slope zero, so it bounds nothing and the
+// passes skip it.
+struct GridCurves {
+  const std::vector<Curve>& curves;
+  const std::vector<double>& x;  // the plan's tip arcs
+  int substeps, steps, last;
+  std::vector<char> idle;         // (steps - 1) x curves
+  std::vector<int> moving;        // per plan interval, the curves not idle there, in order
+  std::vector<int> moving_start;  // steps: plan interval k's curves are moving[start[k], start[k+1])
+
+  GridCurves(const std::vector<Curve>& c, const std::vector<double>& arc, int sub, int num_steps)
+      : curves(c), x(arc), substeps(sub), steps(num_steps), last((num_steps - 1) * sub),
+        idle(static_cast<size_t>(num_steps - 1) * c.size()), moving_start(num_steps, 0) {
+    const int count = size();
+    for (int k = 0; k + 1 < steps; ++k) {
+      for (int j = 0; j < count; ++j) {
+        const Curve& curve = curves[j];
+        const size_t a = static_cast<size_t>(k) * curve.stride, b = a + curve.stride;
+        const bool still = curve.q[a] == curve.q[b] && curve.d[a] == 0.0 && curve.d[b] == 0.0;
+        idle[static_cast<size_t>(k) * count + j] = still;
+        if (!still) moving.push_back(j);
+      }
+      moving_start[k + 1] = static_cast<int>(moving.size());
+    }
+  }
+  int size() const { return static_cast<int>(curves.size()); }
+  int interval(int g) const { return std::min(g / substeps, steps - 2); }  // the plan interval of [g, g+1]
+  const char* idle_on(int k) const { return idle.data() + static_cast<size_t>(k) * size(); }
+
+  void at(int g, double* q, double* d) const {
+    const int k = interval(g);
+    const double local = static_cast<double>(g - k * substeps) / substeps;
+    const bool step = g % substeps == 0 && g != last;
+    const char* still = idle_on(k);
+    const int count = size();
+    for (int j = 0; j < count; ++j) {
+      const Curve& curve = curves[j];
+      if (still[j]) {
+        q[j] = curve.q[static_cast<size_t>(k) * curve.stride];
+        d[j] = 0.0;
+        continue;
+      }
+      const Hermite h = piece(curve, x, k);
+      q[j] = step ? curve.q[static_cast<size_t>(k) * curve.stride] : h.value(local);
+      d[j] = h.slope(local);
+    }
+  }
 };
+
+// One grid point's curve values and slopes.
+struct GridPoint {
+  std::vector<double> q, d;
+  explicit GridPoint(int curves) : q(curves), d(curves) {}
+};
+
+// Largest |slope| of every curve on the grid interval from a to b (length h); 0 if idle.
+void max_slopes(const GridPoint& a, const GridPoint& b, double h, const char* idle, double* out) {
+  const int count = static_cast<int>(a.q.size());
+  for (int j = 0; j < count; ++j)
+    out[j] = idle[j] ? 0.0 : Hermite{a.q[j], b.q[j], a.d[j], b.d[j], h}.max_abs_slope();
+}
+
+// The acceleration constraints of one grid interval, as u in [-c - m x, c - m x]: three bands
+// per moving curve (the value at the start, at the end, the middle Bernstein coefficient), in
+// curve order. A band that cannot bind (its u coefficient below kTinySlope) is {inf, 0}.
+struct Bands {
+  std::vector<double> c, m;
+  std::vector<int> curve;
+  int count = 0;
+  explicit Bands(int curves) : c(3 * static_cast<size_t>(curves)), m(c.size()), curve(c.size()) {}
+};
+
+// The rate-limit bound on x at a grid point, from the largest slopes on the intervals before
+// and after it (either may be null at the ends of the grid).
+struct RateBound {
+  const double* before;
+  const double* after;
+  double* x_max;
+  int* x_curve;
+};
+
+// The bands of the grid interval from a to b (length h) of the curves `moving` (count of them).
+// With `rate` (the backward pass), also lowers *rate.x_max by every curve's rate limit and by
+// the acceleration of a curve whose u coefficient is tiny, curve by curve in order (the first
+// curve reaching the bound names it).
+void interval_bands(const std::vector<Curve>& curves, const int* moving, int count, const GridPoint& a,
+                    const GridPoint& b, double h, const RateBound* rate, Bands* bands) {
+  bands->count = 0;
+  int next_moving = 0;
+  const int num_curves = static_cast<int>(curves.size());
+  for (int j = 0; j < num_curves; ++j) {
+    const Curve& curve = curves[j];
+    if (rate) {
+      double slope_bound = 0.0;
+      if (rate->before) slope_bound = std::max(slope_bound, rate->before[j]);
+      if (rate->after) slope_bound = std::max(slope_bound, rate->after[j]);
+      if (slope_bound > 0.0) {
+        const double bound = (curve.rate / slope_bound) * (curve.rate / slope_bound);
+        if (bound < *rate->x_max) { *rate->x_max = bound; *rate->x_curve = j; }
+      }
+    }
+    if (next_moving == count || moving[next_moving] != j) continue;  // idle: no acceleration
+    ++next_moving;
+    // The acceleration over the whole interval: q-ddot(t) = x_k F_x(t) + u_k F_u(t), a
+    // quadratic in the local t. Its three Bernstein coefficients (each linear in x_k and u_k)
+    // bound it (convex hull), so holding them within +-accel holds the limit everywhere on the
+    // interval. (Splitting the interval in parts tightens the bound with the square of the
+    // parts; on the paper cases at 64 substeps 2 and 4 parts gave the same total times as one,
+    // to 1 ms, at 2-4x the cost.)
+    const Hermite p{a.q[j], b.q[j], a.d[j], b.d[j], h};
+    double fx[3], fu[3];
+    for (int e = 0; e <= 2; ++e) {
+      const double t = static_cast<double>(e) / 2;
+      fx[e] = p.curvature(t);
+      fu[e] = p.slope(t) + 2.0 * h * t * p.curvature(t);
+    }
+    // |a u + b x| <= accel. For |a| below kTinySlope the band's c and m are huge and c - m x
+    // cancels catastrophically (a garbage bound on u): hold |b| x <= accel (1 - 1e-6) instead,
+    // the 1e-6 covering |a u|.
+    auto add = [&](double bx, double au) {
+      const int band = bands->count++;
+      bands->curve[band] = j;
+      if (std::abs(au) > kTinySlope) {
+        bands->c[band] = curve.accel / std::abs(au);
+        bands->m[band] = bx * sign(au) / std::abs(au);
+        return;
+      }
+      bands->c[band] = kInf;
+      bands->m[band] = 0.0;
+      if (rate && std::abs(bx) > 0.0) {
+        const double bound = curve.accel * (1.0 - 1e-6) / std::abs(bx);
+        if (bound < *rate->x_max) { *rate->x_max = bound; *rate->x_curve = j; }
+      }
+    };
+    add(fx[0], fu[0]);
+    add(fx[2], fu[2]);
+    add(2.0 * fx[1] - 0.5 * (fx[0] + fx[2]), 2.0 * fu[1] - 0.5 * (fu[0] + fu[2]));
+  }
+}
+
+// The bands that can give the smallest c - m x somewhere on [0, x_end] (the forward pass's
+// fastest admissible u), appended to `c`, `m`: a band is left out only when one of the two
+// bands smallest at 0 and at x_end is below it at both ends by a margin far above rounding,
+// so the smallest value over the kept bands is the smallest over all, to the bit, for every x
+// in [0, x_end]. All bands are kept if x_end is not finite.
+void lower_envelope(const Bands& bands, double x_end, std::vector<double>* c, std::vector<double>* m) {
+  const int count = bands.count;
+  const double* bc = bands.c.data();
+  const double* bm = bands.m.data();
+  // The smallest values at both ends (two chains each, the order does not change a minimum),
+  // then the first band reaching each.
+  double best0[2] = {kInf, kInf}, best_end[2] = {kInf, kInf};
+  int j = 0;
+  for (; j + 1 < count; j += 2)
+    for (int lane = 0; lane < 2; ++lane) {
+      best0[lane] = std::min(best0[lane], bc[j + lane]);
+      best_end[lane] = std::min(best_end[lane], bc[j + lane] - bm[j + lane] * x_end);
+    }
+  if (j < count) {
+    best0[0] = std::min(best0[0], bc[j]);
+    best_end[0] = std::min(best_end[0], bc[j] - bm[j] * x_end);
+  }
+  const double low0 = std::min(best0[0], best0[1]), low_end = std::min(best_end[0], best_end[1]);
+  int at0 = -1, at_end = -1;
+  for (j = 0; j < count && (at0 < 0 || at_end < 0); ++j) {
+    if (at0 < 0 && bc[j] == low0) at0 = j;
+    if (at_end < 0 && bc[j] - bm[j] * x_end == low_end) at_end = j;
+  }
+  if (at0 < 0 || at_end < 0 || !std::isfinite(x_end) || !std::isfinite(low0) || !std::isfinite(low_end)) {
+    for (j = 0; j < count; ++j)
+      if (std::isfinite(bands.c[j])) { c->push_back(bands.c[j]); m->push_back(bands.m[j]); }
+    return;
+  }
+  auto below = [&](int i, int j) {  // band i below band j on all of [0, x_end], by the margin
+    const double margin = 1e-12 * (std::abs(bands.c[i]) + std::abs(bands.c[j]) +
+                                   (std::abs(bands.m[i]) + std::abs(bands.m[j])) * x_end);
+    return bands.c[i] + margin < bands.c[j] &&
+           bands.c[i] - bands.m[i] * x_end + margin < bands.c[j] - bands.m[j] * x_end;
+  };
+  for (j = 0; j < count; ++j) {
+    if (!std::isfinite(bands.c[j])) continue;  // an inactive band
+    if (j != at0 && j != at_end && (below(at0, j) || below(at_end, j))) continue;
+    c->push_back(bands.c[j]);
+    m->push_back(bands.m[j]);
+  }
+}
+
+// std::min(best, numerator / denominator) for denominator > 0, without the division when the
+// quotient cannot be below best: numerator >= best x denominator with a margin far above the
+// product's rounding means the exact quotient is above best, so its rounding is not below it.
+inline double lower_quotient(double best, double numerator, double denominator) {
+  const double product = best * denominator;
+  if (numerator >= product + std::abs(product) * 1e-12 + 1e-300) return best;
+  return std::min(best, numerator / denominator);
+}
 
 // Feasible x of the bands at a point: the largest x <= *x_max with upper_i(x) >= lower_j(x) for
 // every pair, i.e. g(x) = min_i (c_i - m_i x) + min_j (c_j + m_j x) >= 0. g is concave with
 // g(0) > 0, so its feasible set is [0, r]; Newton from the right of r converges monotonically
 // (finitely: g is piecewise linear). Falls back to all pairs if it does not settle.
-void band_limit(const Band* bands, int count, double* x_max, int* x_curve) {
-  if (count < 2) return;
+void band_limit(const Bands& bands, double* x_max, int* x_curve) {
+  const int count = bands.count;
+  const double* c = bands.c.data();
+  const double* m = bands.m.data();
+  // g(x) and the first bands giving its two minima (the order of a minimum does not change it,
+  // so the values come from two chains and the bands from a second scan, when they are needed).
+  auto value = [&](double x) {
+    double upper[2] = {kInf, kInf}, lower[2] = {kInf, kInf};
+    int i = 0;
+    for (; i + 1 < count; i += 2)
+      for (int lane = 0; lane < 2; ++lane) {
+        upper[lane] = std::min(upper[lane], c[i + lane] - m[i + lane] * x);
+        lower[lane] = std::min(lower[lane], c[i + lane] + m[i + lane] * x);
+      }
+    if (i < count) {
+      upper[0] = std::min(upper[0], c[i] - m[i] * x);
+      lower[0] = std::min(lower[0], c[i] + m[i] * x);
+    }
+    return std::pair<double, double>(std::min(upper[0], upper[1]), std::min(lower[0], lower[1]));
+  };
   auto evaluate = [&](double x, int* upper, int* lower) {
-    double best_upper = kInf, best_lower = kInf;
-    for (int i = 0; i < count; ++i) {
-      const double u = bands[i].c - bands[i].m * x, l = bands[i].c + bands[i].m * x;
-      if (u < best_upper) { best_upper = u; *upper = i; }
-      if (l < best_lower) { best_lower = l; *lower = i; }
+    const auto [best_upper, best_lower] = value(x);
+    *upper = *lower = -1;
+    for (int i = 0; i < count && (*upper < 0 || *lower < 0); ++i) {
+      if (*upper < 0 && c[i] - m[i] * x == best_upper) *upper = i;
+      if (*lower < 0 && c[i] + m[i] * x == best_lower) *lower = i;
     }
     return best_upper + best_lower;
   };
@@ -114,16 +324,20 @@ void band_limit(const Band* bands, int count, double* x_max, int* x_curve) {
   if (std::isfinite(x)) {
     int upper = 0, lower = 0;
     for (int iteration = 0; iteration < 64; ++iteration) {
+      if (iteration == 0) {  // mostly feasible at once: no band to name
+        const auto [best_upper, best_lower] = value(x);
+        if (best_upper + best_lower >= 0.0) return;
+      }
       const double g = evaluate(x, &upper, &lower);
       if (g >= 0.0) {
-        if (x < *x_max) { *x_max = x; *x_curve = bands[upper].curve; }
+        if (x < *x_max) { *x_max = x; *x_curve = bands.curve[upper]; }
         return;
       }
-      const double slope = bands[lower].m - bands[upper].m;  // < 0 right of the root
+      const double slope = m[lower] - m[upper];  // < 0 right of the root
       if (!(slope < 0.0)) break;
       const double next = std::max(0.0, x - g / slope);
       if (!(next < x) || x - next <= 1e-15 * x) {  // at the root up to rounding
-        if (x < *x_max) { *x_max = x; *x_curve = bands[upper].curve; }
+        if (x < *x_max) { *x_max = x; *x_curve = bands.curve[upper]; }
         return;
       }
       x = next;
@@ -131,9 +345,9 @@ void band_limit(const Band* bands, int count, double* x_max, int* x_curve) {
   }
   for (int i = 0; i < count; ++i)
     for (int j = 0; j < count; ++j)
-      if (bands[i].m > bands[j].m) {
-        const double bound = (bands[i].c + bands[j].c) / (bands[i].m - bands[j].m);
-        if (bound < *x_max) { *x_max = bound; *x_curve = bands[i].curve; }
+      if (m[i] > m[j]) {
+        const double bound = (c[i] + c[j]) / (m[i] - m[j]);
+        if (bound < *x_max) { *x_max = bound; *x_curve = bands.curve[i]; }
       }
 }
 
@@ -197,130 +411,123 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
   for (const Curve& curve : curves) pchip_slopes(x.data(), curve.q, curve.stride, steps, curve.d);
 
   // The timing grid: every plan interval split into `substeps` (the same cubic on each part).
+  // Nothing per grid point is materialised but the outputs and the backward pass's reach: the
+  // curves' values, slopes and constraints of a grid interval are computed when a pass gets
+  // there (twice in all), from a window of grid points.
   const int grid = (steps - 1) * substeps + 1, last = grid - 1;
   const int num_curves = static_cast<int>(curves.size());
   timed.grid_arc.resize(grid);
-  std::vector<double> grid_q(static_cast<size_t>(num_curves) * grid), grid_d(grid_q.size());
   for (int g = 0; g < grid; ++g) {
     const int k = std::min(g / substeps, steps - 2);
     const double local = static_cast<double>(g - k * substeps) / substeps;
     timed.grid_arc[g] = g == last ? x[steps - 1] : x[k] + local * (x[k + 1] - x[k]);
-    for (int j = 0; j < num_curves; ++j) {
-      const Hermite h = piece(curves[j], x, k);
-      grid_q[static_cast<size_t>(j) * grid + g] = g % substeps == 0 && g != last ? curves[j].q[static_cast<size_t>(k) * curves[j].stride] : h.value(local);
-      grid_d[static_cast<size_t>(j) * grid + g] = h.slope(local);
-    }
   }
   const std::vector<double>& gx = timed.grid_arc;
-  std::vector<Curve> on_grid = curves;
-  for (int j = 0; j < num_curves; ++j) {
-    on_grid[j].q = grid_q.data() + static_cast<size_t>(j) * grid;
-    on_grid[j].d = grid_d.data() + static_cast<size_t>(j) * grid;
-    on_grid[j].stride = 1;
-  }
+  const GridCurves on_grid(curves, x, substeps, steps);
+  GridPoint here(num_curves), ahead(num_curves), behind(num_curves);  // grid points k, k + 1, k - 1
+  std::vector<double> slopes_after(num_curves), slopes_before(num_curves);  // on [k, k+1], [k-1, k]
+  Bands bands(num_curves);
+  auto moving = [&](int k) { return on_grid.moving.data() + on_grid.moving_start[on_grid.interval(k)]; };
+  auto num_moving = [&](int k) {
+    const int p = on_grid.interval(k);
+    return on_grid.moving_start[p + 1] - on_grid.moving_start[p];
+  };
+  auto all_bands = [&](int k, const GridPoint& a, const GridPoint& b, const RateBound* rate) {
+    interval_bands(curves, moving(k), num_moving(k), a, b, gx[k + 1] - gx[k], rate, &bands);
+  };
 
-  // Per grid point: the largest x from the rate limits (and which curve), and the acceleration bands.
-  std::vector<double> x_max(grid, kInf);
-  std::vector<int> x_curve(grid, -1);
-  std::vector<Band> bands;
-  std::vector<int> band_start(grid + 1, 0);
-  bands.reserve(static_cast<size_t>(grid) * num_curves);
-  for (int k = 0; k < grid; ++k) {
-    for (int j = 0; j < num_curves; ++j) {
-      const Curve& curve = on_grid[j];
-      double slope_bound = 0.0;
-      if (k > 0) slope_bound = std::max(slope_bound, piece(curve, gx, k - 1).max_abs_slope());
-      if (k < last) slope_bound = std::max(slope_bound, piece(curve, gx, k).max_abs_slope());
-      if (slope_bound > 0.0) {
-        const double bound = (curve.rate / slope_bound) * (curve.rate / slope_bound);
-        if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
-      }
-      if (k == last) continue;
-      // The acceleration over the whole interval: q-ddot(t) = x_k F_x(t) + u_k F_u(t), a
-      // quadratic in the local t. Split in kAccelPieces parts, the three Bernstein coefficients
-      // of each part (each linear in x_k and u_k) bound it there (convex hull), so holding them
-      // within +-accel holds the limit everywhere on the interval.
-      const Hermite h = piece(curve, gx, k);
-      const double hk = gx[k + 1] - gx[k];
-      double fx[2 * kAccelPieces + 1], fu[2 * kAccelPieces + 1];
-      for (int e = 0; e <= 2 * kAccelPieces; ++e) {
-        const double t = static_cast<double>(e) / (2 * kAccelPieces);
-        fx[e] = h.curvature(t);
-        fu[e] = h.slope(t) + 2.0 * hk * t * h.curvature(t);
-      }
-      // |a u + b x| <= accel. For |a| below kTinySlope the band's c and m are huge and c - m x
-      // cancels catastrophically (a garbage bound on u): hold |b| x <= accel (1 - 1e-6) instead,
-      // the 1e-6 covering |a u|.
-      auto add = [&](double b, double a) {
-        if (std::abs(a) > kTinySlope) {
-          bands.push_back({curve.accel / std::abs(a), b * sign(a) / std::abs(a), j});
-        } else if (std::abs(b) > 0.0) {
-          const double bound = curve.accel * (1.0 - 1e-6) / std::abs(b);
-          if (bound < x_max[k]) { x_max[k] = bound; x_curve[k] = j; }
-        }
-      };
-      for (int e = 0; e <= 2 * kAccelPieces; e += 2) add(fx[e], fu[e]);  // the values at the part ends
-      for (int e = 1; e < 2 * kAccelPieces; e += 2)                         // the middle coefficients
-        add(2.0 * fx[e] - 0.5 * (fx[e - 1] + fx[e + 1]), 2.0 * fu[e] - 0.5 * (fu[e - 1] + fu[e + 1]));
-    }
-    band_start[k + 1] = static_cast<int>(bands.size());
-  }
-  for (int k = 0; k < last; ++k) band_limit(bands.data() + band_start[k], band_start[k + 1] - band_start[k], &x_max[k], &x_curve[k]);
-
-  // Backward pass: the largest controllable x at every grid point (end at rest).
-  std::vector<double> reach(grid);
+  // Backward pass: the largest controllable x at every grid point (end at rest), with the rate
+  // limits and the bands' feasible x bounding it (x_max at the plan's steps kept for the forward
+  // pass's active limit). The bands that can bind the forward pass are kept (lower_envelope).
+  std::vector<double> reach(grid), step_x_max(steps, kInf);
+  std::vector<int> step_x_curve(steps, -1);
+  std::vector<double> kept_c, kept_m;
+  std::vector<int> kept_start(grid, 0);  // interval k's kept bands end at kept_start[k] (stored from the end)
+  kept_c.reserve(4 * static_cast<size_t>(grid));
+  kept_m.reserve(kept_c.capacity());
   reach[last] = 0.0;
+  on_grid.at(last, ahead.q.data(), ahead.d.data());
+  on_grid.at(last - 1, here.q.data(), here.d.data());
+  max_slopes(here, ahead, gx[last] - gx[last - 1], on_grid.idle_on(on_grid.interval(last - 1)), slopes_after.data());
   for (int k = last - 1; k >= 0; --k) {
+    if (k > 0) {
+      on_grid.at(k - 1, behind.q.data(), behind.d.data());
+      max_slopes(behind, here, gx[k] - gx[k - 1], on_grid.idle_on(on_grid.interval(k - 1)), slopes_before.data());
+    }
+    double x_max = kInf;
+    int x_curve = -1;
+    const RateBound rate{k > 0 ? slopes_before.data() : nullptr, slopes_after.data(), &x_max, &x_curve};
+    all_bands(k, here, ahead, &rate);
+    band_limit(bands, &x_max, &x_curve);
+    if (k % substeps == 0) { step_x_max[k / substeps] = x_max; step_x_curve[k / substeps] = x_curve; }
+
     const double delta2 = 2.0 * (gx[k + 1] - gx[k]);
     // Landing at rest one point before the end would stall (x = 0 at both ends of the last
     // interval): keep a quarter of the reachable speed there.
     const double floor = k + 2 == last ? 0.25 * reach[k + 1] : 0.0;
-    double best = x_max[k];
-    for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
+    double best = x_max;
+    for (int j = 0; j < bands.count; ++j) {
       // Some u in the band must land in [floor, reach[k+1]]: x + 2 delta (-c - m x) <= reach[k+1]
       // (the slowest admissible u) and x + 2 delta (c - m x) >= floor (the fastest).
-      const double coefficient = 1.0 - delta2 * bands[j].m;
-      if (coefficient > 0.0) best = std::min(best, (reach[k + 1] + delta2 * bands[j].c) / coefficient);
-      if (coefficient < 0.0) best = std::min(best, (delta2 * bands[j].c - floor) / -coefficient);
+      const double coefficient = 1.0 - delta2 * bands.m[j];
+      if (coefficient > 0.0) best = lower_quotient(best, reach[k + 1] + delta2 * bands.c[j], coefficient);
+      if (coefficient < 0.0) best = lower_quotient(best, delta2 * bands.c[j] - floor, -coefficient);
     }
     reach[k] = std::max(0.0, best);
+    lower_envelope(bands, reach[k] * kEnvelopeSlack, &kept_c, &kept_m);
+    kept_start[k] = static_cast<int>(kept_c.size());
+    std::swap(ahead, here);
+    std::swap(here, behind);
+    std::swap(slopes_after, slopes_before);
   }
 
   // Forward pass: the largest admissible acceleration from rest.
   timed.grid_time.assign(grid, 0.0);
   timed.grid_speed.assign(grid, 0.0);
   timed.grid_accel.assign(last, 0.0);
-  std::vector<ActiveLimit> active(grid, ActiveLimit::None);
-  std::vector<int> active_module(grid, -1);
+  timed.active.assign(steps, ActiveLimit::None);
+  timed.active_module.assign(steps, -1);
   double xk = 0.0;
   for (int k = 0; k < last; ++k) {
     const double delta2 = 2.0 * (gx[k + 1] - gx[k]);
     double upper = kInf;
-    int upper_curve = -1;
-    for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
-      const double value = bands[j].c - bands[j].m * xk;
-      if (value < upper) { upper = value; upper_curve = bands[j].curve; }
+    int upper_band = -1;
+    const bool at_step = k % substeps == 0, all = at_step || !(xk <= reach[k] * kEnvelopeSlack);
+    if (!all) {  // the kept bands give the same smallest value
+      const int end = kept_start[k], begin = k + 1 < last ? kept_start[k + 1] : 0;
+      for (int j = begin; j < end; ++j) upper = std::min(upper, kept_c[j] - kept_m[j] * xk);
+    } else {  // all bands (at a step, to name the active limit)
+      on_grid.at(k, here.q.data(), here.d.data());
+      on_grid.at(k + 1, ahead.q.data(), ahead.d.data());
+      all_bands(k, here, ahead, nullptr);
+      for (int j = 0; j < bands.count; ++j) {
+        const double value = bands.c[j] - bands.m[j] * xk;
+        if (value < upper) { upper = value; upper_band = j; }
+      }
     }
     const double braking = (reach[k + 1] - xk) / delta2;
     double u = std::min(upper, braking);
     if (!std::isfinite(u)) u = 0.0;
-    int curve = -1;
-    bool rate = false;
-    if (xk >= x_max[k] * (1.0 - 1e-9) && x_curve[k] >= 0) {
-      curve = x_curve[k];
-      rate = true;
-    } else if (upper <= braking) {
-      curve = upper_curve;
-    } else {  // braking for a later limit: the deceleration band that is tight
-      double lower = -kInf;
-      for (int j = band_start[k]; j < band_start[k + 1]; ++j) {
-        const double value = -bands[j].c - bands[j].m * xk;
-        if (value > lower) { lower = value; curve = bands[j].curve; }
+    if (at_step) {  // a plan step: which limit bounds the motion leaving it
+      const int step = k / substeps;
+      int curve = -1;
+      bool rate = false;
+      if (xk >= step_x_max[step] * (1.0 - 1e-9) && step_x_curve[step] >= 0) {
+        curve = step_x_curve[step];
+        rate = true;
+      } else if (upper <= braking) {
+        curve = upper_band < 0 ? -1 : bands.curve[upper_band];
+      } else {  // braking for a later limit: the deceleration band that is tight
+        double lower = -kInf;
+        for (int j = 0; j < bands.count; ++j) {
+          const double value = -bands.c[j] - bands.m[j] * xk;
+          if (value > lower) { lower = value; curve = bands.curve[j]; }
+        }
       }
-    }
-    if (curve >= 0) {
-      active[k] = rate ? curves[curve].rate_limit : curves[curve].accel_limit;
-      active_module[k] = curves[curve].module;
+      if (curve >= 0) {
+        timed.active[step] = rate ? curves[curve].rate_limit : curves[curve].accel_limit;
+        timed.active_module[step] = curves[curve].module;
+      }
     }
     const double next = std::max(0.0, xk + delta2 * u);  // >= 0 up to rounding (backward pass)
     u = (next - xk) / delta2;
@@ -338,14 +545,9 @@ Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits&
   // The plan's steps: every substeps-th grid point.
   timed.time.resize(steps);
   timed.speed.resize(steps);
-  timed.active.resize(steps);
-  timed.active_module.resize(steps);
   for (int k = 0; k < steps; ++k) {
-    const int g = k * substeps;
-    timed.time[k] = timed.grid_time[g];
-    timed.speed[k] = timed.grid_speed[g];
-    timed.active[k] = active[g];
-    timed.active_module[k] = active_module[g];
+    timed.time[k] = timed.grid_time[static_cast<size_t>(k) * substeps];
+    timed.speed[k] = timed.grid_speed[static_cast<size_t>(k) * substeps];
   }
   *out = std::move(timed);
   return Outcome::success();

@@ -2,7 +2,7 @@
 // timing.hpp). Angles in radians, lengths in the plan's unit.
 #include <pybind11/stl.h>
 
-#include "common.hpp"
+#include "timed_motion_caster.hpp"
 #include "snakeplan/joint_trajectory.hpp"
 #include "snakeplan/timing.hpp"
 
@@ -73,7 +73,17 @@ void bind_motion(py::module_& m) {
       .def_readwrite("roll_rate", &MotionLimits::roll_rate)
       .def_readwrite("roll_accel", &MotionLimits::roll_accel);
 
-  py::class_<TimedMotion>(m, "TimedMotion", "Continuous commands and their time-optimal timing.")
+  py::class_<TimedMotion> timed_motion_class(m, "TimedMotion", "Continuous commands and their time-optimal timing.");
+  // A TimedMotion comes from timed_motion() or a copy of one, never empty: TimedMotion.__new__
+  // alone (or copy.copy without __copy__) would hand the tracker an unconstructed object.
+  timed_motion_class.attr("__new__") = py::staticmethod(py::cpp_function(
+      [](const py::args&, const py::kwargs&) -> py::object {
+        throw py::type_error("TimedMotion cannot be created empty: get one from timed_motion() (or copy one)");
+      },
+      py::name("__new__")));
+  timed_motion_class
+      .def("__copy__", [](const TimedMotion& t) { return t; })
+      .def("__deepcopy__", [](const TimedMotion& t, const py::dict&) { return t; }, py::arg("memo"))
       .def_property_readonly("num_steps", &TimedMotion::num_steps)
       .def_property_readonly("num_links", &TimedMotion::num_links)
       .def_property_readonly("total_time", &TimedMotion::total_time)

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "common.hpp"
+#include "timed_motion_caster.hpp"
 #include "snakeplan/timed_tracker.hpp"
 #include "snakeplan/tracker.hpp"
 

@@ -12,8 +12,7 @@ Outcome TimedTracker::load(const TimedMotion& timed, double period) {
   loaded_ = false;
   if (!std::isfinite(period) || period <= 0.0)
     return Outcome::error(Status::ErrorInvalidParameter, "tracker period must be finite and > 0 (got " + str(period) + ")");
-  if (timed.num_steps() < 2 || timed.grid_time.size() < 2)
-    return Outcome::error(Status::ErrorNotInitialized, "the timed plan is empty (time it with time_optimal_timing)");
+  if (Outcome ok = validate(timed); !ok.ok()) return ok;
   timed_ = timed;
   first_.assign(timed.num_links(), 0.0);
   second_.assign(timed.num_links(), 0.0);

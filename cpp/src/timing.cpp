@@ -365,6 +365,37 @@ Outcome validate(const MotionLimits& limits) {
   return Outcome::success();
 }
 
+Outcome validate(const TimedMotion& timed) {
+  using detail::str;
+  const JointTrajectory& c = timed.commands;
+  if (c.num_steps < 2 || timed.grid_time.size() < 2)
+    return Outcome::error(Status::ErrorNotInitialized, "the timed plan is empty (time it with time_optimal_timing)");
+  if (c.num_links < 1)
+    return Outcome::error(Status::ErrorDimensionMismatch, "timed plan: num_links must be >= 1 (got " + str(c.num_links) + ")");
+  if (timed.substeps < 1 || timed.substeps > 256)
+    return Outcome::error(Status::ErrorInvalidParameter, "timed plan: substeps must be in [1, 256] (got " + str(timed.substeps) + ")");
+  const size_t steps = static_cast<size_t>(c.num_steps), values = steps * static_cast<size_t>(c.num_links);
+  const size_t grid = (steps - 1) * static_cast<size_t>(timed.substeps) + 1;
+  const std::pair<const char*, std::pair<size_t, size_t>> sizes[] = {
+      {"commands.arc", {c.arc.size(), steps}},         {"commands.base_s", {c.base_s.size(), steps}},
+      {"commands.first", {c.first.size(), values}},    {"commands.second", {c.second.size(), values}},
+      {"base_slope", {timed.base_slope.size(), steps}}, {"first_slope", {timed.first_slope.size(), values}},
+      {"second_slope", {timed.second_slope.size(), values}}, {"time", {timed.time.size(), steps}},
+      {"speed", {timed.speed.size(), steps}},           {"grid_arc", {timed.grid_arc.size(), grid}},
+      {"grid_time", {timed.grid_time.size(), grid}},    {"grid_speed", {timed.grid_speed.size(), grid}},
+      {"grid_accel", {timed.grid_accel.size(), grid - 1}}};
+  for (const auto& [name, size] : sizes)
+    if (size.first != size.second)
+      return Outcome::error(Status::ErrorDimensionMismatch, std::string("timed plan: ") + name + " holds " +
+                                                                str(size.first) + " values, expected " +
+                                                                str(size.second));
+  for (size_t g = 0; g < grid; ++g)
+    if (!std::isfinite(timed.grid_time[g]) || (g > 0 && timed.grid_time[g] < timed.grid_time[g - 1]))
+      return Outcome::error(Status::ErrorInvalidParameter, "timed plan: grid_time must be finite and non-decreasing (grid point " +
+                                                               str(g) + ")");
+  return Outcome::success();
+}
+
 Outcome time_optimal_timing(const JointTrajectory& commands, const MotionLimits& limits, TimedMotion* out,
                             int substeps) {
   using detail::str;

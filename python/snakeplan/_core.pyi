@@ -1133,6 +1133,13 @@ class TimedMotion:
     """
     Continuous commands and their time-optimal timing.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> TimedMotion:
+        ...
+    def __deepcopy__(self, memo: dict) -> TimedMotion:
+        ...
     def sample(self, times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> dict:
         """
         The commands at the given times: dict of arrays time, arc, speed, base_s, base_rate, first, second, first_rate, second_rate.

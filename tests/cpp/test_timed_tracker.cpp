@@ -103,3 +103,23 @@ TEST(TimedTracker, RejectsBadSetupAndUseBeforeLoad) {
   test_support::expect_error(tracker.load(TimedMotion{}, 0.01), Status::ErrorNotInitialized, "empty");
   EXPECT_FALSE(tracker.loaded());
 }
+
+TEST(TimedTracker, RejectsATimedMotionWhoseArraysDoNotMatchNamingTheField) {
+  const Timed plan = paper_like(BendSign::Positive);
+  TimedTracker tracker;
+  ASSERT_TRUE(validate(plan.timed).ok());
+  auto broken = [&](auto&& change) {
+    TimedMotion timed = plan.timed;
+    change(timed);
+    return tracker.load(timed, 0.01);
+  };
+  test_support::expect_error(broken([](TimedMotion& t) { t.grid_time.pop_back(); }), Status::ErrorDimensionMismatch, "grid_time");
+  test_support::expect_error(broken([](TimedMotion& t) { t.first_slope.resize(3); }), Status::ErrorDimensionMismatch, "first_slope");
+  test_support::expect_error(broken([](TimedMotion& t) { t.commands.second.clear(); }), Status::ErrorDimensionMismatch, "commands.second");
+  test_support::expect_error(broken([](TimedMotion& t) { t.substeps = 7; }), Status::ErrorDimensionMismatch, "grid_arc");
+  test_support::expect_error(broken([](TimedMotion& t) { t.substeps = 0; }), Status::ErrorInvalidParameter, "substeps");
+  test_support::expect_error(broken([](TimedMotion& t) { t.grid_time[5] = -1.0; }), Status::ErrorInvalidParameter, "grid_time");
+  test_support::expect_error(broken([](TimedMotion& t) { t.commands.num_links = 0; }), Status::ErrorDimensionMismatch, "num_links");
+  EXPECT_FALSE(tracker.loaded());
+  EXPECT_TRUE(tracker.load(plan.timed, 0.01).ok());
+}

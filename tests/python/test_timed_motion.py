@@ -100,6 +100,32 @@ def test_tracker_at_10_ms_reproduces_the_exported_samples(paper_plan):
         timing.TimedTracker(timed, 0.0)
 
 
+def test_a_timed_motion_is_never_empty_and_copies_are_whole(paper_plan):
+    """Issue 11: a TimedMotion from __new__ alone made the tracker raise bad_array_new_length
+    (pybind11 allocates its C++ storage unconstructed). Every way to a bare instance is refused
+    with a SnakeplanError (a ValueError) or a TypeError naming the problem; copies are real."""
+    import copy
+
+    from snakeplan import _core
+    for make in (lambda: _core.TimedMotion(), lambda: _core.TimedMotion.__new__(_core.TimedMotion)):
+        with pytest.raises(TypeError, match="cannot be created empty"):
+            make()
+    bare = _core.TimedMotion.__mro__[1].__new__(_core.TimedMotion)  # pybind11_object.__new__: no way to refuse it
+    for use in (lambda: timing.TimedTracker(bare, 0.01), lambda: bare.num_steps, lambda: bare.time,
+                lambda: bare.sample(np.zeros(1)), lambda: timing.timing_metrics(bare)):
+        with pytest.raises(_core.SnakeplanError, match="TimedMotion is empty") as raised:
+            use()
+        assert isinstance(raised.value, ValueError)
+    timed = timing.timed_motion(paper_plan)
+    for twin in (copy.copy(timed), copy.deepcopy(timed)):
+        assert twin is not timed and twin.total_time == timed.total_time
+        np.testing.assert_array_equal(twin.grid_time, timed.grid_time)
+        tracker = timing.TimedTracker(twin, 0.05)
+        while tracker.update() == "ok":
+            pass
+        assert tracker.time == timed.total_time
+
+
 def test_forward_kinematics_of_the_commands_gives_the_plan_joints_at_every_step(paper_plan):
     timed = timing.timed_motion(paper_plan)
     traj = export.trajectory_at(paper_plan, timed, timed.time, 0.01)

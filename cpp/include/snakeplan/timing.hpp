@@ -80,6 +80,12 @@ struct TimedMotion {
   double total_time() const { return time.empty() ? 0.0 : time.back(); }
 };
 
+/// A timed motion that sample_timed_motion and the tracker can follow: at least 2 steps, every
+/// array the size num_steps, num_links and substeps make it, and a finite, non-decreasing grid
+/// clock. ErrorNotInitialized for an empty one (never timed), else ErrorDimensionMismatch or
+/// ErrorInvalidParameter naming the field.
+Outcome validate(const TimedMotion& timed);
+
 /// The time-optimal timing of `commands` under `limits` on a grid of `substeps` points per plan
 /// interval (1-256). Finer grids lose less to the between-points bounds; the totals fall towards
 /// the continuous optimum from above (toppra's collocation, which breaks limits between grid

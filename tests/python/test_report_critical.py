@@ -18,7 +18,7 @@ from snakeplan.report.bending_figure import make_bending_figure
 from snakeplan.report.builder import ANIMATION, REPORT_NAME, ReportOptions
 from snakeplan.report.constraint_margins import MarginPolicy, constraint_rows
 from snakeplan.report.critical_instants import arm_at, critical_instants
-from snakeplan.report.interactive_scene import SceneOptions, scene_figure_dict
+from snakeplan.report.interactive_scene import SceneOptions, frame_times, scene_figure_dict
 from snakeplan.report.metric_labels import LABELS
 from snakeplan.report.scene_figure import make_scene_figure
 from snakeplan.verify import link_clearances
@@ -148,8 +148,22 @@ def test_interactive_view_data_frames_slider_and_hover(dense_plan):
     assert next(t for t in figure["data"] if t["name"] == "initial path")["line"]["dash"] == "dash"
     frames, steps = figure["frames"], figure["layout"]["sliders"][0]["steps"]
     assert len(frames) == len(steps) <= 20 + 3 and [s["args"][0][0] for s in steps] == [f["name"] for f in frames]
-    assert figure["layout"]["updatemenus"][0]["buttons"][0]["args"][0] is None  # play: every frame
     times = [float(f["name"]) for f in frames]
+    # the play buttons: every frame from the first, each shown until the next frame's time, so
+    # 1x takes the motion time (the critical instants make the frames unevenly spaced)
+    clock = frame_times(view, critical_instants(view), 20)
+    assert len(clock) == len(frames) and np.allclose(clock, times, atol=0.005)
+    gaps = np.diff(clock)
+    assert gaps.max() > 1.5 * gaps.min()  # uneven: one fixed duration could not play it at 1x
+    buttons = figure["layout"]["updatemenus"][0]["buttons"]
+    assert [b["label"] for b in buttons] == ["▶ play 1×", "▶ play 10×", "❚❚ pause"]
+    for button, speed in zip(buttons, (1.0, 10.0)):
+        name, options = button["args"]
+        assert name is None and "fromcurrent" not in options  # per-frame options follow the played list
+        durations = np.array([f["duration"] for f in options["frame"]])
+        assert len(durations) == len(frames) and durations[-1] == 0.0
+        np.testing.assert_allclose(durations[:-1], 1000.0 * gaps / speed, atol=1e-3)
+        assert durations.sum() == pytest.approx(1000.0 * m["motion_time_s"] / speed, abs=0.01 * len(frames))
     assert round(m["max_theta_time_s"], 2) in times and round(m["clearance_time_s"], 2) in times
     at_bend = frames[times.index(round(m["max_theta_time_s"], 2))]["data"][0]
     joints = arm_at(view, m["max_theta_time_s"])

@@ -1,7 +1,8 @@
 """The interactive 3D view of report.html (plotly): the tank, the entrance hole, the obstacles
 and their envelopes, the guide path (and the initial one), the targets numbered in visiting
-order with their approach arrows, and the arm with a time slider and a play button. Hovering a joint shows its index, its bending angle θ and the
-clearance of the link that starts there.
+order with their approach arrows, and the arm with a time slider and play buttons (1x: each
+frame shown until the next frame's time, so playing takes the motion time; and 10x). Hovering
+a joint shows its index, its bending angle θ and the clearance of the link that starts there.
 
 The page stays offline: plotly.js is embedded gzip-compressed (base64) and unpacked by the
 browser's DecompressionStream, so the page needs no network and carries 2.0 MB instead of the
@@ -158,13 +159,31 @@ def approach_traces(found: Sequence[ApproachArrow]) -> list[dict]:
     return [line, cone]
 
 
+PLAY_SPEEDS: tuple[float, ...] = (1.0, 10.0)  # the play buttons: 1x is the motion's own time
+
+
 def frame_times(view: PlanView, instants: Sequence[CriticalInstant], max_frames: int) -> np.ndarray:
-    """Evenly spread times on the plan's clock (at most ``max_frames``, 0 and the end included:
-    the play button's fixed frame duration then plays the timed motion at a constant speed-up)
+    """Evenly spread times on the plan's clock (at most ``max_frames``, 0 and the end included)
     and the critical instants, sorted."""
     even = np.linspace(0.0, view.motion_time_s, min(max_frames, view.num_steps))
     times = np.concatenate([even, [i.time_s for i in instants]])
     return np.unique(np.round(times, 9))
+
+
+def frame_durations_ms(times: np.ndarray, speed: float = 1.0) -> list[float]:
+    """How long the player shows each frame (ms) at ``speed``: until the next frame's time on
+    the plan's clock (the critical instants make the spacing uneven), 0 for the last; they add
+    up to the motion time / speed."""
+    gaps = np.diff(np.asarray(times, dtype=float)) * 1000.0 / speed
+    return [round(float(g), 3) for g in gaps] + [0.0]
+
+
+def _play_button(times: np.ndarray, speed: float) -> dict:
+    """Plays every frame from the first, each for its own duration (plotly's per-frame options
+    follow the played list, so the button cannot resume mid-way: 'fromcurrent' would shift them)."""
+    frames = [{"duration": d, "redraw": True} for d in frame_durations_ms(times, speed)]
+    return {"label": f"▶ play {speed:g}×", "method": "animate",
+            "args": [None, {"frame": frames, "transition": {"duration": 0}, "mode": "immediate"}]}
 
 
 def _arm_states(view: PlanView, joints: np.ndarray, raw_obstacles: Sequence[Mapping[str, Any]]) -> list[dict]:
@@ -225,12 +244,10 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
     layout.update({
         "updatemenus": [{"type": "buttons", "showactive": False, "direction": "left", "x": 0.0, "y": 0.0,
                          "xanchor": "left", "yanchor": "top", "pad": {"t": 40, "r": 10}, "buttons": [
-                             {"label": "▶ play", "method": "animate",
-                              "args": [None, {"frame": {"duration": 80, "redraw": True}, "fromcurrent": True,
-                                              "transition": {"duration": 0}}]},
+                             *[_play_button(times, speed) for speed in PLAY_SPEEDS],
                              {"label": "❚❚ pause", "method": "animate",
                               "args": [[None], {"mode": "immediate", "frame": {"duration": 0, "redraw": False}}]}]}],
-        "sliders": [{"active": start, "x": 0.16, "len": 0.84, "y": 0.0, "yanchor": "top", "pad": {"t": 30},
+        "sliders": [{"active": start, "x": 0.24, "len": 0.76, "y": 0.0, "yanchor": "top", "pad": {"t": 30},
                      "currentvalue": {"prefix": "t = ", "visible": True}, "steps": steps}],
     })
     return {"data": traces, "layout": layout, "frames": frames}

@@ -2,6 +2,7 @@
 // sampling, field-named errors for bad limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -36,6 +37,14 @@ double wavy(double sigma, int i, bool first) {
   // A roll that turns half a turn quickly near sigma = 30, and smooth bends.
   if (first) return (i + 1) * 0.3 * std::sin(0.05 * sigma) + (i == 1 ? kPi / (1 + std::exp(-(sigma - 30) * 2)) : 0.0);
   return 0.4 * std::sin(0.08 * sigma + i);
+}
+
+// Module i holds still (roll 0.7 i, bend 0) until sigma = 12 i, then rolls and bends fast enough
+// for the rate and acceleration limits to bind: idle curves next to moving ones.
+double entering(double sigma, int i, bool first) {
+  const double moving = std::max(0.0, sigma - 12.0 * i);
+  if (first) return 0.7 * i + (moving > 0.0 ? 2.0 * std::sin(0.3 * moving) : 0.0);
+  return moving > 0.0 ? 0.8 * (1.0 - std::cos(0.3 * moving)) : 0.0;
 }
 
 }  // namespace
@@ -137,4 +146,31 @@ TEST(Timing, RejectsBadLimitsByName) {
   JointTrajectory flat = t;
   flat.arc[3] = flat.arc[2];
   expect_error(time_optimal_timing(flat, MotionLimits{}, &timed), Status::ErrorDegeneratePath, "does not increase");
+}
+
+// The passes compute the constraints on the fly, skip idle curves and keep only the bands that
+// can bind the forward pass; the times are those of the earlier implementation that stored every
+// grid point's constraints (printed by it with %.17g, bit-identical when this was written).
+TEST(Timing, TotalsAndClockMatchThePinnedMaterialisedImplementation) {
+  struct Pinned {
+    ModuleModel model;
+    int substeps;
+    double total, clock_sum;
+  };
+  const Pinned pinned[] = {{ModuleModel::RollBend, 128, 44.036643774328923, 166680.4173870126},
+                           {ModuleModel::RollBend, 16, 44.259031919646922, 20977.209034043593},
+                           {ModuleModel::RollBend, 1, 47.663153521915667, 1452.5299528015953},
+                           {ModuleModel::PitchYaw, 128, 88.832277925933482, 323756.14230362867},
+                           {ModuleModel::PitchYaw, 16, 89.636562064195402, 40935.725302031809},
+                           {ModuleModel::PitchYaw, 1, 101.34387913218714, 3002.0433342708434}};
+  for (const Pinned& p : pinned) {
+    JointTrajectory c = commands(61, 4, 60.0, entering);
+    c.model = p.model;
+    TimedMotion timed;
+    ASSERT_TRUE(time_optimal_timing(c, MotionLimits{}, &timed, p.substeps).ok());
+    double clock_sum = 0.0;
+    for (double t : timed.grid_time) clock_sum += t;
+    EXPECT_NEAR(timed.total_time(), p.total, 1e-12 * p.total) << p.substeps;
+    EXPECT_NEAR(clock_sum, p.clock_sum, 1e-12 * p.clock_sum) << p.substeps;
+  }
 }

@@ -12,6 +12,7 @@ from typing import Sequence
 import numpy as np
 
 from snakeplan import timing
+from snakeplan._core import SnakeplanError
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_view import Plan
 
@@ -58,7 +59,9 @@ def passed(self) -> bool:
 def rate_ratio(values: np.ndarray, time: np.ndarray, limit: float, slack: float = 1e-9) -> tuple[float, int]:
     """Largest |Δq| / (limit Δt + slack) over consecutive samples, and where."""
     values = np.asarray(values, dtype=float).reshape(len(time), -1)
-    ratio = np.abs(np.diff(values, axis=0)).max(axis=1) / (limit * np.diff(time) + slack)
+    with np.errstate(over="ignore"):  # a limit too large to multiply (1e308) bounds nothing: ratio 0
+        allowance = limit * np.diff(time) + slack
+    ratio = np.abs(np.diff(values, axis=0)).max(axis=1) / allowance
     k = int(np.argmax(ratio))
     return float(ratio[k]), k
 
@@ -67,9 +70,10 @@ def accel_ratio(values: np.ndarray, time: np.ndarray, limit: float) -> tuple[flo
     """Largest |second difference| / limit over consecutive triples, and where."""
     values = np.asarray(values, dtype=float).reshape(len(time), -1)
     dt = np.diff(time)
-    velocity = np.diff(values, axis=0) / dt[:, None]
-    accel = np.diff(velocity, axis=0) / (0.5 * (dt[:-1] + dt[1:]))[:, None]
-    ratio = np.abs(accel).max(axis=1) / limit
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # repeated step times (which fail the
+        velocity = np.diff(values, axis=0) / dt[:, None]                 # "step times" check) or a subnormal
+        accel = np.diff(velocity, axis=0) / (0.5 * (dt[:-1] + dt[1:]))[:, None]  # limit: inf or NaN ratios,
+        ratio = np.abs(accel).max(axis=1) / limit                        # which fail this check too
     k = int(np.argmax(ratio)) + 1
     return float(ratio[k - 1]), k
 
@@ -158,8 +162,11 @@ def fine_period_checks(plan: Plan, period: float = FINE_PERIOD) -> list[tuple[st
     module = table["module"]
     limits = MotionLimits.from_dict(table["limits"])
     substeps = table.get("substeps")
-    timed = timing.timed_motion(plan, limits=limits, module=module, bend_sign=table["bend_sign"],
-                                substeps=int(substeps) if substeps else timing.TIMING_SUBSTEPS)
+    try:
+        timed = timing.timed_motion(plan, limits=limits, module=module, bend_sign=table["bend_sign"],
+                                    substeps=int(substeps) if substeps else timing.TIMING_SUBSTEPS)
+    except SnakeplanError as problem:  # e.g. a subnormal limit: no admissible speed, so no such timing
+        return [("fine-period limits", False, f"the engine cannot time this plan under its limits: {problem}")]
     checks: list[tuple[str, bool, str]] = []
     stored = np.asarray(table["time_s"], dtype=float)
     if substeps and len(stored) == timed.num_steps:

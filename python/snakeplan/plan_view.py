@@ -63,7 +63,10 @@ def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:
     if rotation.shape != (3, 3):
         raise ValueError(f"plan: field '{name}.rotation' must be 3 x 3, got shape {rotation.shape}")
     vertices = _array(_get(raw, "vertices", np.zeros((0, 3))), f"{name}.vertices")
-    triangles = np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
+    try:
+        triangles = np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
+    except (TypeError, ValueError, OverflowError):  # 1e308 or 2**70 as an index: no index at all
+        raise ValueError(f"plan: field '{name}.triangles' must be an array of vertex indices") from None
     if kind == "mesh":
         vertices = vertices.reshape(-1, 3)
         triangles = triangles.reshape(-1, 3)

@@ -80,7 +80,8 @@ def joint_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> tuple[np
     joints = np.asarray(joints, dtype=float)
     poses, n = joints.shape[0], joints.shape[1] - 1
     directions = np.diff(joints, axis=1)
-    directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length link has no direction: NaN
+        directions /= np.linalg.norm(directions, axis=-1, keepdims=True)  # angles, which fail every check
     frame = np.broadcast_to(rail_frame(np.asarray(rail_direction, float)), (poses, 3, 3)).copy()
     theta = np.empty((poses, n))
     roll = np.empty((poses, n))

@@ -1,7 +1,8 @@
 """Issue 13 fuzz: >= 10,000 seeded random mutations of valid scenario files and plan.json files
 thrown at the scenario reader, the plan reader and the verifier. None may crash (anything but
 the documented ScenarioError / PlanFileError / ValueError refusals), hang (a per-case alarm), or
-verify a plan whose fields are not finite and in range.
+verify a plan whose fields are not finite and in range. Every case runs with warnings turned into
+errors: an API caller never sees a RuntimeWarning (overflow, 0/0) from a hostile input.
 
 SNAKEPLAN_FUZZ_CASES scales the count (default 4000 scenarios + 6000 plans, 40-70 s on a shared 2-core machine)."""
 from __future__ import annotations
@@ -14,6 +15,7 @@ import os
 import random
 import re
 import signal
+import warnings
 from contextlib import contextmanager
 
 import numpy as np
@@ -35,14 +37,17 @@ HOSTILE_JSON = [float("nan"), float("inf"), float("-inf"), 1e308, -1e308, -1, 0,
 
 
 @contextmanager
-def time_limit(seconds: int, what: str):
+def one_case(seconds: int, what: str):
+    """A fuzz case: at most ``seconds`` (SIGALRM), and any warning raised as an error."""
     def alarm(signum, frame):
         raise TimeoutError(f"{what} took longer than {seconds} s")
 
     previous = signal.signal(signal.SIGALRM, alarm)
     signal.alarm(seconds)
     try:
-        yield
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a numeric warning is a crash here (issue 13, case 13)
+            yield
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
@@ -113,7 +118,7 @@ def test_scenario_reader_survives_random_mutations():
     for case in range(SCENARIO_CASES):
         text = mutate_toml(rng.choice(texts), rng)
         try:
-            with time_limit(SECONDS_PER_CASE, f"scenario case {case}"):
+            with one_case(SECONDS_PER_CASE, f"scenario case {case}"):
                 scenario = parse_scenario(text, "fuzz.toml")
         except ScenarioError as error:
             assert "fuzz.toml" in str(error) and "\n" not in str(error).strip().splitlines()[0], (case, error)
@@ -202,7 +207,7 @@ def test_plan_reader_and_verifier_survive_random_mutations(small_plan_text, tmp_
         text = mutate_plan(small_plan_text, paths, rng)
         file.write_text(text)
         try:
-            with time_limit(SECONDS_PER_CASE, f"plan case {case}"):
+            with one_case(SECONDS_PER_CASE, f"plan case {case}"):
                 report = verify_plan(read_plan(file))
         except (PlanFileError, ValueError) as error:
             assert "Traceback" not in str(error)

@@ -2,6 +2,7 @@
 more than fits, is refused (exit 2, the field or option named, no traceback), never passed."""
 import copy
 import json
+import warnings
 
 import numpy as np
 import pytest
@@ -9,6 +10,7 @@ from click.testing import CliRunner
 
 from frontend_helpers import hand_plan
 from snakeplan import cli
+from snakeplan._core import SnakeplanError
 from snakeplan.plan_io import dumps_plan
 from snakeplan.plan_values import PlanValueError
 from snakeplan.sizes import SizeError
@@ -67,8 +69,64 @@ HOSTILE = [
 def test_api_refuses_a_plan_that_is_not_well_formed(good_plan, edit, field):
     plan = copy.deepcopy(good_plan)
     edit(plan)
-    with pytest.raises(PlanValueError, match=f"not a well-formed plan: {field.replace('[', '.').replace(']', '.')}"):
-        verify_plan(plan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # refused before any arithmetic on the bad value
+        with pytest.raises(PlanValueError, match=f"not a well-formed plan: {field.replace('[', '.').replace(']', '.')}"):
+            verify_plan(plan)
+
+
+def _repeat_step_time(plan):
+    plan["timing"]["time_s"][5] = plan["timing"]["time_s"][4]
+
+
+def _mesh_triangle(index):
+    def edit(plan):
+        plan["obstacles"][2] = {"id": plan["obstacles"][2]["id"], "type": "mesh", "center": [0.0, 0.0, 0.0],
+                                "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, index]]}
+    return edit
+
+
+# Well-formed but extreme plans that once gave RuntimeWarnings (overflow, 0/0) to API callers:
+# (edit, "fails" = verify must report a failed check, None = either outcome; export must not warn)
+EXTREME = [
+    (_set(["timing", "limits", "roll_rate_deg"], 1e308), None),       # limit x dt overflows: bounds nothing
+    (_set(["timing", "limits", "feed_speed"], 1e308), "fails"),       # ... and the re-timing differs
+    (_set(["timing", "limits", "bend_accel_deg"], 1e-320), "fails"),  # |accel| / subnormal overflows
+    (_repeat_step_time, "fails"),                                     # dt = 0 between two steps
+    (_set(["path", "points", 9, 1], 1e9), "fails"),                   # a far point: zero-length directions
+    (lambda plan: plan["motion"]["joints"][3].__setitem__(2, list(plan["motion"]["joints"][3][1])), "fails"),
+]
+
+
+@pytest.mark.parametrize("edit, expected", EXTREME)
+def test_api_extreme_values_verify_and_export_without_warnings(good_plan, edit, expected):
+    from snakeplan.export import trajectory
+
+    plan = copy.deepcopy(good_plan)
+    edit(plan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        report = verify_plan(plan)
+        if expected == "fails":
+            assert not report.passed, [c.name for c in report.checks]
+        try:
+            trajectory(plan, 0.05)
+        except (ValueError, SnakeplanError):
+            pass  # a refusal (the engine's "timing stalls" included) is fine; a warning or any other exception is not
+
+
+@pytest.mark.parametrize("index", [1e308, -1e308, 2 ** 70, float("nan")])
+def test_api_a_mesh_index_too_large_for_an_integer_is_refused_by_verify_and_export(good_plan, index):
+    from snakeplan.export import trajectory
+
+    plan = copy.deepcopy(good_plan)
+    _mesh_triangle(index)(plan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(PlanValueError, match=r"obstacles\.2\.triangles|obstacles\[2\]\.triangles"):
+            verify_plan(plan)
+        with pytest.raises(ValueError, match="triangles"):
+            trajectory(plan, 0.05)
 
 
 @pytest.mark.parametrize("edit, field", HOSTILE)

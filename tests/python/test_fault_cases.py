@@ -74,6 +74,70 @@ def small_disk(tmp_path):
     subprocess.run(["umount", "-l", str(mount)], check=False)
 
 
+# --- case 4: --out at a mount point, under a read-only parent (the API's writers) ----------
+
+@pytest.fixture
+def mounted_out(tmp_path):
+    """(out, parent): out a tmpfs mount point, its parent a read-only tmpfs. A staging folder or a
+    temporary file made beside out (in the parent) fails with EROFS, and a rename from the parent's
+    file system into out with EXDEV: only staging inside out itself works."""
+    parent = tmpfs(tmp_path / "parent", "8m")
+    out = parent / "out"
+    try:
+        out.mkdir()
+        subprocess.run(["mount", "-t", "tmpfs", "-o", "size=32m", "tmpfs", str(out)], check=True)
+        (out / "plan.json").write_text("old")  # a previous run's output, replaced whole
+        (out / "report.html").write_text("old")
+        subprocess.run(["mount", "-o", "remount,ro", str(parent)], check=True)
+        yield out, parent
+    finally:
+        subprocess.run(["umount", "-l", str(out)], check=False)
+        subprocess.run(["umount", "-l", str(parent)], check=False)
+
+
+def test_api_plan_pipeline_writes_into_a_mount_point_under_a_read_only_parent(mounted_out):
+    from snakeplan.pipeline import plan_verify_write
+    from snakeplan.planning import plan as run_plan
+
+    out, parent = mounted_out
+    outcome = plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), out, draw=None)
+    assert listing(out) == ["plan.json", "trajectory.csv"] and leftovers(out) == []
+    assert json.loads((out / "plan.json").read_text())["format"] == "snakeplan.plan"
+    assert sorted(p.name for p in outcome.written) == ["plan.json", "trajectory.csv"]
+    assert listing(parent) == ["out"]
+
+
+def test_api_file_writers_work_in_a_mount_point_under_a_read_only_parent(mounted_out):
+    import snakeplan
+
+    out, parent = mounted_out
+    result = snakeplan.plan("paper-5.1", swarm_size=8, iterations=3, threads=1)
+    saved = result.save(out / "plan.json")
+    assert json.loads(saved.read_text())["format"] == "snakeplan.plan"
+    write_files_atomic({out / "a.txt": b"a", out / "b.bin": b"b" * 1000})
+    assert (out / "a.txt").read_bytes() == b"a" and leftovers(out) == [] and listing(parent) == ["out"]
+
+
+def test_api_a_writable_out_under_a_read_only_parent(tmp_path):
+    """Permissions instead of mounts (root ignores them, so this runs as an ordinary user; as
+    root the mount-point tests above are the same case)."""
+    from snakeplan.pipeline import plan_verify_write
+    from snakeplan.planning import plan as run_plan
+
+    if os.geteuid() == 0:
+        pytest.skip("root ignores directory permissions: see the mount-point tests")
+    parent = tmp_path / "parent"
+    out = parent / "out"
+    out.mkdir(parents=True)
+    parent.chmod(0o555)
+    try:
+        plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), out, draw=None)
+        write_files_atomic({out / "a.txt": b"a"})
+        assert listing(out) == ["a.txt", "plan.json", "trajectory.csv"] and listing(parent) == ["out"]
+    finally:
+        parent.chmod(0o755)
+
+
 # --- case 6: every signal, at every phase, including the import of the package ----------
 
 def _loaded(pid: int, fragment: str) -> bool:
@@ -471,7 +535,7 @@ AUDIT = {  # case -> (CLI test, API test), as "file::function"
     1: ("test_cli.py::test_a_failing_report_leaves_no_partial_output", "test_fault_cases.py::test_api_a_failing_report_never_costs_the_plan"),
     2: ("test_faults.py::test_cli_overrides_out_of_range_exit_2_naming_the_field", "test_faults.py::test_api_overrides_out_of_range_raise_naming_the_field"),
     3: ("test_cli.py::test_verify_exit_codes", "test_verify_fast.py::test_indexed_distance_equals_brute_force"),
-    4: ("test_faults.py::test_out_at_a_mount_point_and_under_a_read_only_parent", "test_fault_cases.py::test_api_a_run_into_an_old_folder_leaves_nothing_stale"),
+    4: ("test_faults.py::test_out_at_a_mount_point_and_under_a_read_only_parent", "test_fault_cases.py::test_api_plan_pipeline_writes_into_a_mount_point_under_a_read_only_parent"),
     5: ("test_faults.py::test_a_no_report_run_into_an_old_folder_leaves_no_stale_report", "test_fault_cases.py::test_api_a_run_into_an_old_folder_leaves_nothing_stale"),
     6: ("test_fault_cases.py::test_cli_a_signal_at_any_phase_exits_128_plus_n_cleanly", "test_fault_cases.py::test_api_an_interrupted_run_leaves_nothing"),
     7: ("test_fault_cases.py::test_cli_report_coverage_and_export_on_a_full_disk", "test_fault_cases.py::test_api_coverage_and_a_file_set_on_a_full_disk_are_all_or_nothing"),

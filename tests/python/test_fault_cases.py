@@ -534,7 +534,7 @@ def test_cli_a_utf8_bom_scenario_plans(tmp_path):
 AUDIT = {  # case -> (CLI test, API test), as "file::function"
     1: ("test_cli.py::test_a_failing_report_leaves_no_partial_output", "test_fault_cases.py::test_api_a_failing_report_never_costs_the_plan"),
     2: ("test_faults.py::test_cli_overrides_out_of_range_exit_2_naming_the_field", "test_faults.py::test_api_overrides_out_of_range_raise_naming_the_field"),
-    3: ("test_cli.py::test_verify_exit_codes", "test_verify_fast.py::test_indexed_distance_equals_brute_force"),
+    3: ("test_verify_cost.py::test_cli_a_many_target_plan_verifies_in_less_time_than_it_took_to_plan", "test_verify_cost.py::test_api_a_many_target_plan_verifies_in_less_time_than_it_took_to_plan"),
     4: ("test_faults.py::test_out_at_a_mount_point_and_under_a_read_only_parent", "test_fault_cases.py::test_api_plan_pipeline_writes_into_a_mount_point_under_a_read_only_parent"),
     5: ("test_faults.py::test_a_no_report_run_into_an_old_folder_leaves_no_stale_report", "test_fault_cases.py::test_api_a_run_into_an_old_folder_leaves_nothing_stale"),
     6: ("test_fault_cases.py::test_cli_a_signal_at_any_phase_exits_128_plus_n_cleanly", "test_fault_cases.py::test_api_an_interrupted_run_leaves_nothing"),

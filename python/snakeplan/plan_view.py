@@ -212,11 +212,16 @@ def view_plan(plan: Union[Plan, Mapping[str, Any]]) -> Plan:
         raise ValueError(f"plan: field 'manipulator.num_links' must be an integer >= 1, got {num_links!r}")
     link_length = float(_get(plan, "manipulator.link_length"))
     feed_limit = float(_get(plan, "manipulator.feed_limit", 0.0))
-    joints = _array(_get(plan, "motion.joints"), "motion.joints", (num_links + 1, 3), 3)
+    joints = _array(_get(plan, "motion.joints"), "motion.joints")
+    if joints.size == 0:  # no motion (a result that could not be evaluated): its metrics say why
+        joints = joints.reshape(0, num_links + 1, 3)
+    joints = _array(joints, "motion.joints", (num_links + 1, 3), 3)
     steps = joints.shape[0]
 
     def series(key: str, width: Optional[int]) -> np.ndarray:
         values = _array(_get(plan, key), key)
+        if values.size == 0 and steps == 0:
+            values = values.reshape((0,) if width is None else (0, width))
         expected = (steps,) if width is None else (steps, width)
         if values.shape != expected:
             raise ValueError(f"plan: field '{key}' must have shape {expected}, got {values.shape}")

@@ -5,6 +5,7 @@ partial or stale in or beside --out. (Cases 1-5, 8, 10 and 12: test_faults.py, t
 test_hostile_plans.py, test_cli.py; the audit at the end keeps that list true.)"""
 from __future__ import annotations
 
+import errno
 import json
 import os
 import signal
@@ -233,6 +234,17 @@ def test_api_coverage_and_a_file_set_on_a_full_disk_are_all_or_nothing(small_dis
     with pytest.raises(OSError):
         write_files_atomic({small_disk / "a.txt": b"a" * 1000, small_disk / "b.bin": b"b" * 200_000})
     assert sorted(p.name for p in small_disk.rglob("*") if p.is_file()) == []
+
+
+def test_api_plan_pipeline_on_a_full_disk_leaves_nothing(small_disk):
+    from snakeplan.pipeline import plan_verify_write
+    from snakeplan.planning import plan as run_plan
+
+    with pytest.raises(OSError) as raised:
+        plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), small_disk / "o",
+                          draw=None)
+    assert raised.value.errno == errno.ENOSPC
+    assert listing(small_disk) == []
 
 
 # --- case 9: coverage --grid and sweep ranges sized before allocating ---------------------
@@ -471,10 +483,6 @@ def test_api_motion_theta_is_a_deprecated_alias_of_theta_rad():
     np.testing.assert_array_equal(old, motion.theta_rad)
 
 
-# --- the audit: every case has its CLI and its API test ------------------------------------
-
-
-
 # --- the API side of cases 1, 5 and 11 (their CLI side: test_cli.py, test_faults.py; case 10's: test_faults.py) -------
 
 def test_api_a_failing_report_never_costs_the_plan(tmp_path):
@@ -491,6 +499,18 @@ def test_api_a_failing_report_never_costs_the_plan(tmp_path):
     assert listing(tmp_path / "o") == ["plan.json", "trajectory.csv"] and leftovers(tmp_path) == []
 
 
+HIDE_MATPLOTLIB = ["-c", "import sys; sys.modules['matplotlib'] = None; "
+                        "from snakeplan.console import main; sys.argv[0] = 'snakeplan'; sys.exit(main())"]
+
+
+def test_cli_without_matplotlib_the_plan_is_still_written(tmp_path):
+    out = tmp_path / "o"
+    result = command("plan", "paper-5.1", "--out", out, "-q", "--swarm-size", "8", "--iterations", "3", "--threads", "1",
+                     entry=HIDE_MATPLOTLIB)
+    clean(result, (0, 1), "the report was not written", "matplotlib")
+    assert listing(out) == ["plan.json", "trajectory.csv"] and leftovers(tmp_path) == []
+
+
 def test_api_a_run_into_an_old_folder_leaves_nothing_stale(tmp_path):
     from snakeplan.pipeline import plan_verify_write
     from snakeplan.planning import plan as run_plan
@@ -501,6 +521,11 @@ def test_api_a_run_into_an_old_folder_leaves_nothing_stale(tmp_path):
         (out / name).write_text("old")
     plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), out, draw=None)
     assert listing(out) == ["plan.json", "trajectory.csv"] and json.loads((out / "plan.json").read_text())["format"]
+    (out / "plan.json").unlink()
+    (out / "plan.json").mkdir()  # a directory in the way: replaced whole, never a half-moved set
+    (out / "plan.json" / "inner").write_text("x")
+    plan_verify_write(lambda: run_plan("paper-5.1", swarm_size=8, iterations=3, threads=1), out, draw=None)
+    assert (out / "plan.json").is_file() and listing(out) == ["plan.json", "trajectory.csv"] and leftovers(tmp_path) == []
 
 
 @pytest.mark.parametrize("source, fragment", [("/dev/zero", "not a regular file"), ("fifo", "not a regular file"),
@@ -532,14 +557,14 @@ def test_cli_a_utf8_bom_scenario_plans(tmp_path):
 # --- the audit: every case has its CLI and its API test ------------------------------------
 
 AUDIT = {  # case -> (CLI test, API test), as "file::function"
-    1: ("test_cli.py::test_a_failing_report_leaves_no_partial_output", "test_fault_cases.py::test_api_a_failing_report_never_costs_the_plan"),
+    1: ("test_fault_cases.py::test_cli_without_matplotlib_the_plan_is_still_written", "test_fault_cases.py::test_api_a_failing_report_never_costs_the_plan"),
     2: ("test_faults.py::test_cli_overrides_out_of_range_exit_2_naming_the_field", "test_faults.py::test_api_overrides_out_of_range_raise_naming_the_field"),
     3: ("test_verify_cost.py::test_cli_a_many_target_plan_verifies_in_less_time_than_it_took_to_plan", "test_verify_cost.py::test_api_a_many_target_plan_verifies_in_less_time_than_it_took_to_plan"),
     4: ("test_faults.py::test_out_at_a_mount_point_and_under_a_read_only_parent", "test_fault_cases.py::test_api_plan_pipeline_writes_into_a_mount_point_under_a_read_only_parent"),
     5: ("test_faults.py::test_a_no_report_run_into_an_old_folder_leaves_no_stale_report", "test_fault_cases.py::test_api_a_run_into_an_old_folder_leaves_nothing_stale"),
     6: ("test_fault_cases.py::test_cli_a_signal_at_any_phase_exits_128_plus_n_cleanly", "test_fault_cases.py::test_api_an_interrupted_run_leaves_nothing"),
     7: ("test_fault_cases.py::test_cli_report_coverage_and_export_on_a_full_disk", "test_fault_cases.py::test_api_coverage_and_a_file_set_on_a_full_disk_are_all_or_nothing"),
-    8: ("test_faults.py::test_an_unevaluable_scenario_reports_the_planners_reason", "test_hostile_plans.py::test_an_empty_motion_is_a_failed_check_with_the_planners_reason"),
+    8: ("test_hostile_plans.py::test_cli_an_empty_motion_fails_verify_with_the_planners_reason", "test_hostile_plans.py::test_an_empty_motion_is_a_failed_check_with_the_planners_reason"),
     9: ("test_fault_cases.py::test_cli_requests_that_cannot_fit_are_refused_naming_the_option", "test_fault_cases.py::test_api_requests_that_cannot_fit_raise_size_error_naming_the_option"),
     10: ("test_faults.py::test_export_refuses_devices_symlinks_fifos_and_its_own_input", "test_faults.py::test_api_atomic_writes_refuse_what_they_must_not_replace"),
     11: ("test_fault_cases.py::test_cli_a_broken_checkpoint_names_the_file_and_field", "test_fault_cases.py::test_api_a_broken_checkpoint_names_the_file_and_field"),

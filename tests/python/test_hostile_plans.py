@@ -158,14 +158,26 @@ def test_api_substeps_must_be_a_positive_integer(good_plan, substeps):
         verify_plan(good_plan, substeps)
 
 
-def test_an_empty_motion_is_a_failed_check_with_the_planners_reason(good_plan):
-    plan = copy.deepcopy(good_plan)
+def _empty_motion(plan):
+    plan = copy.deepcopy(plan)
     for key in ("joints", "theta_deg", "phi_relative_deg", "phi_azimuth_deg", "base_s", "base_speed"):
         plan["motion"][key] = []
     plan["path"]["stops"] = []
     plan["metrics"]["reason"] = "the arm cannot reach the first target"
-    report = verify_plan(plan)
+    return plan
+
+
+def test_an_empty_motion_is_a_failed_check_with_the_planners_reason(good_plan):
+    report = verify_plan(_empty_motion(good_plan))
     assert not report.passed and "cannot reach the first target" in report.failed[0].detail
+
+
+def test_cli_an_empty_motion_fails_verify_with_the_planners_reason(good_plan, tmp_path):
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(_empty_motion(good_plan)))
+    result = CliRunner().invoke(cli.main, ["verify", str(path)])
+    assert result.exit_code == 1 and "cannot reach the first target" in result.output, result.output
+    assert "Traceback" not in result.output and result.exception is None or isinstance(result.exception, SystemExit)
 
 
 @pytest.mark.parametrize("period", ["1e-6", "1e-300"])

@@ -2,7 +2,7 @@
 so the exit code is the one a shell sees) and through the Python API. Each checks the documented
 exit code or exception, a message naming the option, field or file, no traceback, and nothing
 partial or stale in or beside --out. (Cases 1-5, 8, 10 and 12: test_faults.py, test_bad_input.py,
-test_hostile_plans.py, test_cli.py; the audit at the end keeps that list true.)"""
+test_hostile_plans.py, test_verify_cost.py, test_cli.py; the audit at the end keeps that list true.)"""
 from __future__ import annotations
 
 import errno
@@ -579,9 +579,14 @@ def test_audit_every_case_has_a_cli_and_an_api_test():
 
     here = Path(__file__).parent
     assert sorted(AUDIT) == list(range(1, 15))
+    runs_the_command = ("command(", "snakeplan(", "_timed(", "invoke(", "_run(", "Popen(")
     for case, tests in AUDIT.items():
-        for entry in tests:
+        for side, entry in zip(("CLI", "API"), tests):
             file, name = entry.split("::")
-            names = {node.name for node in ast.walk(ast.parse((here / file).read_text()))
-                     if isinstance(node, ast.FunctionDef)}
-            assert name in names, (case, entry)
+            text = (here / file).read_text()
+            functions = {node.name: ast.get_source_segment(text, node) for node in ast.walk(ast.parse(text))
+                         if isinstance(node, ast.FunctionDef)}
+            assert name in functions, (case, entry)
+            assert "assert" in functions[name] or "pytest.raises" in functions[name], (case, entry)
+            # the CLI side runs the command (a process or click's runner); the API side calls the library
+            assert (side == "CLI") == any(call in functions[name] for call in runs_the_command), (case, side, entry)

@@ -15,7 +15,10 @@
 //  - the motion starts and ends at rest.
 // The timing grid splits every plan interval into `substeps` parts (the same cubics). A backward
 // pass computes the largest controllable x at every grid point and a greedy forward pass takes
-// the largest admissible u_k: the time-optimal timing on this grid.
+// the largest admissible u_k: the time-optimal timing on this grid. The constraints of a grid
+// interval are computed when the backward pass reaches it (no per-point table); it keeps only
+// the few bands that can bind the forward pass, and curves that hold still over a plan interval
+// are skipped there.
 #include "snakeplan/joint_trajectory.hpp"
 #include "snakeplan/status.hpp"
 

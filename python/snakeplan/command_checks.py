@@ -23,6 +23,7 @@ ACCEL_TOLERANCE = 0.05  # relative: second differences of step commands approxim
 # limit has first (second divided) differences within it too, so the only tolerance is rounding.
 FINE_PERIOD = 0.001
 FINE_MAX_ROWS = 400_000
+FINE_BLOCK_ROWS = 16_384  # rows sampled and differenced at a time
 FINE_RATE_SLACK = 1e-9      # absolute, per sample, as in the step check
 FINE_ACCEL_TOLERANCE = 1e-6  # relative
 
@@ -151,6 +152,26 @@ def timed_command_checks(plan: Plan) -> list[tuple[str, bool, str]]:
     return checks
 
 
+def _fine_worst_ratios(timed, times: np.ndarray, limits: MotionLimits,
+                      module: str) -> tuple[tuple[float, float, str], tuple[float, float, str]]:
+    """``worst_ratios`` of the motion sampled at ``times``, taken in blocks of FINE_BLOCK_ROWS rows
+    (overlapping by the two rows a second difference spans) so each block stays in cache; the
+    worst (ratio, time, limit) of the rates and of the accelerations."""
+    rate_best: tuple[float, float, str] = (-np.inf, 0.0, "")
+    accel_best: tuple[float, float, str] = (-np.inf, 0.0, "")
+    for start in range(0, max(len(times) - 2, 1), FINE_BLOCK_ROWS):
+        sample = timed.sample(times[start:start + FINE_BLOCK_ROWS + 2])
+        values = {"s": sample["base_s"], "first": np.degrees(sample["first"]),
+                  "second": np.degrees(sample["second"])}
+        (worst, where, label), (accel, accel_where, accel_label) = worst_ratios(
+            values, sample["time"], limits, module, FINE_RATE_SLACK)
+        if not worst <= rate_best[0]:  # NaN ratios win: they fail the check
+            rate_best = (worst, float(sample["time"][where]), label)
+        if not accel <= accel_best[0]:
+            accel_best = (accel, float(sample["time"][accel_where]), accel_label)
+    return rate_best, accel_best
+
+
 def fine_period_checks(plan: Plan, period: float = FINE_PERIOD) -> list[tuple[str, bool, str]]:
     """(name, passed, detail): the engine re-times the plan (it must give plan.json's step times
     when the table records its grid), then its commands sampled every ``period`` s are checked
@@ -181,14 +202,11 @@ def fine_period_checks(plan: Plan, period: float = FINE_PERIOD) -> list[tuple[st
     times = np.arange(int(np.floor(total / period)) + 1) * period
     if total - times[-1] > 1e-12:
         times = np.append(times, total)
-    sample = timed.sample(times)
-    values = {"s": sample["base_s"], "first": np.degrees(sample["first"]), "second": np.degrees(sample["second"])}
-    (worst, where, label), accel_worst = worst_ratios(values, sample["time"], limits, module, FINE_RATE_SLACK)
+    (worst, at, label), (accel, accel_at, accel_label) = _fine_worst_ratios(timed, times, limits, module)
     checks.append(("fine-period rates", worst <= 1.0 + 1e-9,
-                   f"largest |difference| / (limit x span) {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s; "
+                   f"largest |difference| / (limit x span) {worst:.6f} ({label}, t = {at:.3f} s; "
                    f"{len(times)} samples every {period * 1e3:g} ms); tolerance {FINE_RATE_SLACK:g} per sample"))
-    worst, where, label = accel_worst
-    checks.append(("fine-period accelerations", worst <= 1.0 + FINE_ACCEL_TOLERANCE,
-                   f"largest second difference / limit {worst:.6f} ({label}, t = {sample['time'][where]:.3f} s); "
+    checks.append(("fine-period accelerations", accel <= 1.0 + FINE_ACCEL_TOLERANCE,
+                   f"largest second difference / limit {accel:.6f} ({accel_label}, t = {accel_at:.3f} s); "
                    f"tolerance {FINE_ACCEL_TOLERANCE:g} relative"))
     return checks

@@ -3,12 +3,25 @@
 #include <pybind11/pybind11.h>
 
 #include "common.hpp"
+#include "snakeplan/bezier.hpp"
 #include "snakeplan/enum_names.hpp"
+#include "snakeplan/joint_trajectory.hpp"
 #include "snakeplan/obstacle.hpp"
+#include "snakeplan/planner.hpp"
+#include "snakeplan/pso.hpp"
 
 namespace py = pybind11;
 
 namespace snakeplan::py_bind {
+namespace {
+template <class E, std::size_t N>
+py::tuple names_of(const std::array<EnumName<E>, N>& table) {
+  py::list names;
+  for (const EnumName<E>& entry : table) names.append(entry.name);
+  return py::tuple(names);
+}
+}  // namespace
+
 void bind_geometry(py::module_& m);
 void bind_world(py::module_& m);
 void bind_tracker(py::module_& m);
@@ -37,9 +50,16 @@ PYBIND11_MODULE(_core, m) {
   py::dict codes;  // the engine's name tables, read the other way: SnakeplanError.status -> .code
   for (const auto& entry : snakeplan::kStatusNames) codes[entry.name] = static_cast<int>(entry.value);
   m.attr("STATUS_CODES") = codes;
-  py::list types;
-  for (const auto& entry : snakeplan::kObstacleTypeNames) types.append(entry.name);
-  m.attr("OBSTACLE_TYPES") = py::tuple(types);
+  using snakeplan::py_bind::names_of;
+  m.attr("OBSTACLE_TYPES") = names_of(snakeplan::kObstacleTypeNames);
+  py::dict tables;  // the option enums' names in table order, first = the default ('-' reads as '_')
+  tables["module"] = names_of(snakeplan::kModuleModelNames);
+  tables["bend_sign"] = names_of(snakeplan::kBendSignNames);
+  tables["sampling"] = names_of(snakeplan::kSamplingNames);
+  tables["initializer"] = names_of(snakeplan::kInitializerNames);
+  tables["objective"] = names_of(snakeplan::kObjectiveNames);
+  tables["stop_rule"] = names_of(snakeplan::kStopRuleNames);
+  m.attr("NAME_TABLES") = tables;
   m.attr("MAX_MAGNITUDE") = snakeplan::kMaxMagnitude;  // largest |coordinate| or size the engine accepts (cm)
   py::register_exception_translator([](std::exception_ptr p) {
     try {

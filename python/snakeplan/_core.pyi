@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'MAX_MAGNITUDE', 'Manipulator', 'Motion', 'MotionLimits', 'OBSTACLE_TYPES', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'STATUS_CODES', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'MAX_MAGNITUDE', 'Manipulator', 'Motion', 'MotionLimits', 'NAME_TABLES', 'OBSTACLE_TYPES', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'STATUS_CODES', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -1527,6 +1527,7 @@ def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]
     """
 DEFAULT_TIMING_SUBSTEPS: int = 128
 MAX_MAGNITUDE: float = 1000000000000.0
+NAME_TABLES: dict = {'module': ('roll_bend', 'pitch_yaw'), 'bend_sign': ('positive', 'signed'), 'sampling': ('uniform_t', 'arc_length'), 'initializer': ('arches', 'uniform'), 'objective': ('min_theta', 'max_clearance'), 'stop_rule': ('converged', 'first_feasible')}
 OBSTACLE_TYPES: tuple = ('sphere', 'box', 'cylinder', 'capsule', 'mesh')
 STATUS_CODES: dict = {'ok': 0, 'finished': 1, 'non-finite value': -100, 'invalid number of links': -101, 'invalid link length': -102, 'invalid diameter': -103, 'theta_max out of range': -104, 'too few control points': -105, 'invalid number of portions': -106, 'invalid parameter': -107, 'discontinuous chain': -108, 'invalid workspace': -109, 'invalid obstacle': -110, 'dimension mismatch': -111, 'degenerate path': -200, 'path too short': -201, 'feed limit exceeded': -202, 'capacity exceeded': -300, 'not initialized': -301, 'callback failed': -400}
 __version__: str = '0.1.0'

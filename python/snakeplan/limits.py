@@ -1,26 +1,39 @@
 """Actuator limits of the arm and the module options: the ``[limits]`` table of a scenario and
-``[manipulator] module / bend_sign``. Plain data (no engine import at module level)."""
+``[manipulator] module / bend_sign``. Defaults and names are the engine's (``timing.hpp``'s
+``MotionLimits``, the name tables ``_core.NAME_TABLES``), read once through the bindings."""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
 from typing import Any, Mapping, Optional
 
-MODULES = ("roll-bend", "pitch-yaw")
-BEND_SIGNS = ("positive", "signed")
+from snakeplan import _core
+
+
+def engine_names(table: str, underscore: str = "_") -> tuple[str, ...]:
+    """The engine's name table ``table`` (``_core.NAME_TABLES``) in table order, with '_' written
+    as ``underscore`` (the engine reads '-' and '_' alike)."""
+    return tuple(name.replace("_", underscore) for name in _core.NAME_TABLES[table])
+
+
+MODULES = engine_names("module", "-")  # ("roll-bend", "pitch-yaw")
+BEND_SIGNS = engine_names("bend_sign")  # ("positive", "signed")
+_CORE = _core.MotionLimits()  # the engine's defaults (SI angles)
 
 
 @dataclass(frozen=True)
 class MotionLimits:
     """Actuator limits, in the scenario's length unit and degrees. Pitch-yaw modules use the bend
-    limits for both angles. The defaults suit a slow inspection arm (they are not in the paper)."""
+    limits for both angles. The defaults (the engine's) suit a slow inspection arm (they are not
+    in the paper): feed 2 length/s and 4 length/s^2, bend 20 deg/s and 40 deg/s^2, roll 45 deg/s
+    and 90 deg/s^2."""
 
-    feed_speed: float = 2.0        # base feed speed |s-dot| (length/s)
-    feed_accel: float = 4.0        # base feed acceleration (length/s^2)
-    bend_rate_deg: float = 20.0    # bend rate |theta-dot| (deg/s)
-    bend_accel_deg: float = 40.0   # bend acceleration (deg/s^2)
-    roll_rate_deg: float = 45.0    # roll rate |phi-dot| (deg/s)
-    roll_accel_deg: float = 90.0   # roll acceleration (deg/s^2)
+    feed_speed: float = float(_CORE.feed_speed)                       # base feed speed |s-dot| (length/s)
+    feed_accel: float = float(_CORE.feed_accel)                       # base feed acceleration (length/s^2)
+    bend_rate_deg: float = round(math.degrees(_CORE.bend_rate), 9)    # bend rate |theta-dot| (deg/s)
+    bend_accel_deg: float = round(math.degrees(_CORE.bend_accel), 9)  # bend acceleration (deg/s^2)
+    roll_rate_deg: float = round(math.degrees(_CORE.roll_rate), 9)    # roll rate |phi-dot| (deg/s)
+    roll_accel_deg: float = round(math.degrees(_CORE.roll_accel), 9)  # roll acceleration (deg/s^2)
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -43,8 +56,6 @@ class MotionLimits:
 
     def to_core(self) -> Any:
         """The engine's MotionLimits (SI angles: rad/s, rad/s^2)."""
-        from snakeplan import _core
-
         core = _core.MotionLimits()
         core.feed_speed, core.feed_accel = float(self.feed_speed), float(self.feed_accel)
         core.bend_rate, core.bend_accel = math.radians(self.bend_rate_deg), math.radians(self.bend_accel_deg)

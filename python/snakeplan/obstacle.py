@@ -2,11 +2,12 @@
 
 The world position of a local point p is ``center + rotation @ p``; ``length`` is the full
 length along the local z axis (cylinder, capsule's straight part); mesh ``vertices`` are local
-(already scaled). Building one validates it in the engine (ValueError naming the field).
+(already scaled). Building one validates it in the engine (ValueError naming the field), unless
+``check=False`` (a plan.json read by the independent numpy checks, taken as it is).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import InitVar, dataclass, field
 from typing import Any, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -40,8 +41,9 @@ class Obstacle:
     vertices: Optional[np.ndarray] = field(default=None, compare=False, repr=False)
     triangles: Optional[np.ndarray] = field(default=None, compare=False, repr=False)
     source: str = ""
+    check: InitVar[bool] = True
 
-    def __post_init__(self) -> None:
+    def __post_init__(self, check: bool) -> None:
         if self.type not in KINDS:
             raise ValueError(f"obstacle {self.id}: type must be sphere, box, cylinder, capsule or mesh (got {self.type!r})")
         object.__setattr__(self, "center", _triple(self.center))
@@ -51,7 +53,8 @@ class Obstacle:
             object.__setattr__(self, "vertices", np.asarray(self.vertices, float).reshape(-1, 3))
         if self.triangles is not None:
             object.__setattr__(self, "triangles", np.asarray(self.triangles, np.int64).reshape(-1, 3))
-        self.to_core()  # validates in the engine
+        if check:
+            self.to_core()  # validates in the engine
 
     @classmethod
     def sphere(cls, id: int, center: ArrayLike, radius: float) -> "Obstacle":
@@ -100,7 +103,7 @@ class Obstacle:
     as_dict = to_dict
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> "Obstacle":
+    def from_dict(cls, data: Mapping[str, Any], check: bool = True) -> "Obstacle":
         """From the plan.json form (missing fields take their defaults)."""
         kind = data.get("type", "sphere")
         mesh = kind == "mesh"
@@ -108,7 +111,7 @@ class Obstacle:
                    rotation=data.get("rotation"), radius=float(data.get("radius", 0.0) or 0.0),
                    half_extents=data.get("half_extents") or (0.0, 0.0, 0.0), length=float(data.get("length", 0.0) or 0.0),
                    vertices=data.get("vertices") if mesh else None, triangles=data.get("triangles") if mesh else None,
-                   source=str(data.get("source", "")))
+                   source=str(data.get("source", "")), check=check)
 
     @classmethod
     def from_core(cls, obstacle: _core.Obstacle) -> "Obstacle":
@@ -117,16 +120,35 @@ class Obstacle:
                    obstacle.length, obstacle.vertices if mesh else None, list(obstacle.triangles) if mesh else None)
 
 
+@dataclass(frozen=True, eq=False)
+class ArrayObstacle(Obstacle):
+    """The same obstacle holding read-only numpy arrays for ``center``, ``rotation`` and
+    ``half_extents`` (what a plan's checks and figures compute with): a ``Plan``'s obstacles."""
+
+    def __post_init__(self, check: bool) -> None:
+        super().__post_init__(check)
+        for name in ("center", "rotation", "half_extents"):
+            value = np.array(getattr(self, name), dtype=float)
+            value.flags.writeable = False
+            object.__setattr__(self, name, value)
+
+
 ObstacleLike = Union[Obstacle, _core.Obstacle, Mapping[str, Any]]
+
+
+def as_obstacle(obstacle: ObstacleLike) -> Obstacle:
+    """The one Python form of any form of obstacle (a plan.json dict is read at this boundary,
+    as it is: the engine checks it when it is converted with ``to_core``)."""
+    if isinstance(obstacle, Obstacle):
+        return obstacle
+    if isinstance(obstacle, _core.Obstacle):
+        return Obstacle.from_core(obstacle)
+    return Obstacle.from_dict(obstacle, check=False)
 
 
 def core_obstacle(obstacle: ObstacleLike) -> _core.Obstacle:
     """The engine's object for any form of obstacle."""
-    if isinstance(obstacle, _core.Obstacle):
-        return obstacle
-    if isinstance(obstacle, Obstacle):
-        return obstacle.to_core()
-    return Obstacle.from_dict(obstacle).to_core()
+    return obstacle if isinstance(obstacle, _core.Obstacle) else as_obstacle(obstacle).to_core()
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from snakeplan import _core
+from snakeplan.obstacle import ArrayObstacle
 
 _MISSING = object()
 
@@ -36,50 +37,31 @@ def _array(value: Any, name: str, shape_tail: tuple[int, ...] = (), ndim: Option
     return out
 
 
-@dataclass(frozen=True)
-class ObstacleView:
-    id: int
-    type: str  # sphere | box | cylinder | capsule | mesh (lower case)
-    center: np.ndarray
-    rotation: np.ndarray  # local -> world, 3 x 3
-    radius: float = 0.0
-    half_extents: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    length: float = 0.0  # cylinder / capsule: full length of the straight part, along local z
-    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # local frame
-    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=int))
-
-
 OBSTACLE_TYPES: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
+ObstacleView = ArrayObstacle  # the earlier name of a plan's obstacle
 
 
-def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:
+def _obstacle(raw: Mapping[str, Any], index: int) -> ArrayObstacle:
+    """plan.json's obstacle ``index`` (errors name the field)."""
     name = f"obstacles[{index}]"
+    if not isinstance(raw, Mapping):
+        raise ValueError(f"plan: field '{name}' must be a table, got {type(raw).__name__}")
     kind = str(_get(raw, "type", "sphere")).lower()
     if kind not in OBSTACLE_TYPES:
         raise ValueError(f"plan: field '{name}.type' is '{kind}', expected one of {', '.join(OBSTACLE_TYPES)}")
     rotation = _array(_get(raw, "rotation", np.eye(3)), f"{name}.rotation")
-    if rotation.shape == (9,):
-        rotation = rotation.reshape(3, 3)
-    if rotation.shape != (3, 3):
+    if rotation.size != 9:
         raise ValueError(f"plan: field '{name}.rotation' must be 3 x 3, got shape {rotation.shape}")
-    vertices = _array(_get(raw, "vertices", np.zeros((0, 3))), f"{name}.vertices")
-    triangles = np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
-    if kind == "mesh":
-        vertices = vertices.reshape(-1, 3)
-        triangles = triangles.reshape(-1, 3)
-        if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices)):
-            raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
-    return ObstacleView(
-        id=int(_get(raw, "id", index)),
-        type=kind,
-        center=_array(_get(raw, "center", np.zeros(3)), f"{name}.center", (3,), 1),
-        rotation=rotation,
-        radius=float(_get(raw, "radius", 0.0)),
-        half_extents=_array(_get(raw, "half_extents", np.zeros(3)), f"{name}.half_extents", (3,), 1),
-        length=float(_get(raw, "length", 0.0)),
-        vertices=vertices.reshape(-1, 3),
-        triangles=triangles.reshape(-1, 3),
-    )
+    for key in ("center", "half_extents"):
+        _array(_get(raw, key, np.zeros(3)), f"{name}.{key}", (3,), 1)
+    try:
+        obstacle = ArrayObstacle.from_dict({**raw, "id": _get(raw, "id", index), "type": kind}, check=False)
+    except (TypeError, ValueError) as problem:
+        raise ValueError(f"plan: field '{name}': {problem}") from None
+    if kind == "mesh" and obstacle.triangles is not None and obstacle.triangles.size and (
+            obstacle.triangles.min() < 0 or obstacle.vertices is None or obstacle.triangles.max() >= len(obstacle.vertices)):
+        raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
+    return obstacle
 
 
 @dataclass(frozen=True)
@@ -97,7 +79,7 @@ class Plan:
     entrance_diameter: float
     wall_clearance: float
     safety_margin: float
-    obstacles: list[ObstacleView]
+    obstacles: list[ArrayObstacle]
     targets: np.ndarray  # (K, 3)
     segments: list[np.ndarray]
     initial_segments: Optional[list[np.ndarray]]
@@ -125,11 +107,6 @@ class Plan:
     # target_details; None for a target without an approach (or a plan without details)
     approaches: tuple[Optional[tuple[np.ndarray, np.ndarray]], ...] = ()
     source: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)  # the dict read
-
-    @property
-    def obstacle_records(self) -> list[Mapping[str, Any]]:
-        """The obstacles in the plan.json form (what ``shapes`` measures)."""
-        return list(self.source.get("obstacles") or [])
 
     @property
     def base_rest(self) -> np.ndarray:
@@ -183,7 +160,7 @@ class Plan:
         step, joint = np.unravel_index(int(np.argmax(self.theta_deg)), self.theta_deg.shape)
         return int(step), int(joint), float(self.theta_deg[step, joint])
 
-    def closest_obstacle(self) -> Optional[ObstacleView]:
+    def closest_obstacle(self) -> Optional[ArrayObstacle]:
         """The obstacle where the plan's smallest clearance occurs, when the metrics name one."""
         wanted = self.metrics.get("clearance_obstacle_id")
         if wanted is None or isinstance(wanted, bool):

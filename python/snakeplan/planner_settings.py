@@ -6,13 +6,15 @@ from dataclasses import asdict, dataclass
 from typing import Any, Mapping, Optional
 
 from snakeplan import _core
+from snakeplan.limits import engine_names
 
-_CORE = _core.PlannerOptions()
-PORTIONS_PER_SEGMENT = 60  # the engine's default portions per Bezier segment (PlanProblem, PathEvaluator)
-STOP_RULES = ("converged", "first-feasible")
-SAMPLINGS = ("uniform_t", "arc_length")
-INITIALIZERS = ("arches", "uniform")
-OBJECTIVES = ("min-theta", "max-clearance")
+_CORE, _GUIDE = _core.PlannerOptions(), _core.GuideOptions()
+PORTIONS_PER_SEGMENT = int(_GUIDE.portions_per_segment)  # the engine's default tip stops per Bezier segment (60)
+# The engine's name tables, in the scenario's spelling
+STOP_RULES = engine_names("stop_rule", "-")  # ("converged", "first-feasible")
+SAMPLINGS = engine_names("sampling")  # ("uniform_t", "arc_length")
+INITIALIZERS = engine_names("initializer")  # ("arches", "uniform")
+OBJECTIVES = engine_names("objective", "-")  # ("min-theta", "max-clearance")
 
 
 @dataclass(frozen=True)
@@ -28,17 +30,17 @@ class PlannerSettings:
 
     bezier_order: int = 4
     portions_per_segment: int = PORTIONS_PER_SEGMENT
-    sampling: str = SAMPLINGS[0]
+    sampling: str = str(_GUIDE.sampling)
     tangent_entry: bool = False
     swarm_size: Optional[int] = None
     iterations: Optional[int] = None
-    stop: str = STOP_RULES[0]
+    stop: str = str(_CORE.stop).replace("_", "-")
     seed: int = int(_CORE.seed)
     threads: int = int(_CORE.threads)
     dense_substeps: int = int(_CORE.dense_substeps)
     initializer: str = str(_CORE.initializer)
     search_margin: float = float(_CORE.search_margin)
-    objective: str = OBJECTIVES[0]
+    objective: str = str(_CORE.objective).replace("_", "-")
     max_attempts: int = int(_CORE.max_attempts)
     time_limit_s: float = float(_CORE.time_limit_s)
     max_via_points: int = int(_core.ViaPointOptions().max_per_target)

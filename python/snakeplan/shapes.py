@@ -1,28 +1,29 @@
 """Distances from points and segments to obstacle shapes, in numpy, independent of the C++
 engine (used by scenario validation and by ``verify``).
 
-An obstacle here is a plain dict in the plan.json form: ``type`` (sphere, box, cylinder,
-capsule, mesh), ``center``, ``rotation`` (3x3, local -> world), ``radius``, ``half_extents``,
-``length`` (full length along the local z axis), ``vertices`` and ``triangles`` (local).
-Signed distances are negative inside the shape.
+An obstacle is the typed ``snakeplan.obstacle.Obstacle`` (``type``, ``center``, ``rotation``
+local -> world, ``radius``, ``half_extents``, ``length`` along the local z axis, local mesh
+``vertices`` and ``triangles``); the public functions also take its plan.json dict or engine
+object (read by ``as_obstacle``). Signed distances are negative inside the shape.
 """
 from __future__ import annotations
 
-from typing import Any, Mapping
-
 import numpy as np
 
-Obstacle = Mapping[str, Any]
+from snakeplan.obstacle import Obstacle, ObstacleLike, as_obstacle
 
 
-def rotation_of(obstacle: Obstacle) -> np.ndarray:
-    rotation = obstacle.get("rotation")
-    return np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
+def rotation_of(obstacle: ObstacleLike) -> np.ndarray:
+    return np.asarray(as_obstacle(obstacle).rotation, dtype=float)
 
 
 def _local(points: np.ndarray, obstacle: Obstacle) -> np.ndarray:
-    rotation = rotation_of(obstacle)
-    return (np.asarray(points, dtype=float) - np.asarray(obstacle["center"], dtype=float)) @ rotation
+    return (np.asarray(points, dtype=float) - np.asarray(obstacle.center, dtype=float)) @ rotation_of(obstacle)
+
+
+def _box_distance(local: np.ndarray, half_extents) -> np.ndarray:
+    q = np.abs(local) - np.asarray(half_extents, dtype=float)
+    return np.linalg.norm(np.maximum(q, 0.0), axis=-1) + np.minimum(q.max(axis=-1), 0.0)
 
 
 def point_segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -58,43 +59,44 @@ def segment_segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1:
     return np.where(interior, np.minimum(inner, edges), edges)
 
 
-def signed_distance(points: np.ndarray, obstacle: Obstacle) -> np.ndarray:
+def signed_distance(points: np.ndarray, obstacle: ObstacleLike) -> np.ndarray:
     """Signed distance (k,) from points (k, 3) to the obstacle's surface."""
-    kind = obstacle["type"]
+    obstacle = as_obstacle(obstacle)
+    kind = obstacle.type
     if kind == "sphere":
-        return np.linalg.norm(np.asarray(points, float) - np.asarray(obstacle["center"], float), axis=-1) - obstacle["radius"]
+        return np.linalg.norm(np.asarray(points, float) - np.asarray(obstacle.center, float), axis=-1) - obstacle.radius
     local = _local(points, obstacle)
     if kind == "box":
-        q = np.abs(local) - np.asarray(obstacle["half_extents"], dtype=float)
-        return np.linalg.norm(np.maximum(q, 0.0), axis=-1) + np.minimum(q.max(axis=-1), 0.0)
+        return _box_distance(local, obstacle.half_extents)
     if kind == "cylinder":
-        q = np.stack([np.hypot(local[:, 0], local[:, 1]) - obstacle["radius"],
-                      np.abs(local[:, 2]) - 0.5 * obstacle["length"]], axis=-1)
+        q = np.stack([np.hypot(local[:, 0], local[:, 1]) - obstacle.radius,
+                      np.abs(local[:, 2]) - 0.5 * obstacle.length], axis=-1)
         return np.linalg.norm(np.maximum(q, 0.0), axis=-1) + np.minimum(q.max(axis=-1), 0.0)
     if kind == "capsule":
-        half = np.array([0.0, 0.0, 0.5 * obstacle["length"]])
-        return point_segment_distance(local, -half, half) - obstacle["radius"]
+        half = np.array([0.0, 0.0, 0.5 * obstacle.length])
+        return point_segment_distance(local, -half, half) - obstacle.radius
     if kind == "mesh":
-        vertices = np.asarray(obstacle["vertices"], dtype=float)
-        triangles = vertices[np.asarray(obstacle["triangles"], dtype=np.int64)]
+        vertices = np.asarray(obstacle.vertices, dtype=float)
+        triangles = vertices[np.asarray(obstacle.triangles, dtype=np.int64)]
         unsigned = point_triangles_distance(local, triangles)
         inside = np.abs(winding_number(local, triangles)) > 0.5
         return np.where(inside, -unsigned, unsigned)
     raise ValueError(f"unknown obstacle type '{kind}'")
 
 
-def bounding_radius(obstacle: Obstacle) -> float:
+def bounding_radius(obstacle: ObstacleLike) -> float:
     """Radius of a sphere about ``center`` that contains the obstacle."""
-    kind = obstacle["type"]
+    obstacle = as_obstacle(obstacle)
+    kind = obstacle.type
     if kind == "sphere":
-        return float(obstacle["radius"])
+        return float(obstacle.radius)
     if kind == "box":
-        return float(np.linalg.norm(obstacle["half_extents"]))
+        return float(np.linalg.norm(obstacle.half_extents))
     if kind == "cylinder":
-        return float(np.hypot(obstacle["radius"], 0.5 * obstacle["length"]))
+        return float(np.hypot(obstacle.radius, 0.5 * obstacle.length))
     if kind == "capsule":
-        return float(obstacle["radius"] + 0.5 * obstacle["length"])
-    return float(np.linalg.norm(np.asarray(obstacle["vertices"], dtype=float), axis=1).max())
+        return float(obstacle.radius + 0.5 * obstacle.length)
+    return float(np.linalg.norm(np.asarray(obstacle.vertices, dtype=float), axis=1).max())
 
 
 def point_triangles_distance(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
@@ -188,16 +190,17 @@ def box_triangles(half_extents) -> tuple[np.ndarray, np.ndarray]:
     return vertices, triangles
 
 
-def segment_signed_distance(a: np.ndarray, b: np.ndarray, obstacle: Obstacle) -> np.ndarray:
+def segment_signed_distance(a: np.ndarray, b: np.ndarray, obstacle: ObstacleLike) -> np.ndarray:
     """Exact distance (L,) from segments a-b (L, 3) to a box or a closed mesh, negative when the
     segment lies inside (then minus its distance to the surface)."""
+    obstacle = as_obstacle(obstacle)
     local_a, local_b = _local(a, obstacle), _local(b, obstacle)
-    if obstacle["type"] == "box":
-        vertices, triangles = box_triangles(obstacle["half_extents"])
-        inside = signed_distance(local_a, {"type": "box", "center": (0, 0, 0), "half_extents": obstacle["half_extents"]}) < 0
+    if obstacle.type == "box":
+        vertices, triangles = box_triangles(obstacle.half_extents)
+        inside = _box_distance(local_a, obstacle.half_extents) < 0
     else:
-        vertices = np.asarray(obstacle["vertices"], dtype=float)
-        triangles = np.asarray(obstacle["triangles"], dtype=np.int64)
+        vertices = np.asarray(obstacle.vertices, dtype=float)
+        triangles = np.asarray(obstacle.triangles, dtype=np.int64)
         inside = np.abs(winding_number(local_a, vertices[triangles])) > 0.5
     distance = segment_triangles_distance(local_a, local_b, vertices[triangles])
     return np.where(inside, -distance, distance)

@@ -14,11 +14,12 @@ arrival and the stand-off (``verify_approach``).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Union
+from typing import Any, Mapping, Sequence, Union
 
 import numpy as np
 
 from snakeplan import command_checks, replay, shapes
+from snakeplan.obstacle import Obstacle, ObstacleLike, as_obstacle
 from snakeplan.plan_values import check_plan_values
 from snakeplan.plan_view import Plan, view_plan
 from snakeplan.polyline_distance import distance_to_polyline
@@ -127,7 +128,7 @@ def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = Non
                         f"max theta {max_theta:.3f} deg vs theta_max {theta_max:g} deg (pose {worst[0]}, joint {worst[1]}; "
                         f"{len(dense)} poses, {substeps} per portion)"))
 
-    clearance, where = _clearance(dense, plan.obstacle_records, 0.5 * d + plan.safety_margin, l)
+    clearance, where = _clearance(dense, plan.obstacles, 0.5 * d + plan.safety_margin, l)
     checks.append(Check("clearance", clearance >= 0.0,
                         f"min clearance {clearance:.4f} (link {where[1]} at pose {where[0]}, obstacle id {where[2]})"
                         if where else "no obstacles"))
@@ -180,7 +181,8 @@ def _segments_check(plan: Plan, tol: float) -> Check:
                  "continuous and C1 at the junctions, through every target")
 
 
-def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length: float, pruned: bool = False):
+def link_clearances(joints: np.ndarray, obstacles: Sequence[ObstacleLike], envelope: float, link_length: float,
+                    pruned: bool = False):
     """Per pose and link (P, n): the smallest (distance from the link axis to an obstacle) -
     envelope over the obstacles, and the id of that obstacle (-1 without obstacles). Far from
     a non-spherical obstacle the distance is the (smaller) bounding-sphere one. With ``pruned``
@@ -194,18 +196,18 @@ def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length:
     def measured(center, reach, inner, exact):
         return exact(a, b) if links is None else _pruned(a, b, links, center, reach, inner, exact)
 
-    for obstacle in obstacles:
-        kind = obstacle["type"]
-        center = np.asarray(obstacle["center"], dtype=float)
+    for obstacle in map(as_obstacle, obstacles):
+        kind = obstacle.type
+        center = np.asarray(obstacle.center, dtype=float)
         if kind == "sphere":
-            distance = measured(center, obstacle["radius"], obstacle["radius"],
-                                lambda pa, pb: shapes.point_segment_distance(center, pa, pb) - obstacle["radius"])
+            distance = measured(center, obstacle.radius, obstacle.radius,
+                                lambda pa, pb: shapes.point_segment_distance(center, pa, pb) - obstacle.radius)
         elif kind == "capsule":
             rotation = shapes.rotation_of(obstacle)
-            axis = rotation[:, 2] * 0.5 * obstacle["length"]
-            distance = measured(center, obstacle["radius"] + 0.5 * obstacle["length"], obstacle["radius"],
+            axis = rotation[:, 2] * 0.5 * obstacle.length
+            distance = measured(center, obstacle.radius + 0.5 * obstacle.length, obstacle.radius,
                                 lambda pa, pb: shapes.segment_segment_distance(pa, pb, center - axis, center + axis)
-                                - obstacle["radius"])
+                                - obstacle.radius)
         elif kind in ("box", "mesh"):
             distance = _near_only(a, b, obstacle, envelope, link_length,
                                   lambda pa, pb: shapes.segment_signed_distance(pa, pb, obstacle))
@@ -213,11 +215,11 @@ def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length:
             distance = _sampled_distance(a, b, obstacle, envelope, link_length)
         distance = distance - envelope
         closer = distance < best
-        best[closer], ids[closer] = distance[closer], obstacle["id"]
+        best[closer], ids[closer] = distance[closer], obstacle.id
     return best, ids
 
 
-def _clearance(joints: np.ndarray, obstacles, envelope: float, link_length: float):
+def _clearance(joints: np.ndarray, obstacles: Sequence[ObstacleLike], envelope: float, link_length: float):
     """Smallest (distance from a link axis to an obstacle) - envelope over all poses, links and
     obstacles, and where: (pose, link, obstacle id)."""
     if not len(obstacles):
@@ -257,10 +259,11 @@ class _LinkIndex:
         return _LinkIndex(cKDTree((0.5 * (a + b)).reshape(-1, 3)), 0.5 * float(np.linalg.norm(b - a, axis=-1).max()))
 
 
-def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float, exact) -> np.ndarray:
+def _near_only(a: np.ndarray, b: np.ndarray, obstacle: Obstacle, envelope: float, link_length: float,
+               exact) -> np.ndarray:
     """``exact`` for the links near the obstacle's bounding sphere; the (smaller) bounding
     sphere distance for the rest."""
-    center = np.asarray(obstacle["center"], dtype=float)
+    center = np.asarray(obstacle.center, dtype=float)
     distance = shapes.point_segment_distance(center, a, b) - shapes.bounding_radius(obstacle)
     near = distance < envelope + 0.1 * link_length
     if near.any():
@@ -268,13 +271,15 @@ def _near_only(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_len
     return distance
 
 
-def _sampled_distance(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, link_length: float) -> np.ndarray:
+def _sampled_distance(a: np.ndarray, b: np.ndarray, obstacle: ObstacleLike, envelope: float,
+                      link_length: float) -> np.ndarray:
     """A lower bound of the link-to-shape distance: the distance is 1-Lipschitz along a link,
     so sampling at spacing h and subtracting h / 2 never overestimates it. Links far from the
     shape's bounding sphere keep that sphere's (smaller) distance; a coarse pass (h = l / 20)
     settles the rest except those that may collide or hold the minimum, which are refined
     (h = l / 400)."""
-    center = np.asarray(obstacle["center"], dtype=float)
+    obstacle = as_obstacle(obstacle)
+    center = np.asarray(obstacle.center, dtype=float)
     distance = shapes.point_segment_distance(center, a, b) - shapes.bounding_radius(obstacle)
     near = np.argwhere(distance < envelope + 0.1 * link_length)
     if len(near) == 0:
@@ -287,7 +292,7 @@ def _sampled_distance(a: np.ndarray, b: np.ndarray, obstacle, envelope: float, l
     return distance
 
 
-def _sampled_bound(a: np.ndarray, b: np.ndarray, index: np.ndarray, obstacle, pieces: int) -> np.ndarray:
+def _sampled_bound(a: np.ndarray, b: np.ndarray, index: np.ndarray, obstacle: Obstacle, pieces: int) -> np.ndarray:
     if len(index) == 0:
         return np.empty(0)
     a_near, b_near = a[tuple(index.T)], b[tuple(index.T)]

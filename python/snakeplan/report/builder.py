@@ -102,7 +102,7 @@ def build_report(plan: Mapping[str, Any], out_dir: Path, options: ReportOptions 
     written.append(gif)
     images.insert(1, EmbeddedImage(title, caption, "image/gif", gif.read_bytes()))
     done(name)
-    interactive = scene_html(view, list(plan.get("obstacles") or []), options.scene) if options.interactive else ""
+    interactive = scene_html(view, view.obstacles, options.scene) if options.interactive else ""
     done(INTERACTIVE)
     run = RunInfo.from_plan(plan)
     content = PageContent(constraint_rows(view, MarginPolicy(options.thin_fraction)), options.thin_fraction, run,

@@ -22,6 +22,7 @@ from snakeplan import figure_style as style
 from snakeplan.report.approach_arrows import ARROW_COLOR_HEX, ARROW_LABEL, ApproachArrow, arrow_length, arrows
 from snakeplan.report.critical_instants import CriticalInstant, arm_at, critical_instants
 from snakeplan.report.obstacle_meshes import world_polygons
+from snakeplan.obstacle import ObstacleLike
 from snakeplan.plan_view import PlanView
 from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT, curve_points, mesh_resolution
 
@@ -167,17 +168,17 @@ def frame_times(view: PlanView, instants: Sequence[CriticalInstant], max_frames:
     return np.unique(np.round(times, 9))
 
 
-def _arm_states(view: PlanView, joints: np.ndarray, raw_obstacles: Sequence[Mapping[str, Any]]) -> list[dict]:
+def _arm_states(view: PlanView, joints: np.ndarray, obstacles: Sequence[ObstacleLike]) -> list[dict]:
     """Per frame the arm's points and the hover text of each joint: θ and the clearance of
     the link that starts there. ``joints`` is (F, n + 1, 3)."""
     from snakeplan.replay import joint_angles
 
     theta = np.degrees(joint_angles(joints, (0.0, 0.0, 1.0))[0])
     clearance = None
-    if raw_obstacles:
+    if obstacles:
         from snakeplan.verify import link_clearances
 
-        clearance = link_clearances(joints, raw_obstacles, view.envelope_inflation, view.link_length)[0]
+        clearance = link_clearances(joints, obstacles, view.envelope_inflation, view.link_length)[0]
     states = []
     for f in range(len(joints)):
         text = []
@@ -193,7 +194,7 @@ def _arm_states(view: PlanView, joints: np.ndarray, raw_obstacles: Sequence[Mapp
     return states
 
 
-def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]],
+def scene_figure_dict(view: PlanView, obstacles: Sequence[ObstacleLike],
                       options: SceneOptions = SceneOptions()) -> dict:
     """The plotly figure as plain JSON-ready data (data, layout, frames)."""
     instants = critical_instants(view)
@@ -207,7 +208,7 @@ def scene_figure_dict(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]]
                        "x": _round(point[:1]), "y": _round(point[1:2]), "z": _round(point[2:]),
                        "marker": {"symbol": "x", "size": 6, "color": "#000000"}, "hoverinfo": "name"})
     arm_index = len(traces)
-    states = _arm_states(view, np.stack([arm_at(view, float(t)) for t in times]), raw_obstacles)
+    states = _arm_states(view, np.stack([arm_at(view, float(t)) for t in times]), obstacles)
     # the view opens at the largest bend, the first critical instant
     start = int(np.argmin(np.abs(times - instants[0].time_s)))
     traces.append({"type": "scatter3d", "mode": "lines+markers", "name": "arm", **states[start], "hoverinfo": "text",
@@ -281,10 +282,10 @@ LOADER = """
 """
 
 
-def scene_html(view: PlanView, raw_obstacles: Sequence[Mapping[str, Any]],
+def scene_html(view: PlanView, obstacles: Sequence[ObstacleLike],
                options: SceneOptions = SceneOptions()) -> str:
     """The view as an HTML fragment: a div, the figure as JSON, plotly.js packed, the loader."""
-    return figure_html(scene_figure_dict(view, raw_obstacles, options))
+    return figure_html(scene_figure_dict(view, obstacles, options))
 
 
 def figure_html(figure_dict: Mapping[str, Any]) -> str:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from snakeplan.plan_view import ObstacleView
+from snakeplan.obstacle import ArrayObstacle
 
 Polygons = list[np.ndarray]  # each (k, 3)
 
@@ -46,7 +46,7 @@ def _box_polygons(half: np.ndarray) -> Polygons:
     return [corners[list(face)] for face in faces]
 
 
-def local_polygons(obstacle: ObstacleView, inflation: float, resolution: int) -> Polygons:
+def local_polygons(obstacle: ArrayObstacle, inflation: float, resolution: int) -> Polygons:
     """Polygons in the obstacle's own frame, grown by ``inflation`` (0 = the body itself).
     A grown box is drawn as the larger box (it contains the true rounded envelope); a mesh
     envelope is not drawn (returns [] when inflation > 0)."""
@@ -64,6 +64,6 @@ def local_polygons(obstacle: ObstacleView, inflation: float, resolution: int) ->
     return [obstacle.vertices[list(tri)] for tri in obstacle.triangles]
 
 
-def world_polygons(obstacle: ObstacleView, inflation: float = 0.0, resolution: int = 12) -> Polygons:
+def world_polygons(obstacle: ArrayObstacle, inflation: float = 0.0, resolution: int = 12) -> Polygons:
     rotation, center = obstacle.rotation, obstacle.center
     return [poly @ rotation.T + center for poly in local_polygons(obstacle, inflation, resolution)]

@@ -70,12 +70,11 @@ def check_entrance_clear(tank: Mapping[str, Any], arm: Manipulator, obstacles: O
     counters: dict[str, int] = {}
     for obstacle in obstacles.items:
         index = counters[obstacle.type] = counters.get(obstacle.type, -1) + 1
-        as_dict = obstacle.to_dict()
-        far = np.linalg.norm(np.asarray(obstacle.center) - entrance) - shapes.bounding_radius(as_dict) - hole
+        far = np.linalg.norm(np.asarray(obstacle.center) - entrance) - shapes.bounding_radius(obstacle) - hole
         if far > envelope and np.asarray(obstacle.center)[2] >= entrance[2]:
             continue
         where = f"obstacles.{group_of(obstacle.type)}[{index}]"
-        start_gap = float(shapes.signed_distance(rail, as_dict).min())
+        start_gap = float(shapes.signed_distance(rail, obstacle).min())
         if start_gap < envelope:
             problems.append((where, f"(id {obstacle.id}) overlaps the entrance: its envelope covers the arm's start pose "
                                     f"(tip at the entrance, body on the rail): it comes within {fmt(round(start_gap, 4))} "

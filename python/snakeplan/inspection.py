@@ -107,7 +107,7 @@ def plan_insertion(s: Scenario, targets: Sequence[InspectionTarget]) -> PlanResu
     result = _result(sub, options, _core.plan(problem, options, None))
     result.extra["target_details"] = [t.to_dict() for t in targets]
     result.extra["approach_tangent_angles_deg"] = approach_angles_deg(result.segments, targets)
-    result.extra["motion_time_s"] = result.to_dict()["metrics"].get("motion_time_s") if result.feasible else None
+    result.extra["motion_time_s"] = result.timing_fields[1].get("motion_time_s") if result.feasible else None
     if not result.feasible:
         blocked = blocked_approaches(s, targets, problem)
         if blocked:

@@ -14,8 +14,9 @@ import numpy as np
 
 from snakeplan.export import Trajectory, trajectory, write_trajectory
 from snakeplan.atomic_files import write_bytes_atomic, write_text_atomic
-from snakeplan.plan_io import dumps_plan, write_plan
-from snakeplan.plan_view import view_plan
+from snakeplan.plain_values import json_ready
+from snakeplan.plan_io import write_plan
+from snakeplan.plan_view import Plan
 
 
 def with_retraction(traj: Trajectory) -> Trajectory:
@@ -40,13 +41,12 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
     for i, insertion in enumerate(result.insertions, start=1):
         folder = out_dir / f"insertion-{i}"
         folder.mkdir(parents=True, exist_ok=True)
-        plan_dict = insertion.to_dict()  # once: it times the motion
-        written.append(write_plan(plan_dict, folder / "plan.json"))
-        plan = view_plan(json.loads(dumps_plan(plan_dict)))  # the plan exactly as written
+        written.append(write_plan(insertion.to_dict(), folder / "plan.json"))
+        plan = Plan.from_result(insertion)  # the timing is computed once, for both
         plans.append(plan)
         written.append(write_trajectory(with_retraction(trajectory(plan, period)), folder / f"trajectory.{fmt}", fmt))
     summary = result.summary()
-    written.append(write_text_atomic(out_dir / "inspection.json", json.dumps(summary, indent=1, default=_plain) + "\n"))
+    written.append(write_text_atomic(out_dir / "inspection.json", json.dumps(json_ready(summary), indent=1) + "\n"))
     if figure and plans:
         from snakeplan.report.inspection_figure import inspection_png
         from snakeplan.report.inspection_page import inspection_page
@@ -56,10 +56,3 @@ def write_inspection(result, out_dir: Path, fmt: str = "csv", period: Optional[f
         written.append(write_text_atomic(out_dir / "report.html", inspection_page(summary, plans, png)))
     return written
 
-
-def _plain(value):
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

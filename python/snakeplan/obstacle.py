@@ -7,7 +7,7 @@ length along the local z axis (cylinder, capsule's straight part); mesh ``vertic
 """
 from __future__ import annotations
 
-from dataclasses import InitVar, dataclass, field
+from dataclasses import InitVar, dataclass, field, fields
 from typing import Any, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -131,6 +131,10 @@ class ArrayObstacle(Obstacle):
             value = np.array(getattr(self, name), dtype=float)
             value.flags.writeable = False
             object.__setattr__(self, name, value)
+
+    @classmethod
+    def of(cls, obstacle: Obstacle) -> "ArrayObstacle":
+        return cls(*(getattr(obstacle, f.name) for f in fields(Obstacle)), check=False)
 
 
 ObstacleLike = Union[Obstacle, _core.Obstacle, Mapping[str, Any]]

@@ -108,6 +108,39 @@ class Plan:
     approaches: tuple[Optional[tuple[np.ndarray, np.ndarray]], ...] = ()
     source: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)  # the dict read
 
+    @classmethod
+    def from_result(cls, result: Any, timed: bool = True) -> "Plan":
+        """The plan of a ``planning.PlanResult``, read from its fields (no plan dict): the same
+        plan as ``view_plan(result.to_dict())``. ``timed=False`` leaves the timing table out."""
+        s = result.scenario
+        arm, tank = s.manipulator, s.tank
+        timing, timing_metrics = result.timing_fields if timed else (None, {})
+        details = result.extra.get("target_details")
+        view = cls(
+            name=s.name, unit=s.units, num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
+            theta_max_deg=arm.theta_max_deg, feed_limit=arm.feed_limit or arm.arm_length,
+            tank_min=np.asarray(tank.min_corner, float), tank_max=np.asarray(tank.max_corner, float),
+            entrance=np.asarray(tank.entrance, float), entrance_diameter=tank.entrance_diameter,
+            wall_clearance=tank.wall_clearance, safety_margin=s.obstacles.safety_margin,
+            obstacles=[ArrayObstacle.of(o) for o in s.obstacles.items],
+            targets=np.asarray(s.targets.tips(), float).reshape(-1, 3),
+            segments=[np.asarray(seg, float) for seg in result.segments],
+            initial_segments=None if result.initial_segments is None else [np.asarray(seg, float) for seg in result.initial_segments],
+            path_points=np.asarray(result.path_points, float), stops=np.asarray(result.stops, dtype=int),
+            period=float(result.period), joints=np.asarray(result.joints, float),
+            theta_deg=np.asarray(result.theta_deg, float), phi_relative_deg=np.asarray(result.phi_relative_deg, float),
+            phi_azimuth_deg=np.asarray(result.phi_azimuth_deg, float), base_s=np.asarray(result.base_s, float),
+            base_speed=np.asarray(result.base_speed, float),
+            initial_theta_deg=None if result.initial_theta_deg is None else np.asarray(result.initial_theta_deg, float),
+            metrics=dict(result.metrics, feasible=bool(result.feasible), reason=result.reason, **timing_metrics),
+            optimizer=dict(result.optimizer), best_objective_deg=np.asarray(result.history_objective_deg, float).ravel(),
+            violation=np.asarray(result.history_violation, float).ravel(), timing=timing,
+            entrance_index=int(result.entrance_index), module=arm.module, bend_sign=arm.bend_sign,
+            limits=s.limits.to_dict(), target_details=list(details) if details else None,
+            approaches=_approaches(details))
+        _check_consistency(view)
+        return view
+
     @property
     def base_rest(self) -> np.ndarray:
         """Where the base sits before the insertion: n l below the entrance, on the rail."""

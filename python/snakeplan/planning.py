@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -17,6 +18,7 @@ from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap, chain_map
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
+from snakeplan.plan_view import Plan
 from snakeplan.relaxation import find_relaxation
 from snakeplan.scenario import Scenario, load_scenario
 
@@ -107,34 +109,53 @@ class PlanResult:
         }
         if "target_details" in self.extra:  # inspection targets (approach, tolerance, stand-off)
             plan["target_details"] = self.extra["target_details"]
-        return with_timing(plan, s.limits)
+        plan["timing"], added = self.timing_fields
+        plan["metrics"].update(added)
+        return plan
+
+    @cached_property
+    def timing_fields(self) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
+        """(plan.json's ``timing`` table or None, what it adds to ``metrics``), computed once."""
+        if len(self.joints) == 0:  # the planner could not evaluate this scenario
+            return _no_motion(self.reason)
+        return timing_fields(Plan.from_result(self, timed=False), self.metrics, self.scenario.limits)
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""
         return write_plan(self.to_dict(), path)
 
 
-def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
-    """The plan dict with its ``timing`` table (time of every step, continuous commands) and the
-    total motion time and active limits in ``metrics``; timing None (and the reason in
-    ``metrics.timing_error``) if the motion cannot be timed."""
+def timing_fields(plan: Union[Plan, Mapping[str, Any]], metrics: Mapping[str, Any],
+                  limits: MotionLimits) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
+    """plan.json's ``timing`` table of a plan (time of every step, continuous commands) and what
+    it adds to ``metrics`` (total motion time, active limits, the instants of the dense maxima on
+    the timed clock); (None, the reason in ``timing_error``) if the motion cannot be timed."""
     try:
-        if len(plan["motion"]["joints"]) == 0:  # the planner could not evaluate this scenario
-            raise ValueError(f"there is no motion to time ({plan['metrics'].get('reason') or 'no path'})")
         timed = timing.timed_motion(plan)
     except ValueError as problem:
-        plan["timing"] = None
-        plan["metrics"].update(motion_time_s=None, active_limits={}, timing_error=str(problem))
-        return plan
-    plan["timing"] = timing.timing_dict(timed, limits)
-    metrics = plan["metrics"]
-    metrics.update(timing.timing_metrics(timed))
-    # the instants of the dense maxima on the timed clock (the untimed pose x period before)
+        return None, {"motion_time_s": None, "active_limits": {}, "timing_error": str(problem)}
+    added = timing.timing_metrics(timed)
     substeps = max(1, int(metrics.get("dense_substeps") or 1))
     for key in ("max_theta", "clearance"):
         pose = metrics.get(f"{key}_pose")
         if isinstance(pose, int) and not isinstance(pose, bool) and pose >= 0:
-            metrics[f"{key}_time_s"] = timing.time_at_step(timed.time, pose / substeps)
+            added[f"{key}_time_s"] = timing.time_at_step(timed.time, pose / substeps)
+    return timing.timing_dict(timed, limits), added
+
+
+def _no_motion(reason: str) -> tuple[None, dict[str, Any]]:
+    return None, {"motion_time_s": None, "active_limits": {},
+                  "timing_error": f"there is no motion to time ({reason or 'no path'})"}
+
+
+def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
+    """The plan dict with its ``timing`` table and the timing metrics (``timing_fields``)."""
+    if len(plan["motion"]["joints"]) == 0:  # the planner could not evaluate this scenario
+        table, added = _no_motion(plan["metrics"].get("reason"))
+    else:
+        table, added = timing_fields(plan, plan["metrics"], limits)
+    plan["timing"] = table
+    plan["metrics"].update(added)
     return plan
 
 

@@ -58,15 +58,16 @@ def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = Non
     """All checks of a plan (a ``Plan``, or a plan dict as read by ``plan_io.read_plan``). Raises
     ``PlanValueError`` (a ValueError naming the field) for a plan that is not well formed, and
     ``SizeError`` if ``substeps`` asks for a replay that cannot fit."""
-    data = plan.source if isinstance(plan, Plan) else plan
-    if len(data["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate (no Plan to build)
+    data = plan.source if isinstance(plan, Plan) else plan  # empty: a Plan.from_result (engine values)
+    if data and len(data["motion"]["joints"]) == 0:  # a scenario the planner could not evaluate (no Plan to build)
         reason = data.get("metrics", {}).get("reason") or "the plan holds no motion"
         return VerifyReport((Check("motion", False, f"nothing to check: {reason}"),), substeps or 0, 0,
                             float("nan"), float("nan"))
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer))
                                  or substeps < 1):
         raise ValueError(f"substeps: must be an integer >= 1, got {substeps!r}")
-    check_plan_values(data)
+    if data:
+        check_plan_values(data)
     plan = view_plan(plan)
     n, l, d = plan.num_links, plan.link_length, plan.diameter
     theta_max, feed_limit = plan.theta_max_deg, plan.feed_limit

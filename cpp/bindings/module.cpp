@@ -60,6 +60,7 @@ PYBIND11_MODULE(_core, m) {
   tables["objective"] = names_of(snakeplan::kObjectiveNames);
   tables["stop_rule"] = names_of(snakeplan::kStopRuleNames);
   m.attr("NAME_TABLES") = tables;
+  m.attr("DEFAULT_SAFETY_MARGIN") = snakeplan::PlanProblem{}.safety_margin;  // planner.hpp (paper: 1 cm)
   m.attr("MAX_MAGNITUDE") = snakeplan::kMaxMagnitude;  // largest |coordinate| or size the engine accepts (cm)
   py::register_exception_translator([](std::exception_ptr p) {
     try {

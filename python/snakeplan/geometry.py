@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
+from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAMPLING
 from snakeplan.manipulator import Manipulator
 
 GuidePath = _core.GuidePath
@@ -40,7 +41,7 @@ def bezier_arc_length(control_points: ArrayLike, t0: float = 0.0, t1: float = 1.
     return _core.bezier_arc_length(_points(control_points, "control_points"), t0, t1)
 
 
-def sample_curve(control_points: ArrayLike, portions: int = 60, sampling: str = "uniform_t") -> np.ndarray:
+def sample_curve(control_points: ArrayLike, portions: int = PORTIONS_PER_SEGMENT, sampling: str = SAMPLING) -> np.ndarray:
     """``portions + 1`` points, uniform in t (the paper) or in arc length (``"arc_length"``)."""
     return _core.sample_curve(_points(control_points, "control_points"), portions, sampling)
 
@@ -56,8 +57,8 @@ def as_segments(segments: Segments):
     raise ValueError(f"segments must have shape (k, 3) for one segment or (S, k, 3) for a chain, got {array.shape}")
 
 
-def build_guide_path(segments: Segments, manipulator: Manipulator, portions_per_segment: int = 60,
-                     sampling: str = "uniform_t", max_spacing: float = 0.0) -> GuidePath:
+def build_guide_path(segments: Segments, manipulator: Manipulator, portions_per_segment: int = PORTIONS_PER_SEGMENT,
+                     sampling: str = SAMPLING, max_spacing: float = MAX_SPACING) -> GuidePath:
     """The rail below the entrance followed by the sampled chain; ``stops[k]`` is the tip's
     point index at step k."""
     guide = _core.GuideOptions(portions_per_segment, sampling, max_spacing)

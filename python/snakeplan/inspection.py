@@ -23,7 +23,7 @@ from snakeplan import _core
 from snakeplan.inspection_order import (CheckedOrder, Group, OrderProblem, checked_order, merge_insertions,
                                         terminal_targets)
 from snakeplan.inspection_targets import InspectionTarget
-from snakeplan.planning import PlanResult, _result, core_options, core_problem
+from snakeplan.planning import PlanResult, _result, core_options, core_problem, problem_world
 from snakeplan.scenario import Scenario
 from snakeplan.targets import ORDERS, Targets
 
@@ -124,8 +124,7 @@ def motion_time_s(result: PlanResult) -> Optional[float]:
 def blocked_approaches(s: Scenario, targets: Sequence[InspectionTarget], problem) -> list[str]:
     """Targets whose approach line (one link length back from the tip point) runs into an
     obstacle's envelope (link radius + safety margin): the tip link cannot arrive along it."""
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    world = problem_world(problem)
     found = []
     for k, target in enumerate(targets):
         if target.approach is None:

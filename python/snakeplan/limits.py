@@ -8,13 +8,7 @@ from dataclasses import dataclass, fields
 from typing import Any, Mapping, Optional
 
 from snakeplan import _core
-
-
-def engine_names(table: str, underscore: str = "_") -> tuple[str, ...]:
-    """The engine's name table ``table`` (``_core.NAME_TABLES``) in table order, with '_' written
-    as ``underscore`` (the engine reads '-' and '_' alike)."""
-    return tuple(name.replace("_", underscore) for name in _core.NAME_TABLES[table])
-
+from snakeplan.engine_defaults import engine_names
 
 MODULES = engine_names("module", "-")  # ("roll-bend", "pitch-yaw")
 BEND_SIGNS = engine_names("bend_sign")  # ("positive", "signed")

@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
+from snakeplan.engine_defaults import SAFETY_MARGIN
 
 KINDS: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
 _IDENTITY = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
@@ -159,7 +160,7 @@ def core_obstacle(obstacle: ObstacleLike) -> _core.Obstacle:
 class Obstacles:
     """The obstacles and the smallest distance kept between a link body and any of them."""
 
-    safety_margin: float = 1.0
+    safety_margin: float = SAFETY_MARGIN
     items: tuple[Obstacle, ...] = ()
 
     def to_core(self) -> list[_core.Obstacle]:

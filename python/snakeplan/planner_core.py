@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
+from snakeplan.engine_defaults import PORTIONS_PER_SEGMENT, SAFETY_MARGIN
 
 PAPER_TARGET_51 = (50.0, 30.0, 0.0)
 
@@ -39,8 +40,8 @@ def single_target_problem(target: ArrayLike = PAPER_TARGET_51, *,
                           manipulator: Optional[Any] = None,
                           tank: Optional[_core.Tank] = None,
                           obstacles: Optional[Sequence[_core.Obstacle]] = None,
-                          safety_margin: float = 1.0, order: int = 4, tangent_entry: bool = False,
-                          portions_per_segment: int = 60) -> _core.PlanProblem:
+                          safety_margin: float = SAFETY_MARGIN, order: int = 4, tangent_entry: bool = False,
+                          portions_per_segment: int = PORTIONS_PER_SEGMENT) -> _core.PlanProblem:
     """One Bezier segment from the tank's entrance to ``target``; defaults are the paper's
     Sec. 5.1 case (12 links x 9 cm, d = 4 cm, theta_max 30 deg, the 42 spheres, 1 cm margin).
     ``manipulator`` may be a ``_core.Manipulator`` or a ``snakeplan.Manipulator``."""

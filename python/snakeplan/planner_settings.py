@@ -6,10 +6,9 @@ from dataclasses import asdict, dataclass
 from typing import Any, Mapping, Optional
 
 from snakeplan import _core
-from snakeplan.limits import engine_names
+from snakeplan.engine_defaults import PORTIONS_PER_SEGMENT, SAMPLING, engine_names
 
-_CORE, _GUIDE = _core.PlannerOptions(), _core.GuideOptions()
-PORTIONS_PER_SEGMENT = int(_GUIDE.portions_per_segment)  # the engine's default tip stops per Bezier segment (60)
+_CORE = _core.PlannerOptions()
 # The engine's name tables, in the scenario's spelling
 STOP_RULES = engine_names("stop_rule", "-")  # ("converged", "first-feasible")
 SAMPLINGS = engine_names("sampling")  # ("uniform_t", "arc_length")
@@ -30,7 +29,7 @@ class PlannerSettings:
 
     bezier_order: int = 4
     portions_per_segment: int = PORTIONS_PER_SEGMENT
-    sampling: str = str(_GUIDE.sampling)
+    sampling: str = SAMPLING
     tangent_entry: bool = False
     swarm_size: Optional[int] = None
     iterations: Optional[int] = None

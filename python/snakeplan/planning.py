@@ -183,6 +183,12 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
                              guide=_guide(s))
 
 
+def problem_world(problem: "_core.PlanProblem") -> "_core.CollisionWorld":
+    """The collision world of a problem: its tank and obstacles, envelopes d/2 + safety margin."""
+    return _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * problem.manipulator.diameter,
+                                problem.safety_margin)
+
+
 def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.PlanProblem", list[int]]:
     """The problem with the free via points its route needs (``choose_via_points`` in the engine,
     at most ``planner.max_via_points`` per target), and the count added per target. Plain chains
@@ -191,8 +197,7 @@ def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.P
     none = [0] * len(s.targets.points)
     if s.targets.has_approaches or p.max_via_points <= 0 or p.initializer != "arches":
         return problem, none
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    arm, world = problem.manipulator, problem_world(problem)
     low, high = s.tank.to_core().interior()
     spec = _core.ChainSpec(np.asarray(s.tank.entrance, dtype=float), np.asarray(s.targets.points, dtype=float),
                            p.bezier_order, low, high, p.tangent_entry, np.array([0.0, 0.0, 1.0]))
@@ -294,9 +299,8 @@ def _plan_once(s: Scenario, time_limit_s: float) -> tuple[bool, float, float, np
 def _feasible_segments(s: Scenario, segments: np.ndarray) -> bool:
     """Whether the control points pass the dense evaluation in scenario s."""
     problem = core_problem(s)
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
-    return bool(_core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps).feasible)
+    return bool(_core.evaluate_path(segments, problem.manipulator, problem_world(problem), problem.guide,
+                                    s.planner.dense_substeps).feasible)
 
 
 def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrides: Any) -> PlanResult:
@@ -310,8 +314,7 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     if segments.ndim != 3 or segments.shape[0] != len(s.targets.points) or segments.shape[2] != 3:
         raise ValueError(f"segments must have shape ({len(s.targets.points)}, m + 1, 3), got {segments.shape}")
     problem = core_problem(s)
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    arm, world = problem.manipulator, problem_world(problem)
     path = _core.build_guide_path(segments, arm, problem.guide)
     motion = _core.compute_motion(path, arm, s.manipulator.sample_period)
     e = _core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps)
@@ -322,12 +325,17 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,
                    time_to_first_feasible_s=0.0 if e.feasible else None, stop_reason="given path")
     return PlanResult(
-        scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, path_points=path.points,
-        stops=np.asarray(path.stops), entrance_index=path.entrance_index, period=motion.period, joints=motion.joints,
-        theta_deg=np.degrees(motion.theta_rad), phi_relative_deg=np.degrees(motion.phi_relative),
-        phi_azimuth_deg=np.degrees(motion.phi_azimuth), base_s=motion.base_s, base_speed=motion.base_speed,
+        scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, **_motion_fields(path, motion),
         metrics=metrics, optimizer={"stop": "given path", "seed": None, "threads": 1},
         history_objective_deg=np.array([math.degrees(e.max_theta)]), history_violation=np.array([e.violation]))
+
+
+def _motion_fields(path, motion) -> dict[str, Any]:
+    """PlanResult's guide path and motion fields (angles in degrees)."""
+    return dict(path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
+                period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta_rad),
+                phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
+                base_s=motion.base_s, base_speed=motion.base_speed)
 
 
 def _metrics(s: Scenario, e) -> dict[str, Any]:
@@ -375,15 +383,11 @@ def _result(s: Scenario, options, r, via_points: Optional[list[int]] = None,
                  "max_via_points": s.planner.max_via_points,
                  "via_points": list(via_points) if via_points else [0] * len(s.targets.points),
                  "target_segments": list(target_segments) if target_segments else list(range(len(s.targets.points)))}
-    motion, path = r.motion, r.path
     initial_theta = np.degrees(r.initial_motion.theta_rad) if r.initial_motion.num_steps else None
     initial_segments = np.asarray(r.initial_chain) if len(r.initial_chain) else None
     return PlanResult(
         scenario=s, feasible=bool(r.feasible), reason=r.reason, segments=np.asarray(r.chain),
-        path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
-        period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta_rad),
-        phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
-        base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
+        **_motion_fields(r.path, r.motion), metrics=metrics, optimizer=optimizer,
         history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),
         initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision),
         extra={"target_details": [t.to_dict() for t in s.targets.inspection()]} if s.targets.has_approaches else {})

@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike
 
 from snakeplan import _core
 from snakeplan.geometry import as_segments
+from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAMPLING
 from snakeplan.manipulator import Manipulator
 
 Segments = Union[ArrayLike, Sequence[ArrayLike]]
@@ -26,7 +27,7 @@ class Tracker:
     """
 
     def __init__(self, segments: Segments, manipulator: Manipulator, period: float,
-                 portions_per_segment: int = 60, sampling: str = "uniform_t", max_spacing: float = 0.0,
+                 portions_per_segment: int = PORTIONS_PER_SEGMENT, sampling: str = SAMPLING, max_spacing: float = MAX_SPACING,
                  max_links: int = 256, max_path_points: int = 1 << 16) -> None:
         self.manipulator = manipulator
         guide = _core.GuideOptions(portions_per_segment, sampling, float(max_spacing))

@@ -15,7 +15,7 @@ from snakeplan import _core
 from snakeplan.geometry import Segments, as_segments
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacle, ObstacleLike, core_obstacle
-from snakeplan.planner_settings import PORTIONS_PER_SEGMENT
+from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAFETY_MARGIN, SAMPLING
 from snakeplan.tank import Tank
 
 CollisionWorld = _core.CollisionWorld
@@ -45,7 +45,7 @@ def obstacle_to_dict(obstacle: Union[Obstacle, _core.Obstacle]) -> dict[str, Any
 
 
 def build_world(tank: Union[Tank, _core.Tank], obstacles: Sequence[ObstacleLike],
-                manipulator: ArmLike, safety_margin: float = 1.0) -> CollisionWorld:
+                manipulator: ArmLike, safety_margin: float = SAFETY_MARGIN) -> CollisionWorld:
     """Tank + obstacles with envelopes inflated by the link radius d/2 and ``safety_margin``."""
     core_tank = tank.to_core() if isinstance(tank, Tank) else tank
     shapes = [core_obstacle(o) for o in obstacles]
@@ -53,14 +53,14 @@ def build_world(tank: Union[Tank, _core.Tank], obstacles: Sequence[ObstacleLike]
 
 
 def make_evaluator(manipulator: ArmLike, world: CollisionWorld, portions_per_segment: int = PORTIONS_PER_SEGMENT,
-                   substeps: int = 1, sampling: str = "uniform_t", max_spacing: float = 0.0) -> PathEvaluator:
+                   substeps: int = 1, sampling: str = SAMPLING, max_spacing: float = MAX_SPACING) -> PathEvaluator:
     """A reusable evaluator (one per thread); ``evaluator.evaluate(segments)``."""
     return PathEvaluator(_arm(manipulator), world, _core.GuideOptions(portions_per_segment, sampling, max_spacing), substeps)
 
 
 def evaluate_path(segments: Segments, manipulator: ArmLike, world: CollisionWorld,
-                  portions_per_segment: int = PORTIONS_PER_SEGMENT, substeps: int = 1, sampling: str = "uniform_t",
-                  max_spacing: float = 0.0) -> PathEvaluation:
+                  portions_per_segment: int = PORTIONS_PER_SEGMENT, substeps: int = 1, sampling: str = SAMPLING,
+                  max_spacing: float = MAX_SPACING) -> PathEvaluation:
     """Runs the follow-the-leader motion along the path and measures J (the largest bending
     angle, rad) and every constraint. ``substeps > 1`` re-checks intermediate tip positions."""
     return _core.evaluate_path(as_segments(segments), _arm(manipulator), world,

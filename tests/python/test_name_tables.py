@@ -72,3 +72,15 @@ def test_planner_setting_defaults_are_the_engines():
     assert settings.objective.replace("-", "_") == core.objective and settings.objective in OBJECTIVES
     assert settings.initializer == core.initializer and settings.sampling == guide.sampling
     assert settings.portions_per_segment == PORTIONS_PER_SEGMENT == guide.portions_per_segment == 60
+
+
+def test_signature_defaults_are_the_engines():
+    from snakeplan import engine_defaults
+    from snakeplan.planner_core import single_target_problem
+
+    problem = single_target_problem()  # its safety_margin and portions are engine_defaults'
+    bare = _core.PlanProblem(problem.manipulator, problem.tank, [], problem.map)  # the C++ defaults
+    assert problem.safety_margin == bare.safety_margin == engine_defaults.SAFETY_MARGIN == 1.0  # the paper's 1 cm
+    assert problem.portions_per_segment == bare.portions_per_segment == engine_defaults.PORTIONS_PER_SEGMENT
+    guide = _core.GuideOptions()
+    assert (engine_defaults.SAMPLING, engine_defaults.MAX_SPACING) == (guide.sampling, guide.max_spacing) == ("uniform_t", 0.0)

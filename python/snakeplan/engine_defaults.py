@@ -1,0 +1,17 @@
+"""The engine's defaults and name tables that Python signatures and checks show, read once from
+the C++ structs through the bindings (written in C++ only)."""
+from __future__ import annotations
+
+from snakeplan import _core
+
+_GUIDE = _core.GuideOptions()
+PORTIONS_PER_SEGMENT = int(_GUIDE.portions_per_segment)  # tip stops per Bezier segment (guide_path.hpp: 60)
+SAMPLING = str(_GUIDE.sampling)  # guide sampling ("uniform_t": the paper's)
+MAX_SPACING = float(_GUIDE.max_spacing)  # 0: no refinement between stops
+SAFETY_MARGIN = float(_core.DEFAULT_SAFETY_MARGIN)  # link surface to obstacle surface (planner.hpp: 1)
+
+
+def engine_names(table: str, underscore: str = "_") -> tuple[str, ...]:
+    """The engine's name table ``table`` (``_core.NAME_TABLES``) in table order, with '_' written
+    as ``underscore`` (the engine reads '-' and '_' alike)."""
+    return tuple(name.replace("_", underscore) for name in _core.NAME_TABLES[table])

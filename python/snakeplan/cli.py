@@ -22,6 +22,7 @@ from snakeplan.atomic_files import OutputError, check_replaceable_file, staged_f
 from snakeplan.cli_progress import planning_progress, report_progress
 from snakeplan.output_files import PLAN_FILES
 from snakeplan.plan_io import PlanFileError, read_plan
+from snakeplan.planner_settings import STOP_RULES
 from snakeplan.run_info import current_run
 from snakeplan.sizes import SizeError
 from snakeplan.scenario import ScenarioError, builtin_names, builtin_text, load_scenario
@@ -77,7 +78,7 @@ def _thin_margin_option(function):
               help="Directory for plan.json, trajectory.csv, the figures and report.html.")
 @click.option("--seed", type=click.IntRange(min=0), help="Random seed (same seed, same plan, any thread count).")
 @click.option("--threads", type=click.IntRange(min=0), help="OpenMP threads (0 = all cores).")
-@click.option("--stop", type=click.Choice(["first-feasible", "converged"]),
+@click.option("--stop", type=click.Choice(STOP_RULES[::-1]),
               help="Stop at the first feasible path, or search on until the best converges (default).")
 @click.option("--swarm-size", type=click.IntRange(min=1), help="Particles (overrides the scenario).")
 @click.option("--iterations", type=click.IntRange(min=1), help="Iteration budget (overrides the scenario).")

@@ -8,8 +8,7 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
-from snakeplan import _core
-from snakeplan.obstacle import ArrayObstacle
+from snakeplan.obstacle import KINDS, ArrayObstacle
 
 _MISSING = object()
 
@@ -37,7 +36,7 @@ def _array(value: Any, name: str, shape_tail: tuple[int, ...] = (), ndim: Option
     return out
 
 
-OBSTACLE_TYPES: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
+OBSTACLE_TYPES = KINDS  # the engine's name table
 ObstacleView = ArrayObstacle  # the earlier name of a plan's obstacle
 
 

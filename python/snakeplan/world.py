@@ -6,7 +6,7 @@ link is clear when its axis stays farther than ``d/2 + safety_margin`` from ever
 """
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence, Union
+from typing import Any, Sequence, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike
 from snakeplan import _core
 from snakeplan.geometry import Segments, as_segments
 from snakeplan.manipulator import Manipulator
-from snakeplan.obstacle import Obstacle, ObstacleLike, core_obstacle
+from snakeplan.obstacle import Obstacle, ObstacleLike, as_obstacle, core_obstacle
 from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAFETY_MARGIN, SAMPLING
 from snakeplan.tank import Tank
 
@@ -33,15 +33,12 @@ def paper_obstacles() -> list[_core.Obstacle]:
     return _core.paper_obstacles()
 
 
-def obstacle_from_dict(data: Mapping[str, Any]) -> Obstacle:
-    """An obstacle from its plan.json form (``id``, ``type``, ``center``, ``rotation``, ``radius``,
-    ``half_extents``, ``length``, ``vertices``, ``triangles``)."""
-    return Obstacle.from_dict(data)
+obstacle_from_dict = Obstacle.from_dict  # an obstacle from its plan.json form
 
 
-def obstacle_to_dict(obstacle: Union[Obstacle, _core.Obstacle]) -> dict[str, Any]:
+def obstacle_to_dict(obstacle: ObstacleLike) -> dict[str, Any]:
     """The plan.json form of an obstacle."""
-    return (obstacle if isinstance(obstacle, Obstacle) else Obstacle.from_core(obstacle)).to_dict()
+    return as_obstacle(obstacle).to_dict()
 
 
 def build_world(tank: Union[Tank, _core.Tank], obstacles: Sequence[ObstacleLike],

@@ -13,7 +13,9 @@ from typing import Any, Callable, Mapping, Optional, Sequence
 
 from snakeplan import _core
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+from snakeplan.inspection_targets import DEFAULT_TOLERANCE_DEG
 from snakeplan.manipulator import Manipulator
+from snakeplan.obstacle import Obstacles
 from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP_RULES, PlannerSettings
 from snakeplan.tank import Tank
 
@@ -174,7 +176,7 @@ TANK = (
     Field("entrance_diameter", "number", _TANK.entrance_diameter, check=positive),
     Field("wall_clearance", "number", _TANK.wall_clearance, check=non_negative),
 )
-SAFETY_MARGIN = Field("safety_margin", "number", 1.0, check=non_negative)
+SAFETY_MARGIN = Field("safety_margin", "number", Obstacles().safety_margin, check=non_negative)
 # Optional: how many obstacles the file defines. A file cut short between two complete lines
 # can still be valid TOML; with a count, one that lost obstacles is refused (issue 13).
 OBSTACLE_COUNT = Field("count", "integer", None, low=0, high=10_000_000, optional=True)
@@ -204,7 +206,7 @@ def tolerance_deg(value: float) -> Optional[str]:
 TARGET_ENTRY = (  # a [targets] points entry written as a table
     Field("at", "vector", (0.0, 0.0, 0.0), required="the point [x, y, z]"),
     Field("approach", "vector", (0.0, 0.0, 0.0), optional=True),
-    Field("approach_tolerance_deg", "number", 5.0, check=tolerance_deg),
+    Field("approach_tolerance_deg", "number", DEFAULT_TOLERANCE_DEG, check=tolerance_deg),
     Field("standoff", "number", 0.0, check=non_negative),
 )
 TARGET_ORDER = Field("order", "choice", "given", options=("given", "best"))

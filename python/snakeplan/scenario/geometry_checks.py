@@ -12,6 +12,7 @@ from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacles
 from snakeplan.scenario.fields import Problems, fmt
 from snakeplan.scenario.obstacles_reader import group_of
+from snakeplan.tank import Tank
 
 
 def _vec(v: np.ndarray) -> str:
@@ -42,13 +43,15 @@ def check_tank(tank: Mapping[str, Any], arm: Manipulator) -> Problems:
 
 def check_targets(tank: Mapping[str, Any], points: Sequence[Sequence[float]]) -> Problems:
     problems: Problems = []
-    low, high, shrink = np.asarray(tank["min"]), np.asarray(tank["max"]), tank["wall_clearance"]
-    inner_low = low + np.array([shrink, shrink, 0.0])  # the floor carries no clearance: targets may lie on it
+    try:  # the engine's interior: the box less the wall clearance, except at the floor (targets may lie on it)
+        inner_low, inner_high = Tank.from_dict(tank).to_core().interior()
+    except ValueError as error:
+        return [("tank", str(error))]
     for k, target in enumerate(points):
         p = np.asarray(target)
-        if np.any(p < inner_low - 1e-9) or np.any(p > high - shrink + 1e-9):
-            problems.append((f"targets.points[{k}]", f"{list(target)} is outside the tank [{_vec(inner_low)}, {_vec(high - shrink)}]"
-                             + (" (after the wall clearance)" if shrink else "")))
+        if np.any(p < inner_low - 1e-9) or np.any(p > inner_high + 1e-9):
+            problems.append((f"targets.points[{k}]", f"{list(target)} is outside the tank [{_vec(inner_low)}, {_vec(inner_high)}]"
+                             + (" (after the wall clearance)" if tank["wall_clearance"] else "")))
         if k > 0 and np.allclose(p, points[k - 1]):
             problems.append((f"targets.points[{k}]", f"repeats the previous target {list(target)}"))
     if points and np.allclose(points[0], tank["entrance"]):

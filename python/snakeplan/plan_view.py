@@ -8,7 +8,7 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
-from snakeplan import _core
+from snakeplan.obstacle import KINDS, ArrayObstacle
 
 _MISSING = object()
 
@@ -36,53 +36,31 @@ def _array(value: Any, name: str, shape_tail: tuple[int, ...] = (), ndim: Option
     return out
 
 
-@dataclass(frozen=True)
-class ObstacleView:
-    id: int
-    type: str  # sphere | box | cylinder | capsule | mesh (lower case)
-    center: np.ndarray
-    rotation: np.ndarray  # local -> world, 3 x 3
-    radius: float = 0.0
-    half_extents: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    length: float = 0.0  # cylinder / capsule: full length of the straight part, along local z
-    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # local frame
-    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=int))
+OBSTACLE_TYPES = KINDS  # the engine's name table
+ObstacleView = ArrayObstacle  # the earlier name of a plan's obstacle
 
 
-OBSTACLE_TYPES: tuple[str, ...] = tuple(_core.OBSTACLE_TYPES)  # the engine's name table
-
-
-def _obstacle(raw: Mapping[str, Any], index: int) -> ObstacleView:
+def _obstacle(raw: Mapping[str, Any], index: int) -> ArrayObstacle:
+    """plan.json's obstacle ``index`` (errors name the field)."""
     name = f"obstacles[{index}]"
+    if not isinstance(raw, Mapping):
+        raise ValueError(f"plan: field '{name}' must be a table, got {type(raw).__name__}")
     kind = str(_get(raw, "type", "sphere")).lower()
     if kind not in OBSTACLE_TYPES:
         raise ValueError(f"plan: field '{name}.type' is '{kind}', expected one of {', '.join(OBSTACLE_TYPES)}")
     rotation = _array(_get(raw, "rotation", np.eye(3)), f"{name}.rotation")
-    if rotation.shape == (9,):
-        rotation = rotation.reshape(3, 3)
-    if rotation.shape != (3, 3):
+    if rotation.size != 9:
         raise ValueError(f"plan: field '{name}.rotation' must be 3 x 3, got shape {rotation.shape}")
-    vertices = _array(_get(raw, "vertices", np.zeros((0, 3))), f"{name}.vertices")
+    for key in ("center", "half_extents"):
+        _array(_get(raw, key, np.zeros(3)), f"{name}.{key}", (3,), 1)
     try:
-        triangles = np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
-    except (TypeError, ValueError, OverflowError):  # 1e308 or 2**70 as an index: no index at all
-        raise ValueError(f"plan: field '{name}.triangles' must be an array of vertex indices") from None
-    if kind == "mesh":
-        vertices = vertices.reshape(-1, 3)
-        triangles = triangles.reshape(-1, 3)
-        if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices)):
-            raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
-    return ObstacleView(
-        id=int(_get(raw, "id", index)),
-        type=kind,
-        center=_array(_get(raw, "center", np.zeros(3)), f"{name}.center", (3,), 1),
-        rotation=rotation,
-        radius=float(_get(raw, "radius", 0.0)),
-        half_extents=_array(_get(raw, "half_extents", np.zeros(3)), f"{name}.half_extents", (3,), 1),
-        length=float(_get(raw, "length", 0.0)),
-        vertices=vertices.reshape(-1, 3),
-        triangles=triangles.reshape(-1, 3),
-    )
+        obstacle = ArrayObstacle.from_dict({**raw, "id": _get(raw, "id", index), "type": kind}, check=False)
+    except (TypeError, ValueError, OverflowError) as problem:  # 1e308 or 2**70 as an index
+        raise ValueError(f"plan: field '{name}': {problem}") from None
+    if kind == "mesh" and obstacle.triangles is not None and obstacle.triangles.size and (
+            obstacle.triangles.min() < 0 or obstacle.vertices is None or obstacle.triangles.max() >= len(obstacle.vertices)):
+        raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
+    return obstacle
 
 
 @dataclass(frozen=True)
@@ -100,7 +78,7 @@ class Plan:
     entrance_diameter: float
     wall_clearance: float
     safety_margin: float
-    obstacles: list[ObstacleView]
+    obstacles: list[ArrayObstacle]
     targets: np.ndarray  # (K, 3)
     segments: list[np.ndarray]
     initial_segments: Optional[list[np.ndarray]]
@@ -129,10 +107,38 @@ class Plan:
     approaches: tuple[Optional[tuple[np.ndarray, np.ndarray]], ...] = ()
     source: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)  # the dict read
 
-    @property
-    def obstacle_records(self) -> list[Mapping[str, Any]]:
-        """The obstacles in the plan.json form (what ``shapes`` measures)."""
-        return list(self.source.get("obstacles") or [])
+    @classmethod
+    def from_result(cls, result: Any, timed: bool = True) -> "Plan":
+        """The plan of a ``planning.PlanResult``, read from its fields (no plan dict): the same
+        plan as ``view_plan(result.to_dict())``. ``timed=False`` leaves the timing table out."""
+        s = result.scenario
+        arm, tank = s.manipulator, s.tank
+        timing, timing_metrics = result.timing_fields if timed else (None, {})
+        details = result.extra.get("target_details")
+        view = cls(
+            name=s.name, unit=s.units, num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
+            theta_max_deg=arm.theta_max_deg, feed_limit=arm.feed_limit if arm.feed_limit > 0 else arm.arm_length,
+            tank_min=np.asarray(tank.min_corner, float), tank_max=np.asarray(tank.max_corner, float),
+            entrance=np.asarray(tank.entrance, float), entrance_diameter=tank.entrance_diameter,
+            wall_clearance=tank.wall_clearance, safety_margin=s.obstacles.safety_margin,
+            obstacles=[ArrayObstacle.of(o) for o in s.obstacles.items],
+            targets=np.asarray(s.targets.tips(), float).reshape(-1, 3),
+            segments=[np.asarray(seg, float) for seg in result.segments],
+            initial_segments=None if result.initial_segments is None else [np.asarray(seg, float) for seg in result.initial_segments],
+            path_points=np.asarray(result.path_points, float), stops=np.asarray(result.stops, dtype=int),
+            period=float(result.period), joints=np.asarray(result.joints, float),
+            theta_deg=np.asarray(result.theta_deg, float), phi_relative_deg=np.asarray(result.phi_relative_deg, float),
+            phi_azimuth_deg=np.asarray(result.phi_azimuth_deg, float), base_s=np.asarray(result.base_s, float),
+            base_speed=np.asarray(result.base_speed, float),
+            initial_theta_deg=None if result.initial_theta_deg is None else np.asarray(result.initial_theta_deg, float),
+            metrics=dict(result.metrics, feasible=bool(result.feasible), reason=result.reason, **timing_metrics),
+            optimizer=dict(result.optimizer), best_objective_deg=np.asarray(result.history_objective_deg, float).ravel(),
+            violation=np.asarray(result.history_violation, float).ravel(), timing=timing,
+            entrance_index=int(result.entrance_index), module=arm.module, bend_sign=arm.bend_sign,
+            limits=s.limits.to_dict(), target_details=list(details) if details else None,
+            approaches=_approaches(details))
+        _check_consistency(view)
+        return view
 
     @property
     def base_rest(self) -> np.ndarray:
@@ -186,7 +192,7 @@ class Plan:
         step, joint = np.unravel_index(int(np.argmax(self.theta_deg)), self.theta_deg.shape)
         return int(step), int(joint), float(self.theta_deg[step, joint])
 
-    def closest_obstacle(self) -> Optional[ObstacleView]:
+    def closest_obstacle(self) -> Optional[ArrayObstacle]:
         """The obstacle where the plan's smallest clearance occurs, when the metrics name one."""
         wanted = self.metrics.get("clearance_obstacle_id")
         if wanted is None or isinstance(wanted, bool):

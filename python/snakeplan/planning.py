@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -17,6 +18,7 @@ from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap, chain_map
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
+from snakeplan.plan_view import Plan
 from snakeplan.relaxation import find_relaxation
 from snakeplan.scenario import Scenario, load_scenario
 
@@ -107,34 +109,53 @@ class PlanResult:
         }
         if "target_details" in self.extra:  # inspection targets (approach, tolerance, stand-off)
             plan["target_details"] = self.extra["target_details"]
-        return with_timing(plan, s.limits)
+        plan["timing"], added = self.timing_fields
+        plan["metrics"].update(added)
+        return plan
+
+    @cached_property
+    def timing_fields(self) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
+        """(plan.json's ``timing`` table or None, what it adds to ``metrics``), computed once."""
+        if len(self.joints) == 0:  # the planner could not evaluate this scenario
+            return _no_motion(self.reason)
+        return timing_fields(Plan.from_result(self, timed=False), self.metrics, self.scenario.limits)
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""
         return write_plan(self.to_dict(), path)
 
 
-def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
-    """The plan dict with its ``timing`` table (time of every step, continuous commands) and the
-    total motion time and active limits in ``metrics``; timing None (and the reason in
-    ``metrics.timing_error``) if the motion cannot be timed."""
+def timing_fields(plan: Union[Plan, Mapping[str, Any]], metrics: Mapping[str, Any],
+                  limits: MotionLimits) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
+    """plan.json's ``timing`` table of a plan (time of every step, continuous commands) and what
+    it adds to ``metrics`` (total motion time, active limits, the instants of the dense maxima on
+    the timed clock); (None, the reason in ``timing_error``) if the motion cannot be timed."""
     try:
-        if len(plan["motion"]["joints"]) == 0:  # the planner could not evaluate this scenario
-            raise ValueError(f"there is no motion to time ({plan['metrics'].get('reason') or 'no path'})")
         timed = timing.timed_motion(plan)
     except ValueError as problem:
-        plan["timing"] = None
-        plan["metrics"].update(motion_time_s=None, active_limits={}, timing_error=str(problem))
-        return plan
-    plan["timing"] = timing.timing_dict(timed, limits)
-    metrics = plan["metrics"]
-    metrics.update(timing.timing_metrics(timed))
-    # the instants of the dense maxima on the timed clock (the untimed pose x period before)
+        return None, {"motion_time_s": None, "active_limits": {}, "timing_error": str(problem)}
+    added = timing.timing_metrics(timed)
     substeps = max(1, int(metrics.get("dense_substeps") or 1))
     for key in ("max_theta", "clearance"):
         pose = metrics.get(f"{key}_pose")
         if isinstance(pose, int) and not isinstance(pose, bool) and pose >= 0:
-            metrics[f"{key}_time_s"] = timing.time_at_step(timed.time, pose / substeps)
+            added[f"{key}_time_s"] = timing.time_at_step(timed.time, pose / substeps)
+    return timing.timing_dict(timed, limits), added
+
+
+def _no_motion(reason: str) -> tuple[None, dict[str, Any]]:
+    return None, {"motion_time_s": None, "active_limits": {},
+                  "timing_error": f"there is no motion to time ({reason or 'no path'})"}
+
+
+def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
+    """The plan dict with its ``timing`` table and the timing metrics (``timing_fields``)."""
+    if len(plan["motion"]["joints"]) == 0:  # the planner could not evaluate this scenario
+        table, added = _no_motion(plan["metrics"].get("reason"))
+    else:
+        table, added = timing_fields(plan, plan["metrics"], limits)
+    plan["timing"] = table
+    plan["metrics"].update(added)
     return plan
 
 
@@ -162,6 +183,12 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
                              guide=_guide(s))
 
 
+def problem_world(problem: "_core.PlanProblem") -> "_core.CollisionWorld":
+    """The collision world of a problem: its tank and obstacles, envelopes d/2 + safety margin."""
+    return _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * problem.manipulator.diameter,
+                                problem.safety_margin)
+
+
 def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.PlanProblem", list[int]]:
     """The problem with the free via points its route needs (``choose_via_points`` in the engine,
     at most ``planner.max_via_points`` per target), and the count added per target. Plain chains
@@ -170,8 +197,7 @@ def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.P
     none = [0] * len(s.targets.points)
     if s.targets.has_approaches or p.max_via_points <= 0 or p.initializer != "arches":
         return problem, none
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    arm, world = problem.manipulator, problem_world(problem)
     low, high = s.tank.to_core().interior()
     spec = _core.ChainSpec(np.asarray(s.tank.entrance, dtype=float), np.asarray(s.targets.points, dtype=float),
                            p.bezier_order, low, high, p.tangent_entry, np.array([0.0, 0.0, 1.0]))
@@ -273,9 +299,8 @@ def _plan_once(s: Scenario, time_limit_s: float) -> tuple[bool, float, float, np
 def _feasible_segments(s: Scenario, segments: np.ndarray) -> bool:
     """Whether the control points pass the dense evaluation in scenario s."""
     problem = core_problem(s)
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
-    return bool(_core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps).feasible)
+    return bool(_core.evaluate_path(segments, problem.manipulator, problem_world(problem), problem.guide,
+                                    s.planner.dense_substeps).feasible)
 
 
 def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrides: Any) -> PlanResult:
@@ -289,8 +314,7 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     if segments.ndim != 3 or segments.shape[0] != len(s.targets.points) or segments.shape[2] != 3:
         raise ValueError(f"segments must have shape ({len(s.targets.points)}, m + 1, 3), got {segments.shape}")
     problem = core_problem(s)
-    arm = problem.manipulator
-    world = _core.CollisionWorld(problem.tank, list(problem.obstacles), 0.5 * arm.diameter, s.obstacles.safety_margin)
+    arm, world = problem.manipulator, problem_world(problem)
     path = _core.build_guide_path(segments, arm, problem.guide)
     motion = _core.compute_motion(path, arm, s.manipulator.sample_period)
     e = _core.evaluate_path(segments, arm, world, problem.guide, s.planner.dense_substeps)
@@ -301,12 +325,17 @@ def plan_from_segments(scenario: Union[Scenario, str, Path], segments, **overrid
     metrics.update(evaluations=1, dense_evaluations=1, total_time_s=0.0,
                    time_to_first_feasible_s=0.0 if e.feasible else None, stop_reason="given path")
     return PlanResult(
-        scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, path_points=path.points,
-        stops=np.asarray(path.stops), entrance_index=path.entrance_index, period=motion.period, joints=motion.joints,
-        theta_deg=np.degrees(motion.theta_rad), phi_relative_deg=np.degrees(motion.phi_relative),
-        phi_azimuth_deg=np.degrees(motion.phi_azimuth), base_s=motion.base_s, base_speed=motion.base_speed,
+        scenario=s, feasible=bool(e.feasible), reason=reason, segments=segments, **_motion_fields(path, motion),
         metrics=metrics, optimizer={"stop": "given path", "seed": None, "threads": 1},
         history_objective_deg=np.array([math.degrees(e.max_theta)]), history_violation=np.array([e.violation]))
+
+
+def _motion_fields(path, motion) -> dict[str, Any]:
+    """PlanResult's guide path and motion fields (angles in degrees)."""
+    return dict(path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
+                period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta_rad),
+                phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
+                base_s=motion.base_s, base_speed=motion.base_speed)
 
 
 def _metrics(s: Scenario, e) -> dict[str, Any]:
@@ -354,15 +383,11 @@ def _result(s: Scenario, options, r, via_points: Optional[list[int]] = None,
                  "max_via_points": s.planner.max_via_points,
                  "via_points": list(via_points) if via_points else [0] * len(s.targets.points),
                  "target_segments": list(target_segments) if target_segments else list(range(len(s.targets.points)))}
-    motion, path = r.motion, r.path
     initial_theta = np.degrees(r.initial_motion.theta_rad) if r.initial_motion.num_steps else None
     initial_segments = np.asarray(r.initial_chain) if len(r.initial_chain) else None
     return PlanResult(
         scenario=s, feasible=bool(r.feasible), reason=r.reason, segments=np.asarray(r.chain),
-        path_points=path.points, stops=np.asarray(path.stops), entrance_index=path.entrance_index,
-        period=motion.period, joints=motion.joints, theta_deg=np.degrees(motion.theta_rad),
-        phi_relative_deg=np.degrees(motion.phi_relative), phi_azimuth_deg=np.degrees(motion.phi_azimuth),
-        base_s=motion.base_s, base_speed=motion.base_speed, metrics=metrics, optimizer=optimizer,
+        **_motion_fields(r.path, r.motion), metrics=metrics, optimizer=optimizer,
         history_objective_deg=np.degrees(np.asarray(r.history_objective)), history_violation=np.asarray(r.history_violation),
         initial_segments=initial_segments, initial_theta_deg=initial_theta, decision=np.asarray(r.decision),
         extra={"target_details": [t.to_dict() for t in s.targets.inspection()]} if s.targets.has_approaches else {})

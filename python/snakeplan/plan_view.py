@@ -54,8 +54,12 @@ def _obstacle(raw: Mapping[str, Any], index: int) -> ArrayObstacle:
     for key in ("center", "half_extents"):
         _array(_get(raw, key, np.zeros(3)), f"{name}.{key}", (3,), 1)
     try:
+        np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
+    except (TypeError, ValueError, OverflowError):  # 1e308, NaN or 2**70 as an index: no index at all
+        raise ValueError(f"plan: field '{name}.triangles' must be an array of vertex indices") from None
+    try:
         obstacle = ArrayObstacle.from_dict({**raw, "id": _get(raw, "id", index), "type": kind}, check=False)
-    except (TypeError, ValueError, OverflowError) as problem:  # 1e308 or 2**70 as an index
+    except (TypeError, ValueError) as problem:
         raise ValueError(f"plan: field '{name}': {problem}") from None
     if kind == "mesh" and obstacle.triangles is not None and obstacle.triangles.size and (
             obstacle.triangles.min() < 0 or obstacle.vertices is None or obstacle.triangles.max() >= len(obstacle.vertices)):

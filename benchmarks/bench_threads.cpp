@@ -1,7 +1,8 @@
 // 1 -> 2 thread speed-up of one plan of the paper's case 5.2 (two C1 segments, converged), wall
 // time, the two thread counts interleaved seed by seed so drifting load hits both alike. Prints
 // the load average before and after: on a shared machine the ratio is a lower bound.
-//   bench_threads [plans]      (default 6 seeds)
+//   bench_threads [plans]      (default 6 seeds; --help prints the usage)
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -32,10 +33,40 @@ double plan_seconds(const PlanProblem& problem, int threads, std::uint64_t seed,
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+constexpr const char* kUsage =
+    "usage: bench_threads [PLANS]\n"
+    "  Plans paper 5.2 (converged) with 1 and 2 threads for seeds 1..PLANS (default 6), interleaved,\n"
+    "  and prints the wall times, the speed-up and whether the plans are identical.\n"
+    "  Exit status: 0 if every plan is identical with 1 and 2 threads, 1 if not, 2 on bad arguments.\n";
+
+// A whole decimal number in [1, 100000], or -1.
+int parse_plans(const char* text) {
+  errno = 0;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (errno != 0 || end == text || *end != '\0' || value < 1 || value > 100000) return -1;
+  return static_cast<int>(value);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int plans = argc > 1 ? std::atoi(argv[1]) : 6;
+  int plans = 6;
+  if (argc > 2) {
+    std::fprintf(stderr, "bench_threads: expected at most one argument (got %d)\n%s", argc - 1, kUsage);
+    return 2;
+  }
+  if (argc == 2) {
+    if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    plans = parse_plans(argv[1]);
+    if (plans < 0) {
+      std::fprintf(stderr, "bench_threads: PLANS must be a whole number from 1 to 100000 (got '%s')\n%s", argv[1], kUsage);
+      return 2;
+    }
+  }
   PlanProblem problem;
   problem.obstacles = paper_obstacles();
   problem.map = test_support::paper_case_52_map(problem.tank);

@@ -7,3 +7,4 @@ endfunction()
 snakeplan_add_benchmark(bench_evaluation bench_evaluation.cpp)
 snakeplan_add_benchmark(bench_tracker bench_tracker.cpp)
 snakeplan_add_benchmark(bench_threads bench_threads.cpp)
+target_link_libraries(bench_threads PRIVATE OpenMP::OpenMP_CXX)  # the control's parallel loop

@@ -1,6 +1,8 @@
 // 1 -> 2 thread speed-up of one plan of the paper's case 5.2 (two C1 segments, converged), wall
 // time, the two thread counts interleaved seed by seed so drifting load hits both alike. Prints
-// the load average before and after: on a shared machine the ratio is a lower bound.
+// the load average before and after: on a shared machine the ratio is a lower bound. A control in
+// the same run: the same number of independent evaluations of one paper-5.2 path on 1 and on 2
+// threads (each thread its own evaluator, one join at the end), the ceiling any plan can reach.
 //   bench_threads [plans]      (default 6 seeds; --help prints the usage)
 #include <cerrno>
 #include <chrono>
@@ -9,8 +11,10 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "../tests/cpp/chain_maps.hpp"
+#include "snakeplan/evaluation.hpp"
 #include "snakeplan/planner.hpp"
 
 using namespace snakeplan;
@@ -31,6 +35,21 @@ double plan_seconds(const PlanProblem& problem, int threads, std::uint64_t seed,
   const auto t0 = std::chrono::steady_clock::now();
   if (!plan(problem, options, nullptr, out).ok()) std::fprintf(stderr, "plan failed\n");
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Wall time of `count` evaluations of `chain` on `threads` threads, split statically, no sync but
+// the final join.
+double control_seconds(const PlanProblem& problem, const CollisionWorld& world, const BezierChain& chain, int threads,
+                       int count, double* sink) {
+  std::vector<PathEvaluator> evaluators(threads, PathEvaluator(problem.manipulator, world, problem.guide));
+  std::vector<double> sums(threads, 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int t = 0; t < threads; ++t)
+    for (int k = 0; k < count / threads; ++k) sums[t] += evaluators[t].evaluate(chain).max_theta;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (double v : sums) *sink += v;
+  return seconds;
 }
 
 constexpr const char* kUsage =
@@ -88,6 +107,22 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.3f s\n", "2 threads, total wall", two);
   std::printf("%-44s %10.2fx\n", "speed-up 1 -> 2 threads", one / two);
   std::printf("%-44s %7d / %d\n", "plans identical with 1 and 2 threads", identical, plans);
+  // The control: a feasible paper-5.2 path (the seed-1 plan's), evaluated over and over.
+  CollisionWorld world;
+  if (!CollisionWorld::build(problem.tank, problem.obstacles, 0.5 * problem.manipulator.diameter, problem.safety_margin,
+                             &world)
+           .ok())
+    return 1;
+  PlanResult first;
+  plan_seconds(problem, 1, 1, &first);
+  double sink = 0.0, control_one = 0.0, control_two = 0.0;
+  const int count = 4000;
+  for (int round = 0; round < 3; ++round) {  // interleaved, like the plans
+    control_one += control_seconds(problem, world, first.chain, 1, count, &sink);
+    control_two += control_seconds(problem, world, first.chain, 2, count, &sink);
+  }
+  std::printf("%-44s %10.2fx  (%.3f s vs %.3f s, 3 x %d evaluations)\n", "control: independent evaluations 1 -> 2",
+              control_one / control_two, control_one, control_two, count);
   std::printf("%-44s %10ld / %ld\n", "dense re-checks / search evaluations", dense, evaluations);
   std::printf("load average after: %s\n", load_average().c_str());
   return identical == plans ? 0 : 1;

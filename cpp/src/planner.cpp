@@ -140,7 +140,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   std::vector<std::vector<double>> guesses = problem.initial_positions;  // later runs: warm, routes, arches
   int routes = 0;
   if (options.initializer == Initializer::Arches) {
-    const std::vector<std::vector<double>> found_routes = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds);
+    const std::vector<std::vector<double>> found_routes = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds, nullptr, threads);
     routes = static_cast<int>(found_routes.size());
     const int seeded = std::max(warm, static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size)));
     for (size_t g = 0; g < found_routes.size() && static_cast<int>(problem.initial_positions.size()) < seeded; ++g)
@@ -219,7 +219,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   PlanResult r;
   r.decision = found.best_position;
   apply(map, r.decision.data(), &r.chain);
-  r.evaluation = dense.front().evaluate(r.chain);
+  r.evaluation = dense.front().evaluate(r.chain, threads);
   r.feasible = r.evaluation.feasible;
   r.reason = infeasibility_reason(r.evaluation, arm, options.dense_substeps);
   r.blockers = find_blockers(r.evaluation, arm);
@@ -237,7 +237,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
 
   if (!arches.empty()) {
     apply(map, arches.front().data(), &r.initial_chain);
-    r.initial_evaluation = dense.front().evaluate(r.initial_chain);
+    r.initial_evaluation = dense.front().evaluate(r.initial_chain, threads);
     GuidePath initial_path;
     if (!compute_motion(r.initial_chain, arm, guide, options.period, &initial_path, &r.initial_motion).ok())
       r.initial_motion = Motion{};

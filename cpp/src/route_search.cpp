@@ -1,6 +1,8 @@
 // Best-first search over curvature-limited polyline routes, and their fit to an affine map.
 #include "snakeplan/route_search.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
@@ -271,39 +273,52 @@ std::vector<Vec3> map_targets(const AffineMap& map) {
 }
 
 std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
-                                 const Vec3& rail_direction, int count, long* stats_expansions) {
+                                 const Vec3& rail_direction, int count, long* stats_expansions, int threads) {
   std::vector<Route> routes;
   if (stats_expansions != nullptr) *stats_expansions = 0;
   if (count <= 0 || targets.empty()) return routes;
   // The ladder: gentle and roomy first, then tighter turns and less clearance, then shorter.
   const double d = arm.diameter;
   struct Rung { double turn, clearance, weight; };
-  const std::array<Rung, 5> ladder = {{{0.8, 0.25 * d, 2.0}, {0.95, 0.05 * d, 2.0}, {0.95, 0.05 * d, 1.2},
-                                       {0.7, 0.5 * d, 1.5}, {1.0, 0.0, 3.0}}};
-  for (const Rung& rung : ladder) {
+  constexpr int kRungs = 5;
+  const std::array<Rung, kRungs> ladder = {{{0.8, 0.25 * d, 2.0}, {0.95, 0.05 * d, 2.0}, {0.95, 0.05 * d, 1.2},
+                                            {0.7, 0.5 * d, 1.5}, {1.0, 0.0, 3.0}}};
+  // The rungs are independent searches: `threads` of them run side by side, and their results
+  // are taken in ladder order as one thread would (the ones past the stop are discarded), so
+  // the routes do not depend on the thread count.
+  const int batch = std::clamp(threads, 1, kRungs);
+  std::array<Route, kRungs> found;
+  std::array<bool, kRungs> ok{};
+  for (int first = 0; first < kRungs; first += batch) {
     if (static_cast<int>(routes.size()) >= count) break;
-    RouteSearchOptions o;
-    o.turn_fraction = rung.turn;
-    o.clearance = rung.clearance;
-    o.heuristic_weight = rung.weight;
-    if (rung.turn == 1.0) o.max_expansions = 60000;
-    Route route;
-    if (!search_route(arm, world, targets, rail_direction, o, &route).ok()) break;
-    if (stats_expansions != nullptr) *stats_expansions += route.expansions;
-    if (!route.found) continue;
-    const bool seen = std::any_of(routes.begin(), routes.end(), [&](const Route& r) { return r.points == route.points; });
-    if (!seen) routes.push_back(std::move(route));
+    const int end = std::min(kRungs, first + batch);
+#pragma omp parallel for num_threads(end - first) schedule(static, 1) if (end - first > 1 && !omp_in_parallel())
+    for (int r = first; r < end; ++r) {
+      RouteSearchOptions o;
+      o.turn_fraction = ladder[r].turn;
+      o.clearance = ladder[r].clearance;
+      o.heuristic_weight = ladder[r].weight;
+      if (ladder[r].turn == 1.0) o.max_expansions = 60000;
+      ok[r] = search_route(arm, world, targets, rail_direction, o, &found[r]).ok();
+    }
+    for (int r = first; r < end; ++r) {
+      if (static_cast<int>(routes.size()) >= count || !ok[r]) return routes;
+      if (stats_expansions != nullptr) *stats_expansions += found[r].expansions;
+      if (!found[r].found) continue;
+      const bool seen = std::any_of(routes.begin(), routes.end(), [&](const Route& x) { return x.points == found[r].points; });
+      if (!seen) routes.push_back(std::move(found[r]));
+    }
   }
   return routes;
 }
 
 std::vector<std::vector<double>> route_guesses(const Manipulator& arm, const CollisionWorld& world,
                                                const AffineMap& map, const Vec3& rail_direction, int count,
-                                               long* stats_expansions) {
+                                               long* stats_expansions, int threads) {
   std::vector<std::vector<double>> guesses;
   if (stats_expansions != nullptr) *stats_expansions = 0;
   if (count <= 0 || !validate(map).ok()) return guesses;
-  for (const Route& route : search_routes(arm, world, map_targets(map), rail_direction, count, stats_expansions))
+  for (const Route& route : search_routes(arm, world, map_targets(map), rail_direction, count, stats_expansions, threads))
     guesses.push_back(fit_route(map, route));
   return guesses;
 }

@@ -126,5 +126,31 @@ TEST(RouteSearch, BadOptionsNameTheField) {
   test_support::expect_error(validate(o), Status::ErrorInvalidParameter, "max_expansions");
 }
 
+
+// The rungs of the ladder run side by side with threads > 1; the routes taken (in ladder order,
+// up to the count) and the expansions counted must not depend on the thread count.
+TEST(RouteSearch, RoutesDoNotDependOnTheThreadCount) {
+  const CollisionWorld world = paper_world();
+  const Manipulator arm;
+  const std::vector<Vec3> targets = {Vec3(50, 30, 0)};
+  for (int count : {1, 2, 5}) {
+    long one_expansions = -1;
+    const std::vector<Route> one = search_routes(arm, world, targets, Vec3::UnitZ(), count, &one_expansions, 1);
+    EXPECT_LE(static_cast<int>(one.size()), count);
+    if (count == 5) EXPECT_GE(one.size(), 2u);  // several rungs contribute
+    for (int threads : {2, 5}) {
+      long expansions = -1;
+      const std::vector<Route> many = search_routes(arm, world, targets, Vec3::UnitZ(), count, &expansions, threads);
+      ASSERT_EQ(many.size(), one.size()) << "count " << count << ", threads " << threads;
+      EXPECT_EQ(expansions, one_expansions) << "count " << count << ", threads " << threads;
+      for (size_t r = 0; r < one.size(); ++r) {
+        EXPECT_EQ(many[r].points, one[r].points);
+        EXPECT_EQ(many[r].expansions, one[r].expansions);
+        EXPECT_EQ(many[r].turn_fraction, one[r].turn_fraction);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace snakeplan

@@ -63,14 +63,16 @@ std::vector<Vec3> map_targets(const AffineMap& map);
 
 /// Up to `count` distinct routes through `targets` from a fixed ladder of search settings
 /// (gentler turns and more clearance first). `stats_expansions` (optional): total expansions.
+/// `threads` > 1 runs that many settings side by side; the result does not depend on it.
 std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
-                                 const Vec3& rail_direction, int count, long* stats_expansions = nullptr);
+                                 const Vec3& rail_direction, int count, long* stats_expansions = nullptr,
+                                 int threads = 1);
 
 /// Route seeds for the planner: up to `count` routes from a fixed ladder of search settings
 /// (gentler turns and more clearance first), each fitted to `map`; distinct routes only.
-/// `stats_expansions` (optional) receives the total expansions.
+/// `stats_expansions` (optional) receives the total expansions; `threads` as in search_routes.
 std::vector<std::vector<double>> route_guesses(const Manipulator& arm, const CollisionWorld& world,
                                                const AffineMap& map, const Vec3& rail_direction, int count,
-                                               long* stats_expansions = nullptr);
+                                               long* stats_expansions = nullptr, int threads = 1);
 
 }  // namespace snakeplan

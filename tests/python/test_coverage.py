@@ -330,3 +330,33 @@ def test_verify_rechecks_reached_plans_independently():
             assert row["verified"] is True and row["feasible"]  # snakeplan.verify agrees with the planner
         else:
             assert row["verified"] is None and not row["feasible"]
+
+
+def test_the_map_draws_certified_cells_apart_from_not_found_and_reached():
+    """Each outcome is one layer of its own colour, the certified cells in CERTIFIED_COLOR and the
+    cells not found in UNREACHED_COLOR, and the legend names the three."""
+    from matplotlib.colors import to_rgba
+
+    from snakeplan.reach.plots import CERTIFIED_COLOR, UNREACHED_COLOR, coverage_map_figure
+
+    plain = paper_dict()
+    statuses = ["feasible", "certified", "infeasible", "certified", "feasible", "infeasible", "certified"]
+    points = [{"surface": "floor", "u": 10.0 + 15.0 * k, "v": 40.0, "status": status,
+               "feasible": status == "feasible", "max_theta_deg": 20.0 + k if status == "feasible" else None}
+              for k, status in enumerate(statuses)]
+    document = {"tank": plain["tank"], "grid": {"spacing": 10.0, "surfaces": ["floor"]},
+                "manipulator": plain["manipulator"], "safety_margin": plain["safety_margin"], "obstacles": [],
+                "points": points, "units": "cm", "scenario": {"name": "paper-5.1"},
+                "summary": {"total": {"reached": 2, "targets": 7, "certified": 3, "share_of_surface": 2 / 96}}}
+    axes = coverage_map_figure(document).axes[0]
+    layers = {c.get_label(): c for c in axes.collections if c.get_label() in ("reached", "certified", "not_found")}
+    assert {name: len(layer.get_paths()) for name, layer in layers.items()} == {"reached": 2, "certified": 3,
+                                                                                  "not_found": 2}
+    assert np.allclose(layers["certified"].get_facecolor()[0], to_rgba(CERTIFIED_COLOR))
+    assert np.allclose(layers["not_found"].get_facecolor()[0], to_rgba(UNREACHED_COLOR))
+    assert not np.allclose(to_rgba(CERTIFIED_COLOR), to_rgba(UNREACHED_COLOR))
+    centres = layers["certified"].get_paths()[0].vertices.mean(axis=0)
+    assert centres[0] == pytest.approx(-60.0 + 25.0, abs=1.0)  # the second point (u = 25) is certified
+    legend = [text.get_text() for text in axes.get_legend().get_texts()]
+    assert {"certified unreachable", "not found within the budget"} <= set(legend)
+    assert any(label.startswith("reached") for label in legend)

@@ -1,6 +1,7 @@
 """Coverage maps (matplotlib Agg): the tank's surfaces unfolded around the floor like a box net,
-each grid cell coloured by the max bending angle of its plan when reached, grey with a cross
-when not, hatched over obstacles; obstacles' footprints (real size filled, envelope dashed) and
+each grid cell coloured by the max bending angle of its plan when reached, light grey with a
+cross when no path was found within the budget, dark slate when a certificate proved it
+unreachable (never planned), hatched over obstacles; obstacles' footprints (real size filled, envelope dashed) and
 the entrance drawn on every surface. Drawn from the coverage.json document alone."""
 from __future__ import annotations
 
@@ -21,7 +22,8 @@ from snakeplan.atomic_files import write_bytes_atomic
 from snakeplan.figure_output import new_figure
 from snakeplan.figure_style import DPI, ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
 
-UNREACHED_COLOR = "0.82"
+UNREACHED_COLOR = "0.82"  # not found within the budget
+CERTIFIED_COLOR = "#4a5a6a"  # certified unreachable (reach/certificates.py)
 ERROR_COLOR = "tab:red"
 
 
@@ -110,6 +112,14 @@ def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
 
 def coverage_map_png(document: Mapping[str, Any]) -> bytes:
     """The coverage map of a coverage.json document, as PNG bytes."""
+    figure = coverage_map_figure(document)
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
+    return buffer.getvalue()
+
+
+def coverage_map_figure(document: Mapping[str, Any]):
+    """The coverage map of a coverage.json document, as a matplotlib Figure."""
     net = Net(document["tank"])
     spacing = float(document["grid"]["spacing"])
     surfaces = list(document["grid"]["surfaces"])
@@ -134,18 +144,25 @@ def coverage_map_png(document: Mapping[str, Any]) -> bytes:
 
     points = document["points"]
     reached = [p for p in points if p["feasible"]]
-    unreached = [p for p in points if not p["feasible"] and p["status"] != "error"]
+    certified = [p for p in points if p["status"] == "certified"]
+    unreached = [p for p in points if not p["feasible"] and p["status"] not in ("error", "certified")]
     errors = [p for p in points if p["status"] == "error"]
     excluded = document.get("excluded", [])
     if reached:
         centres = cells(reached)
         colours = cmap(norm(np.array([p["max_theta_deg"] if p["max_theta_deg"] is not None else np.nan for p in reached])))
-        axes.add_collection(PolyCollection(centres[:, None, :] + square[None], facecolors=colours, edgecolors="none"))
-    for rows, colour in ((unreached, UNREACHED_COLOR), (errors, ERROR_COLOR)):
+        axes.add_collection(PolyCollection(centres[:, None, :] + square[None], facecolors=colours, edgecolors="none",
+                                           label="reached"))
+    for rows, colour, name in ((unreached, UNREACHED_COLOR, "not_found"), (errors, ERROR_COLOR, "error")):
         if rows:
             centres = cells(rows)
-            axes.add_collection(PolyCollection(centres[:, None, :] + square[None], facecolors=colour, edgecolors="none"))
+            axes.add_collection(PolyCollection(centres[:, None, :] + square[None], facecolors=colour, edgecolors="none",
+                                               label=name))
             axes.plot(centres[:, 0], centres[:, 1], "x", color="0.35", markersize=max(2.0, 40.0 * spacing / extent[0]))
+    if certified:
+        centres = cells(certified)
+        axes.add_collection(PolyCollection(centres[:, None, :] + square[None], facecolors=CERTIFIED_COLOR,
+                                           edgecolors="none", label="certified"))
     if excluded:
         by_surface = [{"surface": e["surface"], "u": e["u"], "v": e["v"]} for e in excluded if e["reason"] == "obstacle"]
         if by_surface:
@@ -172,7 +189,8 @@ def coverage_map_png(document: Mapping[str, Any]) -> bytes:
     axes.set_title(f"{document.get('scenario', {}).get('name', '')}: {design['num_links']} x "
                    f"{design['link_length']:g} {document.get('units', '')}, theta_max {theta_max:g} deg, "
                    f"grid {spacing:g}: reached {total['reached']} of {total['targets']} targets "
-                   f"({100 * total['share_of_surface']:.1f} % of the surface cells)", fontsize=10)
+                   f"({100 * total['share_of_surface']:.1f} % of the surface cells), certified unreachable "
+                   f"{total.get('certified', 0)}", fontsize=10)
     lo, hi = corners.min(axis=0) - spacing, corners.max(axis=0) + spacing
     axes.set_xlim(lo[0], hi[0])
     axes.set_ylim(lo[1], hi[1])
@@ -191,15 +209,15 @@ def coverage_map_png(document: Mapping[str, Any]) -> bytes:
     unit = document.get("units") or "length units"
     axes.set_xlabel(f"x [{unit}]; the walls unfolded outwards from the floor's edges" if unfolded else f"x [{unit}]")
     axes.set_ylabel(f"y [{unit}]")
-    handles = [Polygon(square, facecolor=UNREACHED_COLOR, label="not reached"),
+    handles = [Polygon(square, facecolor=cmap(0.75), label="reached (colour: max bend)"),
+               Polygon(square, facecolor=UNREACHED_COLOR, label="not found within the budget"),
+               Polygon(square, facecolor=CERTIFIED_COLOR, label="certified unreachable"),
                Polygon(square, facecolor="white", edgecolor="0.6", hatch="////", label="inside an obstacle envelope"),
                Polygon(square, facecolor=OBSTACLE_COLOR, alpha=0.55, label="obstacle (footprint)"),
                Polygon(square, fill=False, edgecolor=ENVELOPE_COLOR, linestyle="--", label="envelope"),
                Circle((0, 0), 1, fill=False, edgecolor=HOLE_COLOR, label="entrance")]
     if errors:
-        handles.insert(1, Polygon(square, facecolor=ERROR_COLOR, label="planner error"))
-    axes.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=len(handles), fontsize=8,
-                frameon=False)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
-    return buffer.getvalue()
+        handles.insert(3, Polygon(square, facecolor=ERROR_COLOR, label="planner error"))
+    axes.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=(len(handles) + 1) // 2,
+                fontsize=8, frameon=False)
+    return figure

@@ -41,9 +41,11 @@ class WaveOptions:
     # swarm runs at most for a seeded target: a target next to reached ones is usually reached
     # from their paths in the first run, and one that is not rarely is in later runs
     warm_attempts: int = 2
-    # swarm runs at most for the targets of a last cold wave (None: the scenario's): they touch
-    # no reached target, so most are unreachable
-    rest_attempts: int | None = 2
+    # swarm runs at most for the targets of a last cold wave (None: the scenario's, as a cold run).
+    # They touch no reached target, so most are unreachable; but with retry_cold a capped run that
+    # misses is planned again in full from the same seed, repeating its first runs, so uncapped
+    # is cheaper then (measured on paper-5.1's floor: 17 such targets, 26 CPU-s repeated)
+    rest_attempts: int | None = None
     # a target a seeded or capped run missed is planned again as in a cold run (a final wave)
     retry_cold: bool = True
 

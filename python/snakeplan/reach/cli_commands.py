@@ -26,7 +26,7 @@ def _execution_options(command):
         click.option("--iterations", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.iterations."),
         click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="first-feasible (default): a target is reached by its first feasible path (densely re-checked); converged: refine each reached target's path."),
         click.option("--warm/--cold", default=True, show_default=True, help="warm: plan in waves growing from reached cells, each target seeded with its solved neighbours' paths (and, in a sweep, with the nearest design's); cold: every target from scratch."),
-        click.option("--certify/--no-certify", default=True, show_default=True, help="Skip targets a cheap certificate proves unreachable (beyond the feed, or no chain bending at most theta_max per joint ends there); they are reported as certified."),
+        click.option("--certify/--no-certify", default=True, show_default=True, help="Skip targets a cheap certificate proves unreachable (beyond the feed; no chain bending at most theta_max per joint ends there, or none below the ceiling; the tip outside the interior or in an obstacle envelope); they are reported as certified."),
         click.option("--verify", is_flag=True, help="Count a plan as reaching its target only if `snakeplan verify`'s independent re-check also passes it (about 0.4 s more per reached target)."),
         click.option("--quiet", "-q", is_flag=True, help="No progress bar (as for plan and report)."),
         click.option("--progress/--no-progress", default=True, hidden=True, help="Old spelling: --no-progress is --quiet."),

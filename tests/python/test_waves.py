@@ -72,9 +72,13 @@ def test_waves_grow_from_the_anchors_and_certified_targets_never_run():
     assert log[1] == [(3, 1, 1), (5, 1, 1)]
     assert log[2] == [(2, 1, 2), (6, 1, 2)]
     assert log[3] == [(1, 1, 3), (7, 1, 3)]  # tried from their reached neighbours, not reached
-    assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold
-    assert log[5] == [(0, 0, 5), (1, 0, 5), (7, 0, 5)]  # missed by a seeded or capped run: again, as cold
+    assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold with the full budget
+    assert log[5] == [(1, 0, 5), (7, 0, 5)]  # missed by a seeded run: again, as cold (the rest already was)
     assert len(log) == 6 and all(i != 9 for wave in log for i, _, _ in wave)
+    capped: list = []
+    plan_in_waves(tasks, fake_run({2, 3, 4, 5, 6, 8}, capped), certified=certified, neighbours=neighbours,
+                  anchors=anchors, options=WaveOptions(rest_attempts=2))
+    assert capped[5] == [(0, 0, 5), (1, 0, 5), (7, 0, 5)]  # a capped rest run that missed is retried too
     # the moved seed of target 3 ends on target 3
     again: list = []
     plan_in_waves(tasks, fake_run({4}, again), certified=[""] * 10, neighbours=neighbours, anchors=anchors,

@@ -6,6 +6,7 @@ full design sweep (12-16 modules x 5-9 cm x 30-60 deg) at 2 cm on a 100-core Das
 
     python benchmarks/bench_coverage.py [--floor-grid 5] [--tank-grid 2] [--workers 1,2]
         [--old-every K] [--tank-old-every K] [--verify-sample N] [--skip-tank]
+    python benchmarks/bench_coverage.py --summarise DIR   (a finished `snakeplan coverage --out DIR`)
 
 The old runs may plan every K-th target only (--old-every, --tank-old-every); their totals are
 then extrapolated (printed as such). Throughput is targets decided per CPU-second of the plans
@@ -95,8 +96,50 @@ def verify_sample(run: dict, count: int) -> str:
             f"snakeplan.verify, {time.perf_counter() - start:.1f} s")
 
 
+def sweep_projection(tank_targets: int, per_target_cpu: float, source: str) -> None:
+    designs = design_grid(**SWEEP)
+    plans = len(designs) * tank_targets
+    seconds = plans * per_target_cpu / CLUSTER_CORES
+    print(f"projection: {len(designs)} designs ({len(SWEEP['links'])} x {len(SWEEP['link_lengths'])} x "
+          f"{len(SWEEP['theta_max_deg'])}) x {tank_targets} whole-tank targets = {plans} "
+          f"targets x {per_target_cpu:.4f} CPU-s (the paper design's measured mean on {source}, certified ones "
+          f"included) / {CLUSTER_CORES} cores = {seconds:.0f} s = {seconds / 60:.1f} min")
+    print("  (cores as fast as this machine's; designs with shorter arms certify more and cost less, longer ones "
+          "may cost more; no scheduling overhead counted)")
+
+
+def summarise(out_dir: str) -> None:
+    """Figures of a finished `snakeplan coverage ... --out DIR` run, from its coverage.json and
+    its checkpoint (every plan run, retries included), and the sweep projection from them."""
+    import json
+    from pathlib import Path
+
+    document = json.loads((Path(out_dir) / "coverage.json").read_text())
+    points = document["points"]
+    planned = [json.loads(line) for line in (Path(out_dir) / "coverage_tasks.jsonl").read_text().splitlines()
+               if line.strip()]
+    cpu = sum(float(row["cpu_s"]) for row in planned)
+    total = document["summary"]["total"]
+    count = len(points)
+    where = f"{','.join(document['grid']['surfaces'])} at {document['grid']['spacing']:g}"
+    print(f"{out_dir}: {count} targets ({where}); {len(planned)} plans run ({document['waves']} waves, cold retries "
+          f"included), CPU {cpu:.1f} s, {count / cpu if cpu else float('inf'):.2f} targets per CPU-s; reached "
+          f"{100 * total['reached'] / count:.1f} %, certified {100 * total['certified'] / count:.1f} %, not found "
+          f"{100 * total['not_found'] / count:.1f} %")
+    spent = {"reached": 0.0, "not_found": 0.0}
+    final = {int(p["index"]): p["outcome"] for p in points}
+    for row in planned:
+        outcome = final.get(int(row["index"]))
+        if outcome in spent:
+            spent[outcome] += float(row["cpu_s"])
+    print(f"  CPU on targets finally reached {spent['reached']:.1f} s, on targets not found {spent['not_found']:.1f} s")
+    sweep_projection(count, cpu / count, where)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--summarise", metavar="DIR", default=None,
+                        help="only print the figures of a finished `snakeplan coverage --out DIR` run")
     parser.add_argument("--floor-grid", type=float, default=5.0)
     parser.add_argument("--tank-grid", type=float, default=2.0)
     parser.add_argument("--workers", default="1,2", help="worker counts to time, comma-separated")
@@ -105,6 +148,9 @@ def main() -> None:
     parser.add_argument("--verify-sample", type=int, default=10, help="reached cells re-checked by snakeplan.verify")
     parser.add_argument("--skip-tank", action="store_true", help="only the floor comparison")
     args = parser.parse_args()
+    if args.summarise:
+        summarise(args.summarise)
+        return
     workers = [int(w) for w in args.workers.split(",")]
     print(f"load average at the start: {' '.join(f'{v:.1f}' for v in os.getloadavg())} on {os.cpu_count()} cores "
           "(other work slows wall times; CPU times are the plans' own)")
@@ -128,16 +174,7 @@ def main() -> None:
         per_target_cpu = new["cpu"] / new["targets"]  # the last case's: the whole tank's when it ran
         source = f"{surface} at {spacing:g} cm"
     tank_targets = len(target_grid(task_scenario(prepare_scenario(SCENARIO)), args.tank_grid, "all").targets)
-    designs = design_grid(**SWEEP)
-    plans = len(designs) * tank_targets
-    seconds = plans * per_target_cpu / CLUSTER_CORES
-    print(f"projection: {len(designs)} designs ({len(SWEEP['links'])} x {len(SWEEP['link_lengths'])} x "
-          f"{len(SWEEP['theta_max_deg'])}) x {tank_targets} whole-tank targets at {args.tank_grid:g} cm = {plans} "
-          f"targets x {per_target_cpu:.4f} CPU-s (the paper design's measured mean on {source}, certified ones "
-          f"included) / "
-          f"{CLUSTER_CORES} cores = {seconds:.0f} s = {seconds / 60:.1f} min")
-    print("  (cores as fast as this machine's; designs with shorter arms certify more and cost less, longer ones "
-          "may cost more; no scheduling overhead counted)")
+    sweep_projection(tank_targets, per_target_cpu, source)
     print(f"load average at the end: {' '.join(f'{v:.1f}' for v in os.getloadavg())}")
 
 

@@ -81,7 +81,8 @@ def verify_sample(run: dict, count: int) -> str:
     from snakeplan.reach.scenario_dict import single_target_scenario
 
     result = run["result"]
-    reached = [k for k in range(len(result.table)) if result.table["feasible"][k]]
+    # one segment per target: plans with via points (more segments) are not re-planned here
+    reached = [k for k in range(len(result.table)) if result.table["feasible"][k] and len(result.paths[k]) == 1]
     chosen = reached[:: max(1, len(reached) // max(count, 1))][:count]
     data = task_scenario(prepare_scenario(SCENARIO))
     passed = 0
@@ -92,7 +93,8 @@ def verify_sample(run: dict, count: int) -> str:
         again = plan_from_segments(scenario, np.asarray(result.paths[k]))
         _, check = verified_plan(again)
         passed += bool(again.feasible and check.passed)
-    return (f"{passed} of {len(chosen)} reached cells (every {max(1, len(reached) // max(count, 1))}th) pass "
+    return (f"{passed} of {len(chosen)} reached cells without via points (every "
+            f"{max(1, len(reached) // max(count, 1))}th) pass "
             f"snakeplan.verify, {time.perf_counter() - start:.1f} s")
 
 

@@ -148,7 +148,7 @@ def as_obstacle(obstacle: ObstacleLike) -> Obstacle:
         return obstacle
     if isinstance(obstacle, _core.Obstacle):
         return Obstacle.from_core(obstacle)
-    return Obstacle.from_dict(obstacle, check=False)
+    return Obstacle.from_dict({"id": 0, **obstacle}, check=False)  # a shape without an id (a figure's, a test's)
 
 
 def core_obstacle(obstacle: ObstacleLike) -> _core.Obstacle:

@@ -29,11 +29,13 @@ DEFAULT_STOP = "first-feasible"  # reachability: a target is reached by its firs
 def prepare_scenario(scenario: Scenario | str | Path, *, swarm_size: int | None = None,
                      iterations: int | None = None, stop: str | None = None) -> Scenario:
     """The scenario loaded (by name or path) with the optimiser overrides applied and validated;
-    ``stop`` None means DEFAULT_STOP (``"converged"`` refines each reached target's path)."""
+    ``stop`` None means DEFAULT_STOP (``"converged"`` refines each reached target's path). The
+    wall-clock limits (``time_limit_s``, ``relax_time_s``) are switched off: each target gets its
+    deterministic budget (``max_attempts``), so a table does not depend on the machine's load."""
     loaded = load_scenario(scenario)
     overrides = {k: v for k, v in {"swarm_size": swarm_size, "iterations": iterations,
                                    "stop": stop or DEFAULT_STOP}.items() if v is not None}
-    return loaded.with_overrides(**overrides) if overrides else loaded
+    return loaded.with_overrides(**overrides, time_limit_s=0.0, relax_time_s=0.0)
 
 
 def task_scenario(scenario: Scenario) -> dict[str, Any]:

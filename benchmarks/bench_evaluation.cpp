@@ -151,21 +151,37 @@ int main(int argc, char** argv) {
   }
 
   // The rib scene (issue 14): a plate with an opening as closed meshes; the path crosses the plate.
-  std::printf("\n%-10s %-36s %10s %12s %9s %10s\n", "triangles", "the rib plate (4 closed meshes)", "us/eval", "vs 42 sph.",
-              "checks", "clearance");
-  for (int k : {1, 10, 46}) {
-    const std::vector<Obstacle> rib = bench::rib_obstacles(k);
-    const CollisionWorld world = world_of(rib, 2.0);
-    PathEvaluator e(arm, world);
-    const int reps = k == 1 ? std::max(4, per_batch / 50) : 1;
-    const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, reps, k == 46 ? 1 : 3);
-    const PathEvaluation r = e.evaluate(chain);
-    std::printf("%-10zu %-36s %10.0f %11.0fx %9lld %10.4f\n", bench::triangle_count(rib), "x = 24..26, 16 x 16 cm opening", t,
-                t / base_obstacles, r.clearance_checks, r.min_clearance);
-  }
-
+  // Meshes of 1,000 triangles or more get a distance field (MeshFieldOptions); "no field" rows
+  // measure the same world without it (the exact triangle tree alone).
   EvaluationOptions dense;
   dense.substeps = 10;
+  std::printf("\n%-10s %-22s %10s %12s %9s %10s %9s %12s %10s\n", "triangles", "the rib (4 closed meshes)", "us/eval",
+              "vs 42 sph.", "checks", "clearance", "build s", "field nodes", "dense us");
+  for (int k : {1, 10, 46}) {
+    for (bool field : {true, false}) {
+      if (!field && k == 1) continue;  // 48 triangles: no field either way
+      const std::vector<Obstacle> rib = bench::rib_obstacles(k);
+      MeshFieldOptions options;
+      options.enabled = field;
+      CollisionWorld world;
+      const double t0 = cpu_us();
+      if (!CollisionWorld::build(Tank{}, rib, 2.0, 1.0, &world, options).ok()) std::fprintf(stderr, "rib world failed\n");
+      const double build_s = (cpu_us() - t0) * 1e-6;
+      long nodes = 0;
+      for (int o = 0; o < world.num_obstacles(); ++o) nodes += world.mesh_field_nodes(o);
+      PathEvaluator e(arm, world);
+      PathEvaluator d(arm, world, GuideOptions{}, dense);
+      const bool slow = !field && k == 46;
+      const int reps = slow ? 1 : std::max(4, per_batch / 10);
+      const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, reps, slow ? 1 : batches);
+      const double td = median_us([&] { sink += d.evaluate(chain).max_theta; }, slow ? 1 : std::max(2, reps / 10), slow ? 1 : batches);
+      const PathEvaluation r = e.evaluate(chain);
+      std::printf("%-10zu %-22s %10.1f %11.1fx %9lld %10.4f %9.3f %12ld %10.0f\n", bench::triangle_count(rib),
+                  field ? (k == 1 ? "tree only (small)" : "field + tree") : "no field (tree only)", t, t / base_obstacles,
+                  r.clearance_checks, r.min_clearance, build_s, nodes, td);
+    }
+  }
+
   PathEvaluator dense_evaluator(arm, paper, GuideOptions{}, dense);
   const double t_dense = median_us([&] { sink += dense_evaluator.evaluate(chain).max_theta; }, per_batch / 4, batches);
   std::printf("\ndense re-check (10 substeps, %d poses): %.2f us\n", dense_evaluator.evaluate(chain).num_poses, t_dense);

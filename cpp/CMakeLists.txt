@@ -18,6 +18,7 @@ add_library(snakeplan
   src/collision_world.cpp
   src/triangle_ray_tree.cpp
   src/triangle_distance_tree.cpp
+  src/mesh_distance_field.cpp
   src/triangle_tree.cpp
   src/evaluation.cpp
   src/evaluation_clearance.cpp

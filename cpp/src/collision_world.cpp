@@ -15,6 +15,7 @@
 
 #include "snakeplan/distance.hpp"
 #include "snakeplan/collision_world.hpp"
+#include "mesh_distance_field.hpp"
 #include "triangle_distance_tree.hpp"
 #include "triangle_ray_tree.hpp"
 #include "validation.hpp"
@@ -66,14 +67,10 @@ bool is_closed(const Obstacle& o) {
   return true;
 }
 
-// Ray parity; the direction is deliberately not aligned with anything a user would model.
 // Ray parity from the point, counted over the mesh's triangle tree (the same count as every
 // triangle in turn).
 bool inside_closed_mesh(const Obstacle& o, const detail::TriangleRayTree& tree, const Vec3& world_point) {
-  const Vec3 p = o.rotation.transpose() * (world_point - o.center);
-  const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896257, 0.577350269189626).normalized() +
-                   Vec3(1.3e-3, -0.7e-3, 0.29e-3);
-  return tree.count_hits(o.vertices, o.triangles, p, dir) % 2 == 1;
+  return detail::inside_by_parity(tree, o.vertices, o.triangles, o.rotation.transpose() * (world_point - o.center));
 }
 
 // A capsule of radius `radius` around the segment a-b (fcl::Capsule is centred, along z).
@@ -137,6 +134,7 @@ struct CollisionWorld::Impl {
   std::vector<char> closed_mesh;
   std::vector<detail::TriangleRayTree> ray_trees;  // per obstacle (empty unless a closed mesh)
   std::vector<detail::TriangleDistanceTree> distance_trees;  // per obstacle (empty unless a mesh)
+  std::vector<detail::MeshDistanceField> fields;  // per obstacle (empty unless a large mesh)
   std::vector<std::pair<Vec3, Vec3>> mesh_boxes;    // per obstacle: local AABB centre, half extents
   std::vector<std::pair<int, int>> id_to_index;  // sorted by id
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
@@ -150,7 +148,7 @@ CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
-                              double safety_margin, CollisionWorld* out) {
+                              double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field) {
   if (Outcome ok = validate(tank); !ok.ok()) return ok;
   if (!std::isfinite(link_radius)) return Outcome::error(Status::ErrorNonFinite, "link_radius is not finite");
   if (!(link_radius > 0.0))
@@ -196,6 +194,14 @@ Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles,
                                                        : detail::TriangleRayTree());
     impl->distance_trees.push_back(o.type == ObstacleType::Mesh ? detail::TriangleDistanceTree(o.vertices, o.triangles)
                                                                 : detail::TriangleDistanceTree());
+    const bool field = mesh_field.enabled && o.type == ObstacleType::Mesh &&
+                       static_cast<long>(o.triangles.size()) >= mesh_field.min_triangles;
+    const double inflation = link_radius + safety_margin;
+    impl->fields.push_back(field ? detail::MeshDistanceField(o.vertices, o.triangles, impl->distance_trees.back(),
+                                                             impl->closed_mesh.back() ? &impl->ray_trees.back() : nullptr,
+                                                             mesh_field.spacing * inflation, mesh_field.reach * inflation,
+                                                             mesh_field.max_nodes)
+                                 : detail::MeshDistanceField());
     auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(o), pose_of(o));
     object->computeAABB();
     object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(k)));
@@ -255,6 +261,28 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
   const Mat3 to_local = o.rotation.transpose();
   const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
   const detail::TriangleDistanceTree& tree = impl_->distance_trees[index];
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  // Sphere tracing through the field: pieces proven outside and at least t from the surface
+  // cannot bring the clearance below max(threshold, 0); t > inflation, so they never overlap.
+  const double t = std::max(threshold, 0.0) + inflation;
+  double s0 = 0.0, s1 = 0.0;
+  if (!field.empty() && std::isfinite(t)) {
+    if (field.clears(la, lb, t, &s0, &s1)) return std::max(threshold, 0.0);
+    const double length = (lb - la).norm();
+    if (s0 > 0.0 || s1 < length) {
+      // Part of the link is proven outside: so is all of it unless it meets the surface, which
+      // the search below finds (a distance <= inflation < t). The search for triangles nearer
+      // than t runs around the rest; every triangle is measured against the whole link.
+      const Vec3 u = (lb - la) / length;
+      const double apart = tree.distance(o.vertices, o.triangles, la, lb, la + s0 * u, la + s1 * u, t);
+      if (!(apart < t)) return apart - inflation;  // >= max(threshold, 0)
+      if (apart <= inflation) {
+        const fcl::CollisionObjectd link = link_object(a, b, inflation);
+        return -fcl_penetration_depth(link, *impl_->objects[index]);
+      }
+      return apart - inflation;
+    }
+  }
   // The axis's exact distance to the surface, when below the cutoff (else >= it); the cutoff
   // stays above the inflation so that an overlap is always told apart.
   const double cutoff = std::max(threshold + inflation, 2.0 * inflation);
@@ -288,8 +316,18 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
   const double apart = segment_box_signed_distance(to_local * (a - o.center - o.rotation * centre),
                                                    to_local * (b - o.center - o.rotation * centre), half);
   const double tolerance = 1e-6 * (1.0 + half.norm());
-  return apart - inflation() - tolerance;
+  double bound = apart;
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  if (!field.empty()) {
+    const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+    // Every point of the axis is within |ab| / 4 of a, b or the midpoint.
+    const double ends = std::min({field.lower_bound(la), field.lower_bound(0.5 * (la + lb)), field.lower_bound(lb)});
+    bound = std::max(bound, ends - 0.25 * (lb - la).norm());
+  }
+  return bound - inflation() - tolerance;
 }
+
+long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }
 
 double CollisionWorld::link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const {
   const fcl::CollisionObjectd link = link_object(a, b, inflation());

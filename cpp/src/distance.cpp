@@ -123,6 +123,11 @@ double segment_box_signed_distance(const Vec3& a, const Vec3& b, const Vec3& hal
   return minimize_convex_01([&](double k) { return point_box_signed_distance(a + k * d, half); });
 }
 
+double segment_aabb_distance(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) noexcept {
+  const Vec3 centre = 0.5 * (lo + hi);
+  return std::sqrt(segment_box_outside_squared(a - centre, b - a, 0.5 * (hi - lo)));
+}
+
 double segment_cylinder_signed_distance(const Vec3& a, const Vec3& b, double radius,
                                         double half_length) noexcept {
   const Vec3 d = b - a;

@@ -58,6 +58,12 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
   }
 }
 
+bool PathEvaluator::is_seed(int obstacle, int pose, int link) const {
+  for (const Seed& seed : seeds_)
+    if (seed.obstacle == obstacle && seed.pose == pose && seed.link == link) return true;
+  return false;
+}
+
 double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
@@ -114,8 +120,48 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
   std::sort(intervals_.begin(), intervals_.end(),
             [](const Interval& a, const Interval& b) { return a.lower_bound < b.lower_bound; });
 
-  // Exact clearance of every link whose arc span meets an interval of the obstacle.
+  // (6) Meshes: for each mesh, the link with the smallest cheap lower bound
+  // (mesh_clearance_lower_bound) is measured exactly first, so that every other mesh link is
+  // asked only whether it clears its mesh by the smallest of those (mostly answered by the
+  // distance field). Only the order changes: the minimum is the same value (ties may name
+  // another link of equal clearance).
   double found = std::numeric_limits<double>::infinity();
+  seeds_.clear();
+  for (const Interval& interval : intervals_) {
+    if (obstacles[interval.obstacle].type != ObstacleType::Mesh) continue;
+    Seed* seed = nullptr;
+    for (Seed& s : seeds_)
+      if (s.obstacle == interval.obstacle) seed = &s;
+    if (seed == nullptr) {
+      seeds_.push_back({interval.obstacle, -1, -1, std::numeric_limits<double>::infinity()});
+      seed = &seeds_.back();
+    }
+    for (int p = 0; p < poses; ++p) {
+      const double* arc = &arcs_[p * stride];
+      if (arc[n] < interval.arc_lo || arc[0] > interval.arc_hi) continue;
+      const Vec3* joint = &joints_[p * stride];
+      int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
+      for (; i < n && arc[i] <= interval.arc_hi; ++i) {
+        const double bound = world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
+        if (bound < seed->bound) seed->bound = bound, seed->pose = p, seed->link = i;
+      }
+    }
+  }
+  for (const Seed& seed : seeds_) {
+    if (seed.pose < 0) continue;
+    const Vec3* joint = &joints_[seed.pose * stride];
+    const double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
+    ++out->clearance_checks;
+    if (clearance < found) found = clearance;
+    if (clearance < out->min_clearance) {
+      out->min_clearance = clearance;
+      out->clearance_step = seed.pose;
+      out->clearance_link = seed.link;
+      out->clearance_obstacle_id = obstacles[seed.obstacle].id;
+    }
+  }
+
+  // Exact clearance of every link whose arc span meets an interval of the obstacle.
   for (const Interval& interval : intervals_) {
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
@@ -126,14 +172,19 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
       const Vec3* joint = &joints_[p * stride];
       int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
       for (; i < n && arc[i] <= interval.arc_hi; ++i) {
-        // A mesh link is measured only as far as it matters: below the best clearance so far it
-        // is exact, at or above it (which cannot change the minimum; ties keep the earlier link)
-        // the triangle tree stops early.
+        if (mesh && is_seed(interval.obstacle, p, i)) continue;  // measured above
+        // A mesh link is measured only as far as it matters: below min(best clearance so far,
+        // slack) it is exact; at or above it, it cannot change the minimum (ties keep the earlier
+        // link) or the pass's outcome (a minimum above the slack is only an upper bound for the
+        // next pass, and the seeds' exact values give one), and the distance field or the
+        // triangle tree stops early.
+        const double threshold = mesh ? std::min(found, slack) : found;
         const double clearance =
             sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-            : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, found)
+            : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, threshold)
                    : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
         ++out->clearance_checks;
+        if (mesh && !(clearance < threshold)) continue;
         if (clearance < found) found = clearance;
         if (clearance < out->min_clearance) {
           out->min_clearance = clearance;

@@ -9,19 +9,10 @@
 namespace snakeplan::detail {
 namespace {
 
-// Distance between the boxes [alo, ahi] and [blo, bhi] (0 if they overlap): a lower bound of
-// the distance between any point of one and any point of the other.
-double box_gap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
-  const Vec3 gap = (blo - ahi).cwiseMax(alo - bhi).cwiseMax(0.0);
-  return gap.norm();
-}
-
-// A lower bound of the distance from the segment a-b (box [slo, shi]) to anything in the box
-// [lo, hi]: the larger of the box-box gap and the gap to the box's circumscribed sphere.
-double node_gap(const Vec3& a, const Vec3& b, const Vec3& slo, const Vec3& shi, const Vec3& lo, const Vec3& hi) {
-  const Vec3 centre = 0.5 * (lo + hi);
-  const double sphere = segment_point_distance(a, b, centre) - 0.5 * (hi - lo).norm();
-  return std::max(box_gap(slo, shi, lo, hi), sphere);
+// A lower bound of the distance from the segment a-b to anything in the box [lo, hi]: the exact
+// segment-box distance (boxes are grown far beyond its rounding).
+double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) {
+  return segment_aabb_distance(a, b, lo, hi);
 }
 
 }  // namespace
@@ -42,8 +33,13 @@ TriangleDistanceTree::TriangleDistanceTree(const Points& vertices, const std::ve
 
 double TriangleDistanceTree::distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles,
                                       const Vec3& a, const Vec3& b, double cutoff) const {
+  return distance(vertices, triangles, a, b, a, b, cutoff);
+}
+
+double TriangleDistanceTree::distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles,
+                                      const Vec3& a, const Vec3& b, const Vec3& pa, const Vec3& pb,
+                                      double cutoff) const {
   if (tree_.nodes.empty()) return std::numeric_limits<double>::infinity();
-  const Vec3 slo = a.cwiseMin(b), shi = a.cwiseMax(b);
   double best = cutoff;
   // Nearest child first, the farther one kept with its gap so it is skipped once best drops.
   struct Entry {
@@ -52,7 +48,7 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = {0, node_gap(a, b, slo, shi, tree_.nodes[0].lo, tree_.nodes[0].hi)};
+  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (!(entry.gap < best)) continue;
@@ -61,15 +57,15 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
       for (int i = node.first; i < node.first + node.count; ++i) {
         // The triangle's circumscribed sphere (grown by the margin) first: most are skipped so.
         const Sphere& bound = spheres_[i];
-        if (!(segment_point_distance(a, b, bound.centre) - bound.radius < best)) continue;
+        if (!(segment_point_distance(pa, pb, bound.centre) - bound.radius < best)) continue;
         const auto& t = triangles[tree_.order[i]];
         best = std::min(best, segment_triangle_distance(a, b, vertices[t[0]], vertices[t[1]], vertices[t[2]]));
       }
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap(a, b, slo, shi, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi);
-    const double gr = node_gap(a, b, slo, shi, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi);
+    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi);
+    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi);
     if (gl <= gr) {
       stack[top++] = {node.right, gr};
       stack[top++] = {node.left, gl};

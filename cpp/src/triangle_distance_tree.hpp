@@ -19,6 +19,12 @@ class TriangleDistanceTree {
   /// `cutoff`; otherwise some value >= cutoff (the cutoff itself). +inf without triangles.
   double distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, const Vec3& a,
                   const Vec3& b, double cutoff) const;
+  /// The same search pruned with the piece pa-pb of the segment a-b, for when the rest of a-b is
+  /// known to be at least `cutoff` from every triangle: subtrees and triangles are skipped by their
+  /// distance to pa-pb, each triangle reached is measured against the whole a-b (so a value below
+  /// the cutoff is the very one distance() returns).
+  double distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles, const Vec3& a,
+                  const Vec3& b, const Vec3& pa, const Vec3& pb, double cutoff) const;
 
 
  private:

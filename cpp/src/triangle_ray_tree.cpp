@@ -51,4 +51,11 @@ int TriangleRayTree::count_hits(const Points& vertices, const std::vector<std::a
   return hits;
 }
 
+bool inside_by_parity(const TriangleRayTree& tree, const Points& vertices,
+                      const std::vector<std::array<int, 3>>& triangles, const Vec3& point) {
+  const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896257, 0.577350269189626).normalized() +
+                   Vec3(1.3e-3, -0.7e-3, 0.29e-3);
+  return tree.count_hits(vertices, triangles, point, dir) % 2 == 1;
+}
+
 }  // namespace snakeplan::detail

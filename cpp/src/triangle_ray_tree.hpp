@@ -24,4 +24,9 @@ class TriangleRayTree {
   TriangleTree tree_;
 };
 
+/// Whether the point (mesh frame) is inside the closed mesh: ray parity along a direction not
+/// aligned with anything a user would model.
+bool inside_by_parity(const TriangleRayTree& tree, const Points& vertices,
+                      const std::vector<std::array<int, 3>>& triangles, const Vec3& point);
+
 }  // namespace snakeplan::detail

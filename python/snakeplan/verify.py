@@ -18,7 +18,7 @@ from typing import Any, Mapping, Union
 
 import numpy as np
 
-from snakeplan import command_checks, replay, shapes
+from snakeplan import command_checks, mesh_distance, replay, shapes
 from snakeplan.plan_values import check_plan_values
 from snakeplan.plan_view import Plan, view_plan
 from snakeplan.polyline_distance import distance_to_polyline
@@ -184,8 +184,9 @@ def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length:
     """Per pose and link (P, n): the smallest (distance from the link axis to an obstacle) -
     envelope over the obstacles, and the id of that obstacle (-1 without obstacles). Far from
     a non-spherical obstacle the distance is the (smaller) bounding-sphere one. With ``pruned``
-    only the links that may hold each obstacle's minimum are measured (the rest read +inf), so
-    the overall minimum and where it is stay exact at a fraction of the cost."""
+    only the links that may hold each obstacle's minimum are measured (the rest read +inf, or for
+    a mesh some value above its minimum: ``mesh_distance``), so the overall minimum and where it
+    is stay exact at a fraction of the cost."""
     a, b = joints[:, :-1], joints[:, 1:]
     best = np.full(a.shape[:2], np.inf)
     ids = np.full(a.shape[:2], -1)
@@ -206,6 +207,8 @@ def link_clearances(joints: np.ndarray, obstacles, envelope: float, link_length:
             distance = measured(center, obstacle["radius"] + 0.5 * obstacle["length"], obstacle["radius"],
                                 lambda pa, pb: shapes.segment_segment_distance(pa, pb, center - axis, center + axis)
                                 - obstacle["radius"])
+        elif kind == "mesh" and links is not None:
+            distance = mesh_distance.pruned_mesh_distance(a, b, obstacle)
         elif kind in ("box", "mesh"):
             distance = _near_only(a, b, obstacle, envelope, link_length,
                                   lambda pa, pb: shapes.segment_signed_distance(pa, pb, obstacle))

@@ -42,3 +42,4 @@ target_link_options(test_timed_tracker PRIVATE -Wl,--wrap=malloc,--wrap=calloc,-
 snakeplan_add_test(test_evaluation_split test_evaluation_split.cpp)
 snakeplan_add_test(test_triangle_ray_tree test_triangle_ray_tree.cpp)
 snakeplan_add_test(test_mesh_clearance test_mesh_clearance.cpp)
+snakeplan_add_test(test_mesh_distance_field test_mesh_distance_field.cpp)

@@ -12,6 +12,23 @@
 
 namespace snakeplan {
 
+/// How CollisionWorld::build prepares mesh obstacles: a distance field of each large mesh (a grid
+/// of proven lower bounds of the signed distance, see link_clearance_below) lets links that clear
+/// a mesh by more than the threshold be told apart in a few lookups instead of an exact distance.
+/// The field never changes a result, only its cost (and the world's build time and memory).
+struct MeshFieldOptions {
+  bool enabled = true;
+  /// Meshes with fewer triangles go without a field (their triangle tree is already cheap).
+  int min_triangles = 1000;
+  /// Grid spacing, in units of inflation() (link radius + safety margin).
+  double spacing = 1.0 / 3.0;
+  /// The grid covers the mesh's bounding box grown by this many inflation()s (node values are
+  /// capped there; a link farther than that from the box is settled by the box).
+  double reach = 3.0;
+  /// Most grid nodes per mesh (4 bytes each); the spacing grows to fit.
+  long max_nodes = 2'000'000;
+};
+
 /// Tank + obstacles with their envelopes. Static obstacles live in an FCL DynamicAABBTree
 /// broadphase; all const member functions are thread-safe. Movable (a moved-from world may only
 /// be assigned to or destroyed), not copyable.
@@ -20,7 +37,7 @@ class CollisionWorld {
   /// Validates everything (tank, each obstacle, unique ids, link_radius > 0, margin >= 0, the
   /// link fits through the entrance) and builds the broadphase. `out` is untouched on error.
   static Outcome build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
-                       double safety_margin, CollisionWorld* out);
+                       double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field = {});
 
   CollisionWorld();
   ~CollisionWorld();
@@ -46,17 +63,29 @@ class CollisionWorld {
   /// cylinders; for meshes the exact distance from the axis to the triangles (a triangle tree)
   /// when the capsule is apart from the surface, FCL's EPA depth when it overlaps.
   double link_clearance(const Vec3& a, const Vec3& b, int index) const;
-  /// link_clearance when it is below `threshold`; otherwise some value >= threshold. For a mesh,
-  /// a link farther than threshold + inflation() from every triangle costs a few box tests of the
-  /// triangle tree (and the inside test if it starts in the mesh's box); other types: exact.
+  /// link_clearance when it is below `threshold` (the very same value); otherwise some value >=
+  /// threshold. For a mesh with a distance field (MeshFieldOptions), a finite threshold first
+  /// sphere-traces the link through the field: a link proven outside the mesh and at least
+  /// max(threshold, 0) + inflation() from it returns max(threshold, 0) after a few lookups; else
+  /// the triangle tree is searched only around the piece of the link not proven so (each
+  /// triangle still measured against the whole link). Without a field, a link farther than
+  /// threshold + inflation() from every triangle costs a few box tests of the triangle tree (and
+  /// the inside test if it starts in the mesh's box); other types: exact.
   double link_clearance_below(const Vec3& a, const Vec3& b, int index, double threshold) const;
-  /// A cheap lower bound of link_clearance for a mesh (the link axis's distance to the mesh's
-  /// bounding box, minus the inflation and a tolerance far above FCL's); -inf for other types.
+  /// A cheap bound for a mesh: the link axis's distance to the mesh's bounding box and, with a
+  /// field, the least of the field's bounds at its ends and midpoint minus a quarter of its
+  /// length, minus the inflation
+  /// and a tolerance far above FCL's; -inf for other types. At most link_clearance when that is
+  /// positive (the capsule apart from the surface), and <= 0 otherwise (FCL's EPA depth of an
+  /// overlapping capsule can exceed the axis's depth, so there it is no lower bound).
   double mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.
   double link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const;
+
+  /// Grid nodes of mesh `index`'s distance field (0: none).
+  long mesh_field_nodes(int index) const noexcept;
 
   /// Appends the indices of obstacles whose bounding box overlaps [lo, hi] (broadphase).
   void query_box(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const;

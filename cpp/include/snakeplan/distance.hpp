@@ -34,6 +34,9 @@ double point_cylinder_signed_distance(const Vec3& p, double radius, double half_
 double segment_box_signed_distance(const Vec3& a, const Vec3& b, const Vec3& half) noexcept;
 double segment_cylinder_signed_distance(const Vec3& a, const Vec3& b, double radius,
                                         double half_length) noexcept;
+/// Distance from the segment a-b to the axis-aligned box [lo, hi] (0 when they meet), in closed
+/// form (the squared distance is one quadratic per piece of the segment between the slab planes).
+double segment_aabb_distance(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) noexcept;
 
 /// Distance from p to the triangle (t0, t1, t2) (Ericson, Real-Time Collision Detection, 5.1.5).
 double point_triangle_distance(const Vec3& p, const Vec3& t0, const Vec3& t1, const Vec3& t2) noexcept;

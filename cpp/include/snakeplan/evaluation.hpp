@@ -123,6 +123,11 @@ class PathEvaluator {
     double lower_bound;  // no link checked for it has a smaller clearance (below the slack)
   };
 
+  struct Seed {  // per mesh: the link measured first (smallest cheap lower bound)
+    int obstacle, pose, link;
+    double bound;
+  };
+
   PathEvaluation run(const GuidePath& path, bool brute_force);
   PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
   int total_poses(const GuidePath& path) const;
@@ -131,6 +136,7 @@ class PathEvaluator {
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, PathEvaluation* out);
+  bool is_seed(int obstacle, int pose, int link) const;
   void measure_approach(const BezierChain& chain, PathEvaluation* out) const;
   void finish(PathEvaluation* out) const;
 
@@ -153,6 +159,7 @@ class PathEvaluator {
   std::vector<Interval> intervals_;
   std::vector<int> last_interval_;  // per obstacle: index into intervals_ of its open interval
   std::vector<int> last_segment_;   // per obstacle: last polyline segment marked
+  std::vector<Seed> seeds_;
 };
 
 }  // namespace snakeplan

@@ -111,6 +111,8 @@ bool MeshDistanceField::clears(const Vec3& a, const Vec3& b, double t, double* s
   if (values_.empty() || !(t > 0.0)) return false;
   const Vec3 u = length > 0.0 ? Vec3(d / length) : Vec3::Zero();
   // Every point within r = lower_bound(x) - t of x has sd >= t (1-Lipschitz): step by r.
+  // Far links first: the midpoint's ball may hold the whole segment.
+  if (quick_bound(0.5 * (a + b)) - t >= 0.5 * length) return true;
   double lo = 0.0;
   // The nearest node's bound first, the cell's corners when that is not enough.
   const auto step_at = [&](const Vec3& x) {

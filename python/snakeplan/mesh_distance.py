@@ -1,13 +1,14 @@
 """The smallest link-to-mesh distance over many links, exact, in numpy and scipy (independent of
 the C++ engine; ``verify`` uses it for meshes).
 
-Each triangle lies within its circumradius r of its centroid, so for a point p whose nearest
-centroid is at distance q, every triangle is at least q - R away (R the largest r) and one is at
-most q + R away. A link sampled at spacing s has every point within s / 2 of a sample: its
-distance to the mesh is at least (least q over its samples) - R - s / 2 and at most (that q) + R.
+The triangles are sampled so that every point of the surface is within a cover radius c of a
+sample (a barycentric grid per triangle). For a point p whose nearest sample is at distance q,
+the surface is at least q - c and at most q away. A link sampled at spacing s has every point
+within s / 2 of a sample: its distance to the mesh is at least (least q over its samples) - c -
+s / 2 and at most that q.
 Only the links whose lower bound is at most the smallest upper bound (over all links) can hold the
-minimum; they are measured exactly against the triangles whose centroids lie near enough to
-matter (a k-d tree of centroids finds them). Links starting inside the mesh's box get the
+minimum; they are measured exactly against the triangles with samples near enough to matter (a
+k-d tree of the samples finds them). Links starting inside the mesh's box get the
 winding-number inside test, and the inside ones are measured exactly against every triangle.
 """
 from __future__ import annotations
@@ -20,6 +21,29 @@ from snakeplan import shapes
 
 # Links measured exactly per batch (all pairs with the union of their near triangles).
 _BATCH = 32
+# Largest distance (cm) between two neighbouring samples of a triangle's surface.
+_SAMPLE_SPACING = 1.5
+
+
+def _surface_samples(triangles: np.ndarray, spacing: float) -> tuple[np.ndarray, np.ndarray, float]:
+    """Points on the triangles (S, 3), the triangle each lies on (S,), and a cover radius: every
+    point of triangle t is within it of a sample of t. Triangle t gets the barycentric grid
+    (i / m, j / m) with m = ceil(longest edge / spacing): each point lies in a sub-triangle whose
+    edges are at most longest / m, so within that of the sub-triangle's corners."""
+    edges = np.linalg.norm(triangles - np.roll(triangles, 1, axis=1), axis=-1).max(axis=1)
+    m = np.maximum(1, np.ceil(edges / spacing)).astype(np.int64)
+    points, owners = [], []
+    for level in np.unique(m):
+        chosen = np.flatnonzero(m == level)
+        i, j = np.meshgrid(np.arange(level + 1), np.arange(level + 1), indexing="ij")
+        keep = i + j <= level
+        u, v = i[keep] / level, j[keep] / level
+        t = triangles[chosen]
+        grid = t[:, None, 0] + u[None, :, None] * (t[:, None, 1] - t[:, None, 0]) + v[None, :, None] * (t[:, None, 2] - t[:, None, 0])
+        points.append(grid.reshape(-1, 3))
+        owners.append(np.repeat(chosen, len(u)))
+    cover = float((edges / m).max()) * (1.0 + 1e-9) + 1e-12
+    return np.concatenate(points), np.concatenate(owners), cover
 
 
 def pruned_mesh_distance(a: np.ndarray, b: np.ndarray, obstacle: Mapping[str, Any]) -> np.ndarray:
@@ -37,19 +61,17 @@ def pruned_mesh_distance(a: np.ndarray, b: np.ndarray, obstacle: Mapping[str, An
     result = np.full(len(la), np.inf)
     if len(la) == 0 or len(triangles) == 0:
         return result.reshape(shape)
-    centroids = triangles.mean(axis=1)
-    big_r = float(np.linalg.norm(triangles - centroids[:, None, :], axis=-1).max())
-    tree = cKDTree(centroids)
+    samples_at, owner, cover = _surface_samples(triangles, _SAMPLE_SPACING)
+    tree = cKDTree(samples_at)
     lengths = np.linalg.norm(lb - la, axis=-1)
-    spacing = max(big_r, 1e-9 * (1.0 + float(lengths.max())))
-    samples = int(np.ceil(lengths.max() / spacing)) + 1
-    k = np.linspace(0.0, 1.0, samples)
+    per_link = int(np.ceil(lengths.max() / cover)) + 1
+    k = np.linspace(0.0, 1.0, per_link)
     points = la[:, None, :] + k[None, :, None] * (lb - la)[:, None, :]
     q, _ = tree.query(points.reshape(-1, 3))
-    nearest = q.reshape(len(la), samples).min(axis=1)
-    half_step = lengths / (2.0 * (samples - 1)) if samples > 1 else np.zeros(len(la))
-    lower = nearest - big_r - half_step
-    upper = nearest + big_r
+    nearest = q.reshape(len(la), per_link).min(axis=1)
+    half_step = lengths / (2.0 * (per_link - 1)) if per_link > 1 else np.zeros(len(la))
+    lower = nearest - cover - half_step
+    upper = nearest  # a sample is a point of the surface
 
     # Inside (the winding number at the link's start, as shapes has it): only a start in the
     # mesh's box can be.
@@ -66,12 +88,12 @@ def pruned_mesh_distance(a: np.ndarray, b: np.ndarray, obstacle: Mapping[str, An
         threshold = float(upper[outside].min())
         candidates = np.flatnonzero(outside & (lower <= threshold))
         middles = 0.5 * (la + lb)
-        # A triangle within `threshold` of a link has its centroid within threshold + R of a
-        # link point, so within threshold + R + |ab| / 2 of the link's midpoint.
+        # A triangle within `threshold` of a link has a sample within threshold + cover of a
+        # link point, so within threshold + cover + |ab| / 2 of the link's midpoint.
         for start in range(0, len(candidates), _BATCH):
             batch = candidates[start:start + _BATCH]
-            near = tree.query_ball_point(middles[batch], threshold + big_r + 0.5 * lengths[batch] + 1e-9)
-            union = np.unique(np.concatenate([np.asarray(n, dtype=np.int64) for n in near]))
+            near = tree.query_ball_point(middles[batch], threshold + cover + 0.5 * lengths[batch] + 1e-9)
+            union = np.unique(owner[np.concatenate([np.asarray(n, dtype=np.int64) for n in near])])
             if len(union):
                 result[batch] = shapes.segment_triangles_distance(la[batch], lb[batch], triangles[union])
     return result.reshape(shape)

@@ -32,6 +32,20 @@ namespace {
 // either touch an envelope or pass within this of one, so one pass usually suffices.
 constexpr double kInitialSlackInLinkRadii = 0.25;
 
+// Calls f(pose, link, that pose's joints) for every link whose arc span [arc[i], arc[i + 1]] meets
+// [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major).
+template <class F>
+void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, int n, double lo, double hi, F&& f) {
+  const size_t stride = static_cast<size_t>(n) + 1;
+  for (int p = 0; p < poses; ++p) {
+    const double* arc = &arcs[p * stride];
+    if (arc[n] < lo || arc[0] > hi) continue;
+    const Vec3* joint = &joints[p * stride];
+    int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, lo) - (arc + 1));
+    for (; i < n && arc[i] <= hi; ++i) f(p, i, joint);
+  }
+}
+
 }  // namespace
 
 void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out) {
@@ -126,6 +140,15 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
   // distance field). Only the order changes: the minimum is the same value (ties may name
   // another link of equal clearance).
   double found = std::numeric_limits<double>::infinity();
+  const auto record = [&](double clearance, int pose, int link, int obstacle_id) {
+    if (clearance < found) found = clearance;
+    if (clearance < out->min_clearance) {
+      out->min_clearance = clearance;
+      out->clearance_step = pose;
+      out->clearance_link = link;
+      out->clearance_obstacle_id = obstacle_id;
+    }
+  };
   seeds_.clear();
   for (const Interval& interval : intervals_) {
     if (obstacles[interval.obstacle].type != ObstacleType::Mesh) continue;
@@ -136,29 +159,19 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
       seeds_.push_back({interval.obstacle, -1, -1, std::numeric_limits<double>::infinity()});
       seed = &seeds_.back();
     }
-    for (int p = 0; p < poses; ++p) {
-      const double* arc = &arcs_[p * stride];
-      if (arc[n] < interval.arc_lo || arc[0] > interval.arc_hi) continue;
-      const Vec3* joint = &joints_[p * stride];
-      int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
-      for (; i < n && arc[i] <= interval.arc_hi; ++i) {
-        const double bound = world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
-        if (bound < seed->bound) seed->bound = bound, seed->pose = p, seed->link = i;
-      }
-    }
+    for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
+                          [&](int p, int i, const Vec3* joint) {
+                            const double bound =
+                                world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
+                            if (bound < seed->bound) seed->bound = bound, seed->pose = p, seed->link = i;
+                          });
   }
   for (const Seed& seed : seeds_) {
     if (seed.pose < 0) continue;
     const Vec3* joint = &joints_[seed.pose * stride];
     const double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
     ++out->clearance_checks;
-    if (clearance < found) found = clearance;
-    if (clearance < out->min_clearance) {
-      out->min_clearance = clearance;
-      out->clearance_step = seed.pose;
-      out->clearance_link = seed.link;
-      out->clearance_obstacle_id = obstacles[seed.obstacle].id;
-    }
+    record(clearance, seed.pose, seed.link, obstacles[seed.obstacle].id);
   }
 
   // Exact clearance of every link whose arc span meets an interval of the obstacle.
@@ -166,34 +179,23 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
     const bool sphere = obstacle.type == ObstacleType::Sphere, mesh = obstacle.type == ObstacleType::Mesh;
-    for (int p = 0; p < poses; ++p) {
-      const double* arc = &arcs_[p * stride];
-      if (arc[n] < interval.arc_lo || arc[0] > interval.arc_hi) continue;
-      const Vec3* joint = &joints_[p * stride];
-      int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, interval.arc_lo) - (arc + 1));
-      for (; i < n && arc[i] <= interval.arc_hi; ++i) {
-        if (mesh && is_seed(interval.obstacle, p, i)) continue;  // measured above
-        // A mesh link is measured only as far as it matters: below min(best clearance so far,
-        // slack) it is exact; at or above it, it cannot change the minimum (ties keep the earlier
-        // link) or the pass's outcome (a minimum above the slack is only an upper bound for the
-        // next pass, and the seeds' exact values give one), and the distance field or the
-        // triangle tree stops early.
-        const double threshold = mesh ? std::min(found, slack) : found;
-        const double clearance =
-            sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-            : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, threshold)
-                   : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
-        ++out->clearance_checks;
-        if (mesh && !(clearance < threshold)) continue;
-        if (clearance < found) found = clearance;
-        if (clearance < out->min_clearance) {
-          out->min_clearance = clearance;
-          out->clearance_step = p;
-          out->clearance_link = i;
-          out->clearance_obstacle_id = obstacle.id;
-        }
-      }
-    }
+    for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
+                          [&](int p, int i, const Vec3* joint) {
+      if (mesh && is_seed(interval.obstacle, p, i)) return;  // measured above
+      // A mesh link is measured only as far as it matters: below min(best clearance so far,
+      // slack) it is exact; at or above it, it cannot change the minimum (ties keep the earlier
+      // link) or the pass's outcome (a minimum above the slack is only an upper bound for the
+      // next pass, and the seeds' exact values give one), and the distance field or the
+      // triangle tree stops early.
+      const double threshold = mesh ? std::min(found, slack) : found;
+      const double clearance =
+          sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
+          : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, threshold)
+                 : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+      ++out->clearance_checks;
+      if (mesh && !(clearance < threshold)) return;
+      record(clearance, p, i, obstacle.id);
+                          });
   }
   return found;
 }

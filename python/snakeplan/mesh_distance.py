@@ -6,9 +6,10 @@ sample (a barycentric grid per triangle). For a point p whose nearest sample is 
 the surface is at least q - c and at most q away. A link sampled at spacing s has every point
 within s / 2 of a sample: its distance to the mesh is at least (least q over its samples) - c -
 s / 2 and at most that q.
-Only the links whose lower bound is at most the smallest upper bound (over all links) can hold the
-minimum; they are measured exactly against the triangles with samples near enough to matter (a
-k-d tree of the samples finds them). Links starting inside the mesh's box get the
+Only the links whose lower bound is at most the smallest exact value so far can hold the minimum:
+they are measured best first (increasing lower bound), each exactly against the triangles with
+samples near enough to matter (a k-d tree of the samples finds them), until the next lower bound
+exceeds the best exact value. Links starting inside the mesh's box get the
 winding-number inside test, and the inside ones are measured exactly against every triangle.
 """
 from __future__ import annotations
@@ -19,8 +20,6 @@ import numpy as np
 
 from snakeplan import shapes
 
-# Links measured exactly per batch (all pairs with the union of their near triangles).
-_BATCH = 32
 # Largest distance (cm) between two neighbouring samples of a triangle's surface.
 _SAMPLE_SPACING = 1.5
 
@@ -85,15 +84,20 @@ def pruned_mesh_distance(a: np.ndarray, b: np.ndarray, obstacle: Mapping[str, An
 
     outside = ~inside
     if outside.any():
-        threshold = float(upper[outside].min())
-        candidates = np.flatnonzero(outside & (lower <= threshold))
-        middles = 0.5 * (la + lb)
-        # A triangle within `threshold` of a link has a sample within threshold + cover of a
-        # link point, so within threshold + cover + |ab| / 2 of the link's midpoint.
-        for start in range(0, len(candidates), _BATCH):
-            batch = candidates[start:start + _BATCH]
-            near = tree.query_ball_point(middles[batch], threshold + cover + 0.5 * lengths[batch] + 1e-9)
+        # Best first: in increasing lower bound, each link measured exactly against the triangles
+        # that can be within `best` of it (a triangle within best of a link point has a sample
+        # within best + cover of it, so within best + cover + half_step of a link sample), until
+        # the next lower bound exceeds the best exact value.
+        best = float(upper[outside].min())
+        order = np.flatnonzero(outside)
+        order = order[np.argsort(lower[order], kind="stable")]
+        for index in order:
+            if lower[index] > best:
+                break
+            near = tree.query_ball_point(points[index], best + cover + half_step[index] + 1e-9)
             union = np.unique(owner[np.concatenate([np.asarray(n, dtype=np.int64) for n in near])])
             if len(union):
-                result[batch] = shapes.segment_triangles_distance(la[batch], lb[batch], triangles[union])
+                result[index] = shapes.segment_triangles_distance(la[index:index + 1], lb[index:index + 1],
+                                                                  triangles[union])[0]
+                best = min(best, float(result[index]))
     return result.reshape(shape)

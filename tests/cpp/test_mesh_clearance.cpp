@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../../benchmarks/rib_mesh.hpp"
+#include "mesh_cases.hpp"
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/world.hpp"
@@ -17,20 +18,11 @@
 namespace snakeplan {
 namespace {
 
+using mesh_cases::random_unit;
+using mesh_cases::show;
+using mesh_cases::welded;
+
 constexpr double kLinkRadius = 2.0, kMargin = 1.0, kInflation = kLinkRadius + kMargin;
-
-std::string show(const Vec3& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return out.str();
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  Vec3 v(g(rng), g(rng), g(rng));
-  return v.normalized();
-}
 
 // Reference: the segment and the triangle sampled on fine grids (an upper bound, within the
 // grid's spacing of the true distance), and 0 when a sampled segment piece crosses the plane
@@ -115,25 +107,6 @@ void expect_links_match_fcl(const std::vector<Obstacle>& boxes, const std::vecto
         ASSERT_GE(below, t) << what << " threshold " << t;
     }
   }
-}
-
-// The box mesh with coincident vertices merged: closed (every edge shared by two triangles), so
-// the inside test applies.
-Obstacle welded(const Obstacle& box) {
-  std::map<std::array<double, 3>, int> index;
-  Points vertices;
-  std::vector<std::array<int, 3>> triangles;
-  for (const auto& t : box.triangles) {
-    std::array<int, 3> merged{};
-    for (int c = 0; c < 3; ++c) {
-      const Vec3& v = box.vertices[t[c]];
-      const auto [it, added] = index.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(vertices.size()));
-      if (added) vertices.push_back(v);
-      merged[c] = it->second;
-    }
-    triangles.push_back(merged);
-  }
-  return Obstacle::mesh(box.id, std::move(vertices), std::move(triangles));
 }
 
 TEST(MeshClearance, RibAndCubeLinksAgainstFclDistance) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../../benchmarks/rib_mesh.hpp"
+#include "mesh_cases.hpp"
 #include "../../cpp/src/mesh_distance_field.hpp"
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
@@ -18,37 +19,11 @@
 namespace snakeplan {
 namespace {
 
+using mesh_cases::random_unit;
+using mesh_cases::show;
+using mesh_cases::welded;
+
 constexpr double kLinkRadius = 2.0, kMargin = 1.0, kInflation = kLinkRadius + kMargin;
-
-std::string show(const Vec3& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return out.str();
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
-}
-
-// The box mesh with coincident vertices merged: closed, so the inside test applies.
-Obstacle welded(const Obstacle& box) {
-  std::map<std::array<double, 3>, int> index;
-  Points vertices;
-  std::vector<std::array<int, 3>> triangles;
-  for (const auto& t : box.triangles) {
-    std::array<int, 3> merged{};
-    for (int c = 0; c < 3; ++c) {
-      const Vec3& v = box.vertices[t[c]];
-      const auto [it, added] = index.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(vertices.size()));
-      if (added) vertices.push_back(v);
-      merged[c] = it->second;
-    }
-    triangles.push_back(merged);
-  }
-  return Obstacle::mesh(box.id, std::move(vertices), std::move(triangles));
-}
 
 // Brute force: the smallest segment-triangle distance over every triangle.
 double brute_distance(const Obstacle& mesh, const Vec3& a, const Vec3& b) {

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the mesh tests: printing a point in full precision, random unit vectors, and
+// Helpers shared by the mesh tests: the rib scenes' envelope, printing a point in full precision, random unit vectors, and
 // a box mesh with coincident vertices merged (closed, so the inside test applies).
 #include <array>
 #include <map>
@@ -11,6 +11,9 @@
 #include "snakeplan/obstacle.hpp"
 
 namespace snakeplan::mesh_cases {
+
+// The arm of the rib scenes: link radius 2 cm, safety margin 1 cm.
+constexpr double kLinkRadius = 2.0, kMargin = 1.0, kInflation = kLinkRadius + kMargin;
 
 inline std::string show(const Vec3& v) {
   std::ostringstream out;

@@ -18,11 +18,7 @@
 namespace snakeplan {
 namespace {
 
-using mesh_cases::random_unit;
-using mesh_cases::show;
-using mesh_cases::welded;
-
-constexpr double kLinkRadius = 2.0, kMargin = 1.0, kInflation = kLinkRadius + kMargin;
+using namespace mesh_cases;  // NOLINT: the shared helpers and the rib's link radius and margin
 
 // Reference: the segment and the triangle sampled on fine grids (an upper bound, within the
 // grid's spacing of the true distance), and 0 when a sampled segment piece crosses the plane

@@ -19,11 +19,7 @@
 namespace snakeplan {
 namespace {
 
-using mesh_cases::random_unit;
-using mesh_cases::show;
-using mesh_cases::welded;
-
-constexpr double kLinkRadius = 2.0, kMargin = 1.0, kInflation = kLinkRadius + kMargin;
+using namespace mesh_cases;  // NOLINT: the shared helpers and the rib's link radius and margin
 
 // Brute force: the smallest segment-triangle distance over every triangle.
 double brute_distance(const Obstacle& mesh, const Vec3& a, const Vec3& b) {

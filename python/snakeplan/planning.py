@@ -118,7 +118,15 @@ class PlanResult:
         """(plan.json's ``timing`` table or None, what it adds to ``metrics``), computed once."""
         if len(self.joints) == 0:  # the planner could not evaluate this scenario
             return _no_motion(self.reason)
-        return timing_fields(Plan.from_result(self, timed=False), self.metrics, self.scenario.limits)
+        arm, limits = self.scenario.manipulator, self.scenario.limits
+        points = np.asarray(self.path_points, dtype=float)
+        rest = points[self.entrance_index] - arm.num_links * arm.link_length * timing.RAIL
+        try:  # the engine straight from the result's arrays: no Plan to build (obstacles and all)
+            timed = timing.engine_timing(points, self.stops, self.entrance_index, self.joints, self.base_s, rest,
+                                         arm.link_length, arm.module, arm.bend_sign, limits)
+        except ValueError as problem:
+            return _untimed(problem)
+        return timed_fields(timed, self.metrics, limits)
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""
@@ -133,7 +141,17 @@ def timing_fields(plan: Union[Plan, Mapping[str, Any]], metrics: Mapping[str, An
     try:
         timed = timing.timed_motion(plan)
     except ValueError as problem:
-        return None, {"motion_time_s": None, "active_limits": {}, "timing_error": str(problem)}
+        return _untimed(problem)
+    return timed_fields(timed, metrics, limits)
+
+
+def _untimed(problem: Exception) -> tuple[None, dict[str, Any]]:
+    return None, {"motion_time_s": None, "active_limits": {}, "timing_error": str(problem)}
+
+
+def timed_fields(timed: "_core.TimedMotion", metrics: Mapping[str, Any],
+                 limits: MotionLimits) -> tuple[dict[str, Any], dict[str, Any]]:
+    """``timing_fields`` of an already timed motion."""
     added = timing.timing_metrics(timed)
     substeps = max(1, int(metrics.get("dense_substeps") or 1))
     for key in ("max_theta", "clearance"):

@@ -45,12 +45,20 @@ def timed_motion(plan: Union[Plan, Mapping[str, Any]], limits: Optional[MotionLi
     module, bend sign and limits unless given)."""
     plan = view_plan(plan)
     plan_module, plan_sign, plan_limits = motion_options(plan)
-    points = plan.path_points
+    return engine_timing(plan.path_points, plan.stops, plan.entrance_index, plan.joints, plan.base_s,
+                         plan.base_rest, plan.link_length, module or plan_module, bend_sign or plan_sign,
+                         limits or plan_limits, substeps)
+
+
+def engine_timing(path_points: np.ndarray, stops: np.ndarray, entrance_index: int, joints: np.ndarray,
+                  base_s: np.ndarray, base_rest: np.ndarray, link_length: float, module: str, bend_sign: str,
+                  limits: MotionLimits, substeps: int = TIMING_SUBSTEPS) -> "_core.TimedMotion":
+    """``timed_motion`` from the arrays it reads (a planning result has them without a ``Plan``)."""
+    points = np.asarray(path_points, dtype=float)
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-    tip_arc = arc[plan.stops] - arc[plan.entrance_index]
-    return _core.timed_motion(plan.joints, tip_arc, plan.base_s, plan.base_rest, RAIL, plan.link_length,
-                              module or plan_module, bend_sign or plan_sign, (limits or plan_limits).to_core(),
-                              substeps)
+    tip_arc = arc[np.asarray(stops, dtype=int)] - arc[int(entrance_index)]
+    return _core.timed_motion(joints, tip_arc, base_s, base_rest, RAIL, link_length, module, bend_sign,
+                              limits.to_core(), substeps)
 
 
 def timing_dict(timed: "_core.TimedMotion", limits: MotionLimits) -> dict[str, Any]:

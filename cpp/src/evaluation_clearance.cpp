@@ -182,18 +182,16 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
                           [&](int p, int i, const Vec3* joint) {
       if (mesh && is_seed(interval.obstacle, p, i)) return;  // measured above
-      // A mesh link is measured only as far as it matters: below min(best clearance so far,
-      // slack) it is exact; at or above it, it cannot change the minimum (ties keep the earlier
-      // link) or the pass's outcome (a minimum above the slack is only an upper bound for the
-      // next pass, and the seeds' exact values give one), and the distance field or the
-      // triangle tree stops early.
-      const double threshold = mesh ? std::min(found, slack) : found;
+      // A mesh link is measured only as far as it matters: below the best clearance so far it
+      // is exact; at or above it (which cannot change the minimum; ties keep the earlier link)
+      // the distance field or the triangle tree stops early. (Capping this at the pass's slack
+      // as well reported a wrong minimum: random_invariants --seed 1 --only 2063.)
+      const double threshold = found;
       const double clearance =
           sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
           : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, threshold)
                  : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
       ++out->clearance_checks;
-      if (mesh && !(clearance < threshold)) return;
       record(clearance, p, i, obstacle.id);
                           });
   }

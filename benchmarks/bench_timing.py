@@ -16,20 +16,13 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
 from _shared.toppra_reference import toppra_time
 from snakeplan import planning, timing
 
 
 def timing_cost(result: planning.PlanResult, substeps: int) -> None:
     """The timing work ``PlanResult.to_dict`` does (``PlanResult.timing_fields``), at ``substeps``."""
-    arm, limits = result.scenario.manipulator, result.scenario.limits
-    points = np.asarray(result.path_points, dtype=float)
-    rest = points[result.entrance_index] - arm.num_links * arm.link_length * timing.RAIL
-    timed = timing.engine_timing(points, result.stops, result.entrance_index, result.joints, result.base_s, rest,
-                                 arm.link_length, arm.module, arm.bend_sign, limits, substeps)
-    planning.timed_fields(timed, result.metrics, limits)
+    planning.timed_fields(result.timed_motion(substeps), result.metrics, result.scenario.limits)
 
 
 def main() -> None:

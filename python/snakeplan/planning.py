@@ -118,15 +118,20 @@ class PlanResult:
         """(plan.json's ``timing`` table or None, what it adds to ``metrics``), computed once."""
         if len(self.joints) == 0:  # the planner could not evaluate this scenario
             return _no_motion(self.reason)
-        arm, limits = self.scenario.manipulator, self.scenario.limits
+        try:
+            timed = self.timed_motion()
+        except ValueError as problem:
+            return _untimed(str(problem))
+        return timed_fields(timed, self.metrics, self.scenario.limits)
+
+    def timed_motion(self, substeps: int = timing.TIMING_SUBSTEPS) -> "_core.TimedMotion":
+        """The engine's commands and timing of this result under the scenario's arm and limits,
+        straight from the result's arrays (no ``Plan`` to build, obstacles and all)."""
+        arm = self.scenario.manipulator
         points = np.asarray(self.path_points, dtype=float)
         rest = points[self.entrance_index] - arm.num_links * arm.link_length * timing.RAIL
-        try:  # the engine straight from the result's arrays: no Plan to build (obstacles and all)
-            timed = timing.engine_timing(points, self.stops, self.entrance_index, self.joints, self.base_s, rest,
-                                         arm.link_length, arm.module, arm.bend_sign, limits)
-        except ValueError as problem:
-            return _untimed(problem)
-        return timed_fields(timed, self.metrics, limits)
+        return timing.engine_timing(points, self.stops, self.entrance_index, self.joints, self.base_s, rest,
+                                    arm.link_length, arm.module, arm.bend_sign, self.scenario.limits, substeps)
 
     def save(self, path: Union[str, Path]) -> Path:
         """Writes plan.json atomically."""
@@ -141,12 +146,12 @@ def timing_fields(plan: Union[Plan, Mapping[str, Any]], metrics: Mapping[str, An
     try:
         timed = timing.timed_motion(plan)
     except ValueError as problem:
-        return _untimed(problem)
+        return _untimed(str(problem))
     return timed_fields(timed, metrics, limits)
 
 
-def _untimed(problem: Exception) -> tuple[None, dict[str, Any]]:
-    return None, {"motion_time_s": None, "active_limits": {}, "timing_error": str(problem)}
+def _untimed(why: str) -> tuple[None, dict[str, Any]]:
+    return None, {"motion_time_s": None, "active_limits": {}, "timing_error": why}
 
 
 def timed_fields(timed: "_core.TimedMotion", metrics: Mapping[str, Any],
@@ -162,8 +167,7 @@ def timed_fields(timed: "_core.TimedMotion", metrics: Mapping[str, Any],
 
 
 def _no_motion(reason: str) -> tuple[None, dict[str, Any]]:
-    return None, {"motion_time_s": None, "active_limits": {},
-                  "timing_error": f"there is no motion to time ({reason or 'no path'})"}
+    return _untimed(f"there is no motion to time ({reason or 'no path'})")
 
 
 def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:

@@ -127,7 +127,8 @@ void bind_motion(py::module_& m) {
         raise_if_error(time_optimal_timing(commands, limits, &timed, substeps));
         return timed;
       }, py::arg("joints"), py::arg("tip_arc"), py::arg("base_s"), py::arg("base_rest"), py::arg("rail_direction"),
-      py::arg("link_length"), py::arg("module") = "roll-bend", py::arg("bend_sign") = "positive",
+      py::arg("link_length"), py::arg("module") = module_model_name(JointTrajectoryOptions{}.model),
+      py::arg("bend_sign") = bend_sign_name(JointTrajectoryOptions{}.bend_sign),
       py::arg("limits") = MotionLimits{}, py::arg("substeps") = kDefaultTimingSubsteps,
       "Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their "
       "time-optimal timing under `limits`.");

@@ -61,6 +61,9 @@ PYBIND11_MODULE(_core, m) {
   tables["stop_rule"] = names_of(snakeplan::kStopRuleNames);
   m.attr("NAME_TABLES") = tables;
   m.attr("DEFAULT_SAFETY_MARGIN") = snakeplan::PlanProblem{}.safety_margin;  // planner.hpp (paper: 1 cm)
+  // joint_trajectory.hpp's JointTrajectoryOptions: the paper's module (roll-bend) and bends (positive)
+  m.attr("DEFAULT_MODULE") = snakeplan::module_model_name(snakeplan::JointTrajectoryOptions{}.model);
+  m.attr("DEFAULT_BEND_SIGN") = snakeplan::bend_sign_name(snakeplan::JointTrajectoryOptions{}.bend_sign);
   m.attr("MAX_MAGNITUDE") = snakeplan::kMaxMagnitude;  // largest |coordinate| or size the engine accepts (cm)
   py::register_exception_translator([](std::exception_ptr p) {
     try {

@@ -17,6 +17,8 @@ from numpy.typing import ArrayLike
 
 from snakeplan import _core
 
+_SPEC = _core.ChainSpec(np.zeros(3), np.zeros((1, 3)))  # the engine's defaults (``ChainSpec``, affine_map.hpp)
+
 
 @dataclass(frozen=True)
 class ChainMap:
@@ -50,9 +52,9 @@ class ChainMap:
         return self.core
 
 
-def chain_map(entrance: ArrayLike, targets: Sequence[ArrayLike], order: int = 4,
-              box_min: ArrayLike = (-60.0, -40.0, 0.0), box_max: ArrayLike = (60.0, 40.0, 30.0),
-              tangent_entry: bool = False, rail_direction: ArrayLike = (0.0, 0.0, 1.0)) -> ChainMap:
+def chain_map(entrance: ArrayLike, targets: Sequence[ArrayLike], order: int = _SPEC.order,
+              box_min: ArrayLike = tuple(_SPEC.lower), box_max: ArrayLike = tuple(_SPEC.upper),
+              tangent_entry: bool = _SPEC.tangent_entry, rail_direction: ArrayLike = tuple(_SPEC.rail_direction)) -> ChainMap:
     """The affine map of a C1 chain from ``entrance`` through ``targets`` (K >= 1 points)."""
     points = np.asarray([np.asarray(t, dtype=float) for t in targets], dtype=float).reshape(-1, 3)
     if not isinstance(order, (int, np.integer)):
@@ -63,6 +65,6 @@ def chain_map(entrance: ArrayLike, targets: Sequence[ArrayLike], order: int = 4,
     return ChainMap(_core.chain_map(spec))
 
 
-def single_target_map(entrance: ArrayLike, target: ArrayLike, order: int = 4, **kwargs) -> ChainMap:
+def single_target_map(entrance: ArrayLike, target: ArrayLike, order: int = _SPEC.order, **kwargs) -> ChainMap:
     """The paper's Sec. 5.1 map: P0 = entrance, P_m = target, P1..P_{m-1} free."""
     return chain_map(entrance, [target], order, **kwargs)

@@ -13,7 +13,7 @@ import numpy as np
 
 from snakeplan import timing
 from snakeplan._core import SnakeplanError
-from snakeplan.limits import MotionLimits
+from snakeplan.limits import MotionLimits, angle_names
 from snakeplan.plan_view import Plan
 
 RAIL_FRAME = np.eye(3)  # the rail is the world z axis; its frame's x is the world x axis
@@ -53,10 +53,6 @@ def forward_kinematics(module: str, base_s: np.ndarray, first: np.ndarray, secon
     return joints
 
 
-def passed(self) -> bool:
-        return self.worst <= 1.0 + self.tolerance
-
-
 def rate_ratio(values: np.ndarray, time: np.ndarray, limit: float, slack: float = 1e-9) -> tuple[float, int]:
     """Largest |Δq| / (limit Δt + slack) over consecutive samples, and where."""
     values = np.asarray(values, dtype=float).reshape(len(time), -1)
@@ -85,13 +81,12 @@ def largest_step(values: np.ndarray) -> float:
     return float(np.abs(np.diff(values, axis=0)).max()) if len(values) > 1 else 0.0
 
 
-def limits_table(limits: dict, module: str) -> Sequence[tuple[str, str, float, float]]:
+def limits_table(limits: MotionLimits, module: str) -> Sequence[tuple[str, str, float, float]]:
     """(column group, label, rate, accel) for the feed, the first and the second angles."""
-    first = ("roll", limits["roll_rate_deg"], limits["roll_accel_deg"]) if module == "roll-bend" else \
-        ("pitch", limits["bend_rate_deg"], limits["bend_accel_deg"])
-    second = ("bend", limits["bend_rate_deg"], limits["bend_accel_deg"]) if module == "roll-bend" else \
-        ("yaw", limits["bend_rate_deg"], limits["bend_accel_deg"])
-    return (("s", "feed", limits["feed_speed"], limits["feed_accel"]), ("first", *first), ("second", *second))
+    first, second = limits.angle_limits(module)
+    labels = ("roll", "bend") if module == "roll-bend" else ("pitch", "yaw")
+    return (("s", "feed", limits.feed_speed, limits.feed_accel), ("first", labels[0], *first),
+            ("second", labels[1], *second))
 
 
 Worst = tuple[float, int, str]  # (ratio to the limit, where, which limit)
@@ -101,7 +96,7 @@ def worst_ratios(values: dict, time: np.ndarray, limits: MotionLimits, module: s
                  slack: float = 1e-9) -> tuple[Worst, Worst]:
     """The largest rate and acceleration ratios over the feed ("s"), first and second angles."""
     rates, accels = [], []
-    for group, label, rate, accel in limits_table(limits.to_dict(), module):
+    for group, label, rate, accel in limits_table(limits, module):
         worst, where = rate_ratio(values[group], time, rate, slack)
         rates.append((worst, where, label))
         worst_a, where_a = accel_ratio(values[group], time, accel)
@@ -118,7 +113,7 @@ def timed_command_checks(plan: Plan) -> list[tuple[str, bool, str]]:
     if not table:
         return [("timed commands", True, "no timing table in this plan (written before timing existed): not checked")]
     module = table["module"]
-    first_name, second_name = ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+    first_name, second_name = angle_names(module)
     time = np.asarray(table["time_s"], dtype=float)
     first = np.asarray(table[f"{first_name}_deg"], dtype=float)
     second = np.asarray(table[f"{second_name}_deg"], dtype=float)

@@ -9,6 +9,8 @@ PORTIONS_PER_SEGMENT = int(_GUIDE.portions_per_segment)  # tip stops per Bezier 
 SAMPLING = str(_GUIDE.sampling)  # guide sampling ("uniform_t": the paper's)
 MAX_SPACING = float(_GUIDE.max_spacing)  # 0: no refinement between stops
 SAFETY_MARGIN = float(_core.DEFAULT_SAFETY_MARGIN)  # link surface to obstacle surface (planner.hpp: 1)
+MODULE = str(_core.DEFAULT_MODULE)  # "roll-bend": roll then bend, the paper (joint_trajectory.hpp)
+BEND_SIGN = str(_core.DEFAULT_BEND_SIGN)  # "positive": theta >= 0, the paper
 
 
 def engine_names(table: str, underscore: str = "_") -> tuple[str, ...]:

@@ -22,6 +22,8 @@ import numpy as np
 
 from snakeplan import _core, timing
 from snakeplan.atomic_files import write_text_atomic
+from snakeplan.engine_defaults import MODULE
+from snakeplan.limits import angle_names
 from snakeplan.plan_view import Plan, view_plan
 from snakeplan.sizes import MAX_TRAJECTORY_ROWS, check_count
 
@@ -42,7 +44,7 @@ class Trajectory:
     theta_deg: np.ndarray   # (R, n) second angle: bend theta (roll-bend) or yaw (pitch-yaw)
     phi_deg: np.ndarray     # (R, n) first angle: relative roll phi (roll-bend) or pitch (pitch-yaw)
     tip: np.ndarray         # (R, 3)
-    module: str = "roll-bend"
+    module: str = MODULE
     unit: str = "cm"
 
     @property
@@ -51,7 +53,7 @@ class Trajectory:
 
     def angle_columns(self) -> tuple[list[str], list[str]]:
         """(first-angle columns, second-angle columns), numbered 1..n from the rail."""
-        first, second = timing.angle_names(self.module)
+        first, second = angle_names(self.module)
         n = range(1, self.num_links + 1)
         return [f"{first}_{i}_deg" for i in n], [f"{second}_{i}_deg" for i in n]
 
@@ -60,7 +62,7 @@ class Trajectory:
         first, second = self.angle_columns()
         # roll-bend keeps the theta-then-phi order; pitch-yaw lists pitch then yaw
         angles = second + first if self.module == "roll-bend" else first + second
-        return [f"time_s", f"s_{u}", f"s_dot_{u}_s"] + angles + [f"tip_x_{u}", f"tip_y_{u}", f"tip_z_{u}"]
+        return ["time_s", f"s_{u}", f"s_dot_{u}_s"] + angles + [f"tip_x_{u}", f"tip_y_{u}", f"tip_z_{u}"]
 
     def table(self) -> np.ndarray:
         angles = ([self.theta_deg, self.phi_deg] if self.module == "roll-bend" else [self.phi_deg, self.theta_deg])
@@ -110,7 +112,6 @@ def trajectory_text(traj: Trajectory, fmt: str) -> str:
             writer.writerow([f"{v:.{d}f}" for v, d in zip(row, decimals)])
         return out.getvalue()
     if fmt == "json":
-        first, second = timing.angle_names(traj.module)
         return json.dumps({
             "format": TRAJECTORY_FORMAT, "version": 2, "period_s": traj.period, "module": traj.module,
             "units": {"time": "s", "length": traj.unit, "angles": "deg"},

@@ -15,6 +15,11 @@ BEND_SIGNS = engine_names("bend_sign")  # ("positive", "signed")
 _CORE = _core.MotionLimits()  # the engine's defaults (SI angles)
 
 
+def angle_names(module: str) -> tuple[str, str]:
+    """Column stems of a module's two angles: (roll, bend) as (phi, theta), or (pitch, yaw)."""
+    return ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
+
+
 @dataclass(frozen=True)
 class MotionLimits:
     """Actuator limits, in the scenario's length unit and degrees. Pitch-yaw modules use the bend

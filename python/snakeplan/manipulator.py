@@ -1,5 +1,6 @@
 """The manipulator (Table 1 of the paper): the one Python form of the arm; defaults are the C++
-struct's (``_core.Manipulator()``) and the planner's sample period (``_core.PlannerOptions()``)."""
+struct's (``_core.Manipulator()``), the planner's sample period (``_core.PlannerOptions()``) and
+the engine's module and bend sign (``engine_defaults``)."""
 from __future__ import annotations
 
 import math
@@ -7,6 +8,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any, Mapping
 
 from snakeplan import _core
+from snakeplan.engine_defaults import BEND_SIGN, MODULE
 from snakeplan.limits import BEND_SIGNS, MODULES
 
 _CORE = _core.Manipulator()
@@ -25,8 +27,8 @@ class Manipulator:
     theta_max_deg: float = round(math.degrees(_CORE.theta_max), 9)
     feed_limit: float = _CORE.feed_limit
     sample_period: float = field(default=_core.PlannerOptions().period)
-    module: str = "roll-bend"    # "roll-bend" (roll then bend, the paper) or "pitch-yaw" (universal joint)
-    bend_sign: str = "positive"  # "positive" (theta >= 0, the paper) or "signed" (bends either way)
+    module: str = MODULE  # "roll-bend" (roll then bend, the paper) or "pitch-yaw" (universal joint)
+    bend_sign: str = BEND_SIGN  # "positive" (theta >= 0, the paper) or "signed" (bends either way)
 
     def __post_init__(self) -> None:
         self.to_core()  # validates every field, raising ValueError naming the bad one

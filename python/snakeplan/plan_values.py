@@ -14,7 +14,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from snakeplan import _core
-from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits, angle_names
 from snakeplan.plan_view import OBSTACLE_TYPES
 
 MAX_LINKS = 10_000  # also the cap of the scenario reader
@@ -149,7 +149,7 @@ def _check_timing(timing: Any) -> None:
     if "module" not in timing or "bend_sign" not in timing or "limits" not in timing:
         _fail("timing", "needs module, bend_sign and limits")
     _number(timing["total_time_s"], "timing.total_time_s", non_negative, ">= 0")
-    angles = ("phi", "theta") if timing["module"] == "roll-bend" else ("pitch", "yaw")
+    angles = angle_names(timing["module"])
     steps = len(steps_of := _array(timing["time_s"], "timing.time_s", ()))
     if steps_of.ndim != 1 or steps < 1:
         _fail("timing.time_s", "must be a list of step times")

@@ -8,6 +8,7 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
+from snakeplan.engine_defaults import BEND_SIGN, MODULE
 from snakeplan.obstacle import KINDS, ArrayObstacle
 
 _MISSING = object()
@@ -102,8 +103,8 @@ class Plan:
     violation: np.ndarray
     timing: Optional[dict] = None  # plan.json's timing table (continuous commands, step times), if any
     entrance_index: int = 0  # path.entrance_index: the path point at the entrance hole
-    module: str = "roll-bend"  # manipulator.module
-    bend_sign: str = "positive"  # manipulator.bend_sign
+    module: str = MODULE  # manipulator.module
+    bend_sign: str = BEND_SIGN  # manipulator.bend_sign
     limits: Optional[dict] = None  # plan.json's limits (None: written before limits existed)
     target_details: Optional[list] = None  # inspection targets: approach, tolerance, stand-off
     # per target, (inspected point ``at``, unit approach direction) from plan.json's
@@ -276,8 +277,8 @@ def view_plan(plan: Union[Plan, Mapping[str, Any]]) -> Plan:
         violation=_array(_get(plan, "history.violation", []), "history.violation").ravel(),
         timing=dict(plan["timing"]) if isinstance(plan.get("timing"), Mapping) else None,
         entrance_index=int(_get(plan, "path.entrance_index", 0)),
-        module=str(_get(plan, "manipulator.module", "roll-bend")),
-        bend_sign=str(_get(plan, "manipulator.bend_sign", "positive")),
+        module=str(_get(plan, "manipulator.module", MODULE)),
+        bend_sign=str(_get(plan, "manipulator.bend_sign", BEND_SIGN)),
         limits=dict(plan["limits"]) if isinstance(plan.get("limits"), Mapping) else None,
         target_details=list(plan["target_details"]) if plan.get("target_details") else None,
         source=plan,

@@ -15,7 +15,7 @@ from typing import Any, Callable, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from snakeplan import _core, timing
-from snakeplan.chaining import ChainMap, chain_map
+from snakeplan.chaining import ChainMap
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
 from snakeplan.plan_view import Plan
@@ -181,12 +181,17 @@ def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
     return plan
 
 
-def scenario_map(s: Scenario) -> ChainMap:
-    """The scenario's chain as an affine map; free points bounded by the tank box (shrunk by
-    the wall clearance at the sides and ceiling)."""
+def scenario_chain_spec(s: Scenario) -> "_core.ChainSpec":
+    """The scenario's plain chain (no approach directions); free points bounded by the tank box
+    (shrunk by the wall clearance at the sides and ceiling)."""
     low, high = s.tank.to_core().interior()
-    return chain_map(s.tank.entrance, s.targets.points, s.planner.bezier_order, low, high,
-                     tangent_entry=s.planner.tangent_entry)
+    return _core.ChainSpec(np.asarray(s.tank.entrance, dtype=float), np.asarray(s.targets.points, dtype=float).reshape(-1, 3),
+                           s.planner.bezier_order, low, high, s.planner.tangent_entry)
+
+
+def scenario_map(s: Scenario) -> ChainMap:
+    """The scenario's chain as an affine map (``scenario_chain_spec``)."""
+    return ChainMap(_core.chain_map(scenario_chain_spec(s)))
 
 
 def scenario_core_map(s: Scenario) -> "_core.AffineMap":
@@ -220,10 +225,7 @@ def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.P
     if s.targets.has_approaches or p.max_via_points <= 0 or p.initializer != "arches":
         return problem, none
     arm, world = problem.manipulator, problem_world(problem)
-    low, high = s.tank.to_core().interior()
-    spec = _core.ChainSpec(np.asarray(s.tank.entrance, dtype=float), np.asarray(s.targets.points, dtype=float),
-                           p.bezier_order, low, high, p.tangent_entry, np.array([0.0, 0.0, 1.0]))
-    choice = _core.choose_via_points(arm, world, spec, p.max_via_points)
+    choice = _core.choose_via_points(arm, world, scenario_chain_spec(s), p.max_via_points)
     if choice.total_added == 0:
         return problem, none
     return _core.PlanProblem(manipulator=arm, tank=problem.tank, obstacles=problem.obstacles,

@@ -6,14 +6,12 @@ module only converts a plan dict to the engine's inputs and the results back.
 """
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, fields
 from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
 from snakeplan import _core
-from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
+from snakeplan.limits import MotionLimits, angle_names
 from snakeplan.plan_view import Plan, view_plan
 
 RAIL = np.array([0.0, 0.0, 1.0])
@@ -22,32 +20,15 @@ TimedTracker = _core.TimedTracker
 TIMING_SUBSTEPS = int(_core.DEFAULT_TIMING_SUBSTEPS)  # timing grid points per plan interval
 
 
-def angle_names(module: str) -> tuple[str, str]:
-    """Column stems of a module's two angles: (roll, bend) as (phi, theta), or (pitch, yaw)."""
-    return ("phi", "theta") if module == "roll-bend" else ("pitch", "yaw")
-
-
-def motion_options(plan: Union[Plan, Mapping[str, Any]]) -> tuple[str, str, MotionLimits]:
-    """(module, bend_sign, limits) of a plan; plans written before these fields existed get
-    the defaults (roll-bend, positive, default limits)."""
-    plan = view_plan(plan)
-    module, bend_sign = plan.module, plan.bend_sign
-    if module not in MODULES:
-        raise ValueError(f"manipulator.module: must be one of {', '.join(MODULES)}, got {module!r}")
-    if bend_sign not in BEND_SIGNS:
-        raise ValueError(f"manipulator.bend_sign: must be one of {', '.join(BEND_SIGNS)}, got {bend_sign!r}")
-    return module, bend_sign, MotionLimits.from_dict(plan.limits)
-
-
 def timed_motion(plan: Union[Plan, Mapping[str, Any]], limits: Optional[MotionLimits] = None, module: Optional[str] = None,
                  bend_sign: Optional[str] = None, substeps: int = TIMING_SUBSTEPS) -> "_core.TimedMotion":
     """The engine's continuous commands and time-optimal timing of a plan dict (the plan's
-    module, bend sign and limits unless given)."""
+    module, bend sign and limits unless given; plans written before these fields existed get the
+    defaults). The engine checks the module and bend sign names."""
     plan = view_plan(plan)
-    plan_module, plan_sign, plan_limits = motion_options(plan)
     return engine_timing(plan.path_points, plan.stops, plan.entrance_index, plan.joints, plan.base_s,
-                         plan.base_rest, plan.link_length, module or plan_module, bend_sign or plan_sign,
-                         limits or plan_limits, substeps)
+                         plan.base_rest, plan.link_length, module or plan.module, bend_sign or plan.bend_sign,
+                         limits or MotionLimits.from_dict(plan.limits), substeps)
 
 
 def engine_timing(path_points: np.ndarray, stops: np.ndarray, entrance_index: int, joints: np.ndarray,

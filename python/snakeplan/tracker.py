@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from typing import Sequence, Union
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
@@ -14,6 +13,11 @@ from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAMPLIN
 from snakeplan.manipulator import Manipulator
 
 Segments = Union[ArrayLike, Sequence[ArrayLike]]
+
+
+def _state(name: str) -> property:
+    """A read-only view of the engine tracker's field ``name``."""
+    return property(lambda self: getattr(self._core, name))
 
 
 class Tracker:
@@ -44,50 +48,18 @@ class Tracker:
         """Arc length from the entrance to the tip's stop at plan step ``step``."""
         return self._core.stop_travel(step)
 
-    @property
-    def joints(self) -> np.ndarray:
-        return self._core.joints
-
-    @property
-    def theta(self) -> np.ndarray:
-        return self._core.theta
-
-    @property
-    def phi_relative(self) -> np.ndarray:
-        return self._core.phi_relative
-
-    @property
-    def phi_azimuth(self) -> np.ndarray:
-        return self._core.phi_azimuth
-
-    @property
-    def base_s(self) -> float:
-        return self._core.base_s
-
-    @property
-    def base_speed(self) -> float:
-        return self._core.base_speed
-
-    @property
-    def travelled(self) -> float:
-        return self._core.travelled
-
-    @property
-    def remaining(self) -> float:
-        return self._core.remaining
-
-    @property
-    def tick(self) -> int:
-        return self._core.tick
-
-    @property
-    def total_travel(self) -> float:
-        return self._core.total_travel
-
-    @property
-    def num_steps(self) -> int:
-        return self._core.num_steps
-
-    @property
-    def period(self) -> float:
-        return self._core.period
+    # The tracker's state after the last call, read from the engine (arrays in radians, lengths
+    # in the plan's unit): joints (n+1, 3); theta, phi_relative, phi_azimuth (n,); the rest floats
+    # but tick and num_steps (int).
+    joints = _state("joints")
+    theta = _state("theta")
+    phi_relative = _state("phi_relative")
+    phi_azimuth = _state("phi_azimuth")
+    base_s = _state("base_s")
+    base_speed = _state("base_speed")
+    travelled = _state("travelled")
+    remaining = _state("remaining")
+    tick = _state("tick")
+    total_travel = _state("total_travel")
+    num_steps = _state("num_steps")
+    period = _state("period")

@@ -7,18 +7,19 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from snakeplan.figure_output import new_figure
+from snakeplan.limits import MotionLimits, angle_names
 from snakeplan.report.joint_series import add_joint_colorbar, plot_joint_series
 from snakeplan.plan_view import PlanView
 
 
 def _rows(view: PlanView) -> list[tuple[str, np.ndarray, float, str]]:
     table = view.timing or {}
-    limits = table["limits"]
-    first, second = ("phi", "theta") if table["module"] == "roll-bend" else ("pitch", "yaw")
-    first_rate = limits["roll_rate_deg"] if table["module"] == "roll-bend" else limits["bend_rate_deg"]
+    limits = MotionLimits.from_dict(table["limits"])
+    first, second = angle_names(table["module"])
+    (first_rate, _), (second_rate, _) = limits.angle_limits(table["module"])
     u = view.unit
-    return [(f"base feed s [{u}]", view.base_s[:, None], limits["feed_speed"], f"{u}/s"),
-            (f"{second} [deg]", np.asarray(table[f"{second}_deg"], dtype=float), limits["bend_rate_deg"], "deg/s"),
+    return [(f"base feed s [{u}]", view.base_s[:, None], limits.feed_speed, f"{u}/s"),
+            (f"{second} [deg]", np.asarray(table[f"{second}_deg"], dtype=float), second_rate, "deg/s"),
             (f"{first} [deg] (unwrapped)", np.asarray(table[f"{first}_deg"], dtype=float), first_rate, "deg/s")]
 
 

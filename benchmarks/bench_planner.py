@@ -36,7 +36,7 @@ import numpy as np  # noqa: E402
 from _shared import reference_numpy as ref  # noqa: E402  (benchmarks/_shared: the numpy reference)
 from snakeplan import _core  # noqa: E402
 from snakeplan.chaining import chain_map  # noqa: E402
-from snakeplan.planner_core import planner_options, single_target_problem  # noqa: E402
+from _shared.planner_core import planner_options, single_target_problem  # noqa: E402
 
 PENALTY = 100.0  # peers' cost: J [rad] + PENALTY * violation [cm]
 

@@ -76,7 +76,7 @@ def test_planner_setting_defaults_are_the_engines():
 
 def test_signature_defaults_are_the_engines():
     from snakeplan import engine_defaults
-    from snakeplan.planner_core import single_target_problem
+    from _shared.planner_core import single_target_problem
 
     problem = single_target_problem()  # its safety_margin and portions are engine_defaults'
     bare = _core.PlanProblem(problem.manipulator, problem.tank, [], problem.map)  # the C++ defaults

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from snakeplan import _core
-from snakeplan.planner_core import planner_options, plan_single_target, single_target_problem
+from _shared.planner_core import planner_options, plan_single_target, single_target_problem
 
 from _shared import reference_numpy as ref  # benchmarks/_shared, on pytest's pythonpath
 

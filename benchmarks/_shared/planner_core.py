@@ -1,7 +1,8 @@
-"""Thin helpers over the C++ planner (``snakeplan._core.plan``) for the single-target case.
+"""Thin helpers over the C++ planner (``snakeplan._core.plan``) for the single-target case,
+shared by the tests and the benchmarks (moved here from the package: no user program used them).
 
 The user-facing entry point is ``snakeplan.plan(scenario)`` (planning.py); these helpers build
-the C++ objects directly, for tests, benchmarks and programs that do not use scenario files.
+the C++ objects directly, without scenario files.
 Angles are radians here, as in ``_core``.
 """
 from __future__ import annotations

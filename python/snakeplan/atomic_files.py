@@ -43,12 +43,16 @@ def atomic_target(path: PathLike) -> Iterator[Path]:
         raise
 
 
+def _write_synced(path: Path, data: bytes) -> None:
+    with open(path, "wb") as handle:
+        handle.write(data)
+        handle.flush()
+        os.fsync(handle.fileno())
+
+
 def write_bytes_atomic(path: PathLike, data: bytes) -> Path:
     with atomic_target(path) as tmp:
-        with open(tmp, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
+        _write_synced(tmp, data)
     return Path(path)
 
 
@@ -62,10 +66,7 @@ def write_files_atomic(contents: Mapping[Path, bytes]) -> list[Path]:
     with contextlib.ExitStack() as stack:
         staged = [(stack.enter_context(atomic_target(path)), data) for path, data in contents.items()]
         for tmp, data in staged:
-            with open(tmp, "wb") as handle:
-                handle.write(data)
-                handle.flush()
-                os.fsync(handle.fileno())
+            _write_synced(tmp, data)
     return list(contents)
 
 

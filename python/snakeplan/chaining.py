@@ -16,8 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from snakeplan import _core
-
-_SPEC = _core.ChainSpec(np.zeros(3), np.zeros((1, 3)))  # the engine's defaults (``ChainSpec``, affine_map.hpp)
+from snakeplan.engine_defaults import CHAIN as _SPEC
 
 
 @dataclass(frozen=True)
@@ -53,8 +52,8 @@ class ChainMap:
 
 
 def chain_map(entrance: ArrayLike, targets: Sequence[ArrayLike], order: int = _SPEC.order,
-              box_min: ArrayLike = tuple(_SPEC.lower), box_max: ArrayLike = tuple(_SPEC.upper),
-              tangent_entry: bool = _SPEC.tangent_entry, rail_direction: ArrayLike = tuple(_SPEC.rail_direction)) -> ChainMap:
+              box_min: ArrayLike = tuple(_SPEC.lower.tolist()), box_max: ArrayLike = tuple(_SPEC.upper.tolist()),
+              tangent_entry: bool = _SPEC.tangent_entry, rail_direction: ArrayLike = tuple(_SPEC.rail_direction.tolist())) -> ChainMap:
     """The affine map of a C1 chain from ``entrance`` through ``targets`` (K >= 1 points)."""
     points = np.asarray([np.asarray(t, dtype=float) for t in targets], dtype=float).reshape(-1, 3)
     if not isinstance(order, (int, np.integer)):

@@ -170,10 +170,8 @@ def _command_words(ctx: click.Context) -> list[str]:
 def _plan_inspection(scenario, out_dir: Path, out: Console) -> None:
     """``[targets] order = "best"``: group and order the targets into insertions, write one
     directory per insertion plus inspection.json/.png, verify every insertion."""
-    from snakeplan.atomic_files import staged_folder
     from snakeplan.inspection import plan_scenario_inspection
     from snakeplan.inspection_output import write_inspection
-    from snakeplan.plan_io import read_plan
     from snakeplan.verify import verify_plan
 
     try:

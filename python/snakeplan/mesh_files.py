@@ -10,10 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
-from snakeplan import _core
+from snakeplan.engine_defaults import MAX_MAGNITUDE
 from snakeplan.input_files import read_input_bytes
 
-MAX_VERTEX = float(_core.MAX_MAGNITUDE)  # the engine's bound: beyond it geometry overflows
+MAX_VERTEX = MAX_MAGNITUDE  # the engine's bound: beyond it geometry overflows
 
 
 def read_mesh(path: Path) -> tuple[np.ndarray, np.ndarray]:

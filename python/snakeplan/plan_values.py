@@ -13,13 +13,10 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from snakeplan import _core
+from snakeplan.engine_defaults import MAX_MAGNITUDE
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits, angle_names
 from snakeplan.plan_view import OBSTACLE_TYPES
-
-MAX_LINKS = 10_000  # also the cap of the scenario reader
-MAX_DENSE_SUBSTEPS = 10_000
-MAX_MAGNITUDE = float(_core.MAX_MAGNITUDE)  # as the scenario reader: beyond it geometry overflows
+from snakeplan.sizes import MAX_DENSE_SUBSTEPS, MAX_LINKS
 
 
 class PlanValueError(ValueError):

@@ -1,12 +1,12 @@
-"""Path shape and optimiser settings of a scenario; the optimiser's defaults are the C++
-``PlannerOptions``' (read once through the bindings)."""
+"""Path shape and optimiser settings of a scenario; the defaults are the C++ ``ChainSpec``'s,
+``GuideOptions``' and ``PlannerOptions``' (read once through the bindings)."""
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from typing import Any, Mapping, Optional
 
 from snakeplan import _core
-from snakeplan.engine_defaults import PORTIONS_PER_SEGMENT, SAMPLING, engine_names
+from snakeplan.engine_defaults import BEZIER_ORDER, PORTIONS_PER_SEGMENT, SAMPLING, TANGENT_ENTRY, engine_names
 
 _CORE = _core.PlannerOptions()
 # The engine's name tables, in the scenario's spelling
@@ -27,10 +27,10 @@ class PlannerSettings:
     free via points per target the planner may add where one Bezier segment per target cannot
     follow the route search's route (0 = never; the result's ``via_points`` says how many)."""
 
-    bezier_order: int = 4
+    bezier_order: int = BEZIER_ORDER
     portions_per_segment: int = PORTIONS_PER_SEGMENT
     sampling: str = SAMPLING
-    tangent_entry: bool = False
+    tangent_entry: bool = TANGENT_ENTRY
     swarm_size: Optional[int] = None
     iterations: Optional[int] = None
     stop: str = str(_CORE.stop).replace("_", "-")

@@ -18,7 +18,6 @@ from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
-from snakeplan.plan_view import Plan
 from snakeplan.relaxation import find_relaxation
 from snakeplan.scenario import Scenario, load_scenario
 
@@ -116,13 +115,7 @@ class PlanResult:
     @cached_property
     def timing_fields(self) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
         """(plan.json's ``timing`` table or None, what it adds to ``metrics``), computed once."""
-        if len(self.joints) == 0:  # the planner could not evaluate this scenario
-            return _no_motion(self.reason)
-        try:
-            timed = self.timed_motion()
-        except ValueError as problem:
-            return _untimed(str(problem))
-        return timed_fields(timed, self.metrics, self.scenario.limits)
+        return _timing(len(self.joints) > 0, self.reason, self.timed_motion, self.metrics, self.scenario.limits)
 
     def timed_motion(self, substeps: int = timing.TIMING_SUBSTEPS) -> "_core.TimedMotion":
         """The engine's commands and timing of this result under the scenario's arm and limits,
@@ -138,13 +131,16 @@ class PlanResult:
         return write_plan(self.to_dict(), path)
 
 
-def timing_fields(plan: Union[Plan, Mapping[str, Any]], metrics: Mapping[str, Any],
-                  limits: MotionLimits) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
+def _timing(has_motion: bool, reason: Optional[str], timed_motion: Callable[[], "_core.TimedMotion"],
+            metrics: Mapping[str, Any], limits: MotionLimits) -> tuple[Optional[dict[str, Any]], dict[str, Any]]:
     """plan.json's ``timing`` table of a plan (time of every step, continuous commands) and what
     it adds to ``metrics`` (total motion time, active limits, the instants of the dense maxima on
-    the timed clock); (None, the reason in ``timing_error``) if the motion cannot be timed."""
+    the timed clock); (None, the reason in ``timing_error``) if there is no motion (the planner
+    could not evaluate the scenario) or it cannot be timed."""
+    if not has_motion:
+        return _no_motion(reason or "")
     try:
-        timed = timing.timed_motion(plan)
+        timed = timed_motion()
     except ValueError as problem:
         return _untimed(str(problem))
     return timed_fields(timed, metrics, limits)
@@ -156,7 +152,7 @@ def _untimed(why: str) -> tuple[None, dict[str, Any]]:
 
 def timed_fields(timed: "_core.TimedMotion", metrics: Mapping[str, Any],
                  limits: MotionLimits) -> tuple[dict[str, Any], dict[str, Any]]:
-    """``timing_fields`` of an already timed motion."""
+    """``PlanResult.timing_fields`` of an already timed motion."""
     added = timing.timing_metrics(timed)
     substeps = max(1, int(metrics.get("dense_substeps") or 1))
     for key in ("max_theta", "clearance"):
@@ -171,12 +167,9 @@ def _no_motion(reason: str) -> tuple[None, dict[str, Any]]:
 
 
 def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
-    """The plan dict with its ``timing`` table and the timing metrics (``timing_fields``)."""
-    if len(plan["motion"]["joints"]) == 0:  # the planner could not evaluate this scenario
-        table, added = _no_motion(plan["metrics"].get("reason"))
-    else:
-        table, added = timing_fields(plan, plan["metrics"], limits)
-    plan["timing"] = table
+    """The plan dict with its ``timing`` table and the timing metrics (``PlanResult.timing_fields``)."""
+    plan["timing"], added = _timing(len(plan["motion"]["joints"]) > 0, plan["metrics"].get("reason"),
+                                    lambda: timing.timed_motion(plan), plan["metrics"], limits)
     plan["metrics"].update(added)
     return plan
 

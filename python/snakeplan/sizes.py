@@ -16,6 +16,8 @@ MAX_TRAJECTORY_ROWS = 2_000_000
 MAX_GRID_CELLS = 2_000_000
 MAX_SWEEP_RUNS = 10_000      # designs in one sweep (and values in one range)
 MAX_TASKS = 1_000_000        # plans in one coverage or sweep (designs x targets)
+MAX_LINKS = 10_000           # modules of an arm (scenario and plan.json)
+MAX_DENSE_SUBSTEPS = 10_000  # dense re-check poses per portion (scenario and plan.json)
 
 
 class SizeError(ValueError):

@@ -25,7 +25,7 @@ from snakeplan.report.critical_instants import CriticalInstant, arm_at, critical
 from snakeplan.report.obstacle_meshes import world_polygons
 from snakeplan.obstacle import ObstacleLike
 from snakeplan.plan_view import PlanView
-from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT, curve_points, mesh_resolution
+from snakeplan.report.scene3d import SOLID_OBSTACLE_LIMIT, curve_points, hole_outline, mesh_resolution, tank_edges
 
 DIV_ID = "scene3d"
 
@@ -71,21 +71,8 @@ def _line_trace(points: np.ndarray, name: str, color: str, width: float, dash: s
 
 
 def _tank_edges(view: PlanView) -> np.ndarray:
-    lo, hi = view.tank_min, view.tank_max
-    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    points = []
-    for i in range(8):
-        for j in range(i + 1, 8):
-            if bin(i ^ j).count("1") == 1:
-                points += [corners[i], corners[j], [np.nan] * 3]
-    return np.asarray(points, dtype=float)
-
-
-def _hole(view: PlanView) -> np.ndarray:
-    angle = np.linspace(0, 2 * np.pi, 48)
-    r = view.entrance_diameter / 2
-    return np.column_stack([view.entrance[0] + r * np.cos(angle), view.entrance[1] + r * np.sin(angle),
-                            np.full_like(angle, view.entrance[2])])
+    """The tank's edges as one polyline, NaN between edges (a break in a plotly line)."""
+    return np.concatenate([np.vstack([edge, np.full((1, 3), np.nan)]) for edge in tank_edges(view)])
 
 
 def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
@@ -95,7 +82,7 @@ def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
 def world_traces(view: PlanView, options: SceneOptions) -> list[dict]:
     """The tank, the entrance hole, the obstacles and their envelopes."""
     traces = [_line_trace(_tank_edges(view), "tank", style.TANK_COLOR_HEX, 3),
-              _line_trace(_hole(view), f"entrance hole (⌀ {view.entrance_diameter:g} {view.unit})",
+              _line_trace(hole_outline(view, 48), f"entrance hole (⌀ {view.entrance_diameter:g} {view.unit})",
                           style.HOLE_COLOR_HEX, 5)]
     if len(view.obstacles) > SOLID_OBSTACLE_LIMIT:  # a dense field: centres only, as in the static views
         centres = np.array([o.center for o in view.obstacles])

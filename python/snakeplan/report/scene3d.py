@@ -69,16 +69,26 @@ def setup_axes(ax, box: SceneBox, unit: str, zoom: float = 1.0) -> None:
     ax.computed_zorder = False
 
 
-def draw_tank(ax, view: PlanView) -> None:
+def tank_edges(view: PlanView) -> np.ndarray:
+    """The 12 edges of the tank box, (12, 2, 3) (the static and the interactive 3D views)."""
     lo, hi = view.tank_min, view.tank_max
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    edges = [(i, j) for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1]
-    ax.add_collection3d(Line3DCollection([corners[[i, j]] for i, j in edges], colors=style.TANK_COLOR,
-                                         linewidths=0.9, label="tank", zorder=Z_TANK), autolim=False)
-    angle = np.linspace(0, 2 * np.pi, 60)
+    return np.array([corners[[i, j]] for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1])
+
+
+def hole_outline(view: PlanView, count: int) -> np.ndarray:
+    """``count`` points (closed) round the entrance hole's rim, (count, 3)."""
+    angle = np.linspace(0, 2 * np.pi, count)
     radius = view.entrance_diameter / 2
-    ax.plot(view.entrance[0] + radius * np.cos(angle), view.entrance[1] + radius * np.sin(angle),
-            np.full_like(angle, view.entrance[2]), color=style.HOLE_COLOR, lw=1.6, zorder=Z_HOLE,
+    return np.column_stack([view.entrance[0] + radius * np.cos(angle), view.entrance[1] + radius * np.sin(angle),
+                            np.full_like(angle, view.entrance[2])])
+
+
+def draw_tank(ax, view: PlanView) -> None:
+    ax.add_collection3d(Line3DCollection(list(tank_edges(view)), colors=style.TANK_COLOR,
+                                         linewidths=0.9, label="tank", zorder=Z_TANK), autolim=False)
+    hole = hole_outline(view, 60)
+    ax.plot(hole[:, 0], hole[:, 1], hole[:, 2], color=style.HOLE_COLOR, lw=1.6, zorder=Z_HOLE,
             label=f"entrance hole (⌀ {view.entrance_diameter:g} {view.unit})")
 
 

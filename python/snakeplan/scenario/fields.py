@@ -11,18 +11,16 @@ import numbers
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Optional, Sequence
 
-from snakeplan import _core
+from snakeplan.engine_defaults import MAX_MAGNITUDE
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits
 from snakeplan.inspection_targets import DEFAULT_TOLERANCE_DEG
 from snakeplan.manipulator import Manipulator
 from snakeplan.obstacle import Obstacles
 from snakeplan.planner_settings import INITIALIZERS, OBJECTIVES, SAMPLINGS, STOP_RULES, PlannerSettings
+from snakeplan.sizes import MAX_DENSE_SUBSTEPS, MAX_LINKS
 from snakeplan.tank import Tank
 
 Problems = list[tuple[str, str]]
-# Largest size of any number in a scenario (a coordinate, a length, a limit): squares and sums of
-# such values stay far from overflow, in numpy and in the collision library alike.
-MAX_MAGNITUDE = float(_core.MAX_MAGNITUDE)  # the engine's bound: beyond it squared distances overflow
 _MISSING = object()
 
 
@@ -158,7 +156,7 @@ def read_fields(data: Mapping[str, Any], prefix: str, specs: Sequence[Field], pr
 _ARM, _TANK, _PLANNER = Manipulator(), Tank(), PlannerSettings()
 
 MANIPULATOR = (
-    Field("num_links", "integer", _ARM.num_links, low=1, high=10000),
+    Field("num_links", "integer", _ARM.num_links, low=1, high=MAX_LINKS),
     Field("link_length", "number", _ARM.link_length, check=positive),
     Field("diameter", "number", _ARM.diameter, check=positive),
     Field("theta_max_deg", "number", _ARM.theta_max_deg, check=theta),
@@ -190,7 +188,7 @@ PLANNER = (
     Field("stop", "choice", _PLANNER.stop, options=STOP_RULES),
     Field("seed", "integer", _PLANNER.seed, low=0, high=2**63 - 1),
     Field("threads", "integer", _PLANNER.threads, low=0, high=256),  # more aborts in libgomp
-    Field("dense_substeps", "integer", _PLANNER.dense_substeps, low=1, high=10000),
+    Field("dense_substeps", "integer", _PLANNER.dense_substeps, low=1, high=MAX_DENSE_SUBSTEPS),
     Field("initializer", "choice", _PLANNER.initializer, options=INITIALIZERS),
     Field("search_margin", "number", _PLANNER.search_margin, check=non_negative),
     Field("objective", "choice", _PLANNER.objective, options=OBJECTIVES),

@@ -4,6 +4,7 @@
 
 #include "common.hpp"
 #include "snakeplan/bezier.hpp"
+#include "snakeplan/blockers.hpp"
 #include "snakeplan/enum_names.hpp"
 #include "snakeplan/joint_trajectory.hpp"
 #include "snakeplan/obstacle.hpp"
@@ -52,6 +53,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("STATUS_CODES") = codes;
   using snakeplan::py_bind::names_of;
   m.attr("OBSTACLE_TYPES") = names_of(snakeplan::kObstacleTypeNames);
+  m.attr("BLOCKER_KINDS") = names_of(snakeplan::kBlockerKindNames);  // Blocker.to_dict()'s "kind"
   py::dict tables;  // the option enums' names in table order, first = the default ('-' reads as '_')
   tables["module"] = names_of(snakeplan::kModuleModelNames);
   tables["bend_sign"] = names_of(snakeplan::kBendSignNames);

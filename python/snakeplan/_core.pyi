@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_BEND_SIGN', 'DEFAULT_MODULE', 'DEFAULT_SAFETY_MARGIN', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'MAX_MAGNITUDE', 'Manipulator', 'Motion', 'MotionLimits', 'NAME_TABLES', 'OBSTACLE_TYPES', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'STATUS_CODES', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
+__all__: list[str] = ['AffineMap', 'ApproachConstraint', 'BLOCKER_KINDS', 'Blocker', 'ChainSpec', 'ChainTarget', 'CollisionWorld', 'DEFAULT_BEND_SIGN', 'DEFAULT_MODULE', 'DEFAULT_SAFETY_MARGIN', 'DEFAULT_TIMING_SUBSTEPS', 'GuideOptions', 'GuidePath', 'MAX_MAGNITUDE', 'Manipulator', 'Motion', 'MotionLimits', 'NAME_TABLES', 'OBSTACLE_TYPES', 'Obstacle', 'PathEvaluation', 'PathEvaluator', 'PlanProblem', 'PlanResult', 'PlannerOptions', 'PsoOptions', 'PsoProgress', 'PsoResult', 'Route', 'RouteSearchOptions', 'STATUS_CODES', 'SnakeplanError', 'Tank', 'TimedMotion', 'TimedTracker', 'Tracker', 'ViaPointChoice', 'ViaPointOptions', 'arch_guesses', 'bezier_arc_length', 'bezier_derivatives', 'bezier_points', 'build_guide_path', 'chain_map', 'choose_via_points', 'compute_motion', 'end_direction', 'evaluate_path', 'fit_route', 'forward_kinematics', 'forward_kinematics_model', 'guide_path_from_polyline', 'joint_angles', 'paper_obstacles', 'place_arm', 'plan', 'route_guesses', 'sample_curve', 'search_route', 'single_target_map', 'target_chain_map', 'timed_motion']
 class SnakeplanError(ValueError):
     """
     An engine call failed: .status names the engine's Status, .code is its number (see status.hpp); the message names the field and the problem.
@@ -1532,6 +1532,7 @@ def timed_motion(joints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]
     """
     Continuous commands of the poses `joints` (T, n+1, 3) at tip arcs `tip_arc` (from the entrance) and their time-optimal timing under `limits`.
     """
+BLOCKER_KINDS: tuple = ('bend_limit', 'obstacle', 'tank', 'entrance', 'feed', 'approach')
 DEFAULT_BEND_SIGN: str = 'positive'
 DEFAULT_MODULE: str = 'roll-bend'
 DEFAULT_SAFETY_MARGIN: float = 1.0

@@ -15,6 +15,7 @@ from snakeplan import timing
 from snakeplan._core import SnakeplanError
 from snakeplan.limits import MotionLimits, angle_names
 from snakeplan.plan_view import Plan
+from snakeplan.replay import axis_rotation
 
 RAIL_FRAME = np.eye(3)  # the rail is the world z axis; its frame's x is the world x axis
 ACCEL_TOLERANCE = 0.05  # relative: second differences of step commands approximate the acceleration
@@ -28,16 +29,6 @@ FINE_RATE_SLACK = 1e-9      # absolute, per sample, as in the step check
 FINE_ACCEL_TOLERANCE = 1e-6  # relative
 
 
-def _rotation(axis: int, angle: np.ndarray) -> np.ndarray:
-    """(..., 3, 3) rotations about the x (0), y (1) or z (2) axis."""
-    c, s = np.cos(angle), np.sin(angle)
-    r = np.zeros(np.shape(angle) + (3, 3))
-    i, j = [(1, 2), (2, 0), (0, 1)][axis]
-    r[..., axis, axis] = 1.0
-    r[..., i, i], r[..., j, j], r[..., i, j], r[..., j, i] = c, c, -s, s
-    return r
-
-
 def forward_kinematics(module: str, base_s: np.ndarray, first: np.ndarray, second: np.ndarray,
                        link_length: float, base_rest: np.ndarray) -> np.ndarray:
     """Joints (T, n + 1, 3) from base rise (T,) and module angles (T, n) in radians."""
@@ -48,7 +39,7 @@ def forward_kinematics(module: str, base_s: np.ndarray, first: np.ndarray, secon
     joints[:, 0] = base_rest + np.outer(base_s, [0.0, 0.0, 1.0])
     first_axis = 2 if module == "roll-bend" else 0
     for i in range(n):
-        frame = frame @ _rotation(first_axis, first[:, i]) @ _rotation(1, second[:, i])
+        frame = frame @ axis_rotation(first_axis, first[:, i]) @ axis_rotation(1, second[:, i])
         joints[:, i + 1] = joints[:, i] + link_length * frame[:, :, 2]
     return joints
 

@@ -13,6 +13,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
+from snakeplan import _core
 from snakeplan.engine_defaults import MAX_MAGNITUDE
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits, angle_names
 from snakeplan.plan_view import OBSTACLE_TYPES
@@ -179,7 +180,7 @@ def _check_target_details(details: Any, count: int) -> None:
             _number(detail["standoff"], f"{where}.standoff", non_negative, ">= 0")
 
 
-BLOCKER_KINDS = ("bend_limit", "obstacle", "tank", "entrance", "feed", "approach")
+BLOCKER_KINDS = tuple(_core.BLOCKER_KINDS)  # the engine's ("bend_limit", "obstacle", "tank", "entrance", "feed", "approach")
 RELAXED_SETTINGS = ("theta_max_deg", "feed_limit", "num_links")
 
 

@@ -92,23 +92,19 @@ def joint_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> tuple[np
         bend = np.arctan2(lateral, local[:, 2])
         roll[:, i] = np.where(lateral > 1e-14, np.arctan2(local[:, 1], local[:, 0]), 0.0)
         theta[:, i] = bend
-        frame = frame @ _rz(roll[:, i]) @ _ry(bend)
+        frame = frame @ axis_rotation(2, roll[:, i]) @ axis_rotation(1, bend)
     azimuth = np.arctan2(directions[..., 1], directions[..., 0])
     return theta, roll, azimuth
 
 
-def _rz(angle: np.ndarray) -> np.ndarray:
+def axis_rotation(axis: int, angle: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) rotations about the x (0), y (1) or z (2) axis."""
     c, s = np.cos(angle), np.sin(angle)
-    out = np.zeros(angle.shape + (3, 3))
-    out[..., 0, 0], out[..., 0, 1], out[..., 1, 0], out[..., 1, 1], out[..., 2, 2] = c, -s, s, c, 1.0
-    return out
-
-
-def _ry(angle: np.ndarray) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    out = np.zeros(angle.shape + (3, 3))
-    out[..., 0, 0], out[..., 0, 2], out[..., 2, 0], out[..., 2, 2], out[..., 1, 1] = c, s, -s, c, 1.0
-    return out
+    r = np.zeros(np.shape(angle) + (3, 3))
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]
+    r[..., axis, axis] = 1.0
+    r[..., i, i], r[..., j, j], r[..., i, j], r[..., j, i] = c, c, -s, s
+    return r
 
 
 def tip_arcs(arc: np.ndarray, stops: np.ndarray, substeps: int) -> np.ndarray:

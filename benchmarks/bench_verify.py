@@ -22,7 +22,8 @@ import numpy as np
 
 from snakeplan.planning import plan
 from snakeplan.plan_io import dumps_plan
-from snakeplan.polyline_distance import brute_force_distance_to_polyline, distance_to_polyline
+from _shared.polyline_reference import brute_force_distance_to_polyline
+from snakeplan.polyline_distance import distance_to_polyline
 from snakeplan.scenario import builtin_text
 from snakeplan.verify import verify_plan
 

@@ -25,10 +25,6 @@ class InspectionTarget:
     standoff: float = 0.0
 
     @property
-    def has_approach(self) -> bool:
-        return self.approach is not None
-
-    @property
     def tip(self) -> tuple[float, float, float]:
         """Where the tip stops: at - standoff * approach."""
         if self.approach is None:

@@ -112,16 +112,3 @@ def brute_force_distance_to_polyline_pieces(query: np.ndarray, a: np.ndarray, b:
         distance = point_segment_distance(query[:, None, :], a[None, start:start + 16], b[None, start:start + 16])
         best = np.minimum(best, distance.min(axis=1))
     return best
-
-
-def brute_force_distance_to_polyline(query: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """The same distance by comparing every point with every segment (O(Q x K)): the reference
-    the indexed version is tested and benchmarked against."""
-    query = np.asarray(query, dtype=float).reshape(-1, 3)
-    points = np.asarray(points, dtype=float).reshape(-1, 3)
-    best = np.full(len(query), np.inf)
-    for start in range(0, len(points) - 1, 256):
-        b = points[start + 1:start + 257]
-        a = points[start:start + len(b)]
-        best = np.minimum(best, point_segment_distance(query[:, None, :], a[None], b[None]).min(axis=1))
-    return best

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from snakeplan import replay, shapes
-from snakeplan.polyline_distance import brute_force_distance_to_polyline, distance_to_polyline
+from _shared.polyline_reference import brute_force_distance_to_polyline
+from snakeplan.polyline_distance import distance_to_polyline
 from snakeplan.verify import _clearance
 
 

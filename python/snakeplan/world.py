@@ -8,9 +8,6 @@ from __future__ import annotations
 
 from typing import Any, Sequence, Union
 
-import numpy as np
-from numpy.typing import ArrayLike
-
 from snakeplan import _core
 from snakeplan.geometry import Segments, as_segments
 from snakeplan.manipulator import Manipulator
@@ -62,8 +59,3 @@ def evaluate_path(segments: Segments, manipulator: ArmLike, world: CollisionWorl
     angle, rad) and every constraint. ``substeps > 1`` re-checks intermediate tip positions."""
     return _core.evaluate_path(as_segments(segments), _arm(manipulator), world,
                                _core.GuideOptions(portions_per_segment, sampling, max_spacing), substeps)
-
-
-def link_clearance(world: CollisionWorld, a: ArrayLike, b: ArrayLike, index: int) -> float:
-    """Signed clearance of the link axis a-b from obstacle ``index``'s envelope."""
-    return world.link_clearance(np.asarray(a, float), np.asarray(b, float), int(index))

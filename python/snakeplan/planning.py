@@ -198,7 +198,8 @@ def core_problem(s: Scenario) -> "_core.PlanProblem":
     """The C++ PlanProblem of a scenario."""
     return _core.PlanProblem(manipulator=s.manipulator.to_core(), tank=s.tank.to_core(), obstacles=s.obstacles.to_core(),
                              safety_margin=s.obstacles.safety_margin, map=scenario_core_map(s),
-                             guide=_guide(s))
+                             guide=_core.GuideOptions(portions_per_segment=s.planner.portions_per_segment,
+                                                      sampling=s.planner.sampling))
 
 
 def problem_world(problem: "_core.PlanProblem") -> "_core.CollisionWorld":
@@ -222,10 +223,6 @@ def with_via_points(s: Scenario, problem: "_core.PlanProblem") -> tuple["_core.P
     return _core.PlanProblem(manipulator=arm, tank=problem.tank, obstacles=problem.obstacles,
                              safety_margin=problem.safety_margin, map=_core.chain_map(choice.spec),
                              guide=problem.guide), list(choice.added)
-
-
-def _guide(s: Scenario) -> "_core.GuideOptions":
-    return _core.GuideOptions(portions_per_segment=s.planner.portions_per_segment, sampling=s.planner.sampling)
 
 
 def core_options(s: Scenario) -> "_core.PlannerOptions":

@@ -75,10 +75,6 @@ def _tank_edges(view: PlanView) -> np.ndarray:
     return np.concatenate([np.vstack([edge, np.full((1, 3), np.nan)]) for edge in tank_edges(view)])
 
 
-def static_traces(view: PlanView, options: SceneOptions) -> list[dict]:
-    return world_traces(view, options) + _path_traces(view)
-
-
 def world_traces(view: PlanView, options: SceneOptions) -> list[dict]:
     """The tank, the entrance hole, the obstacles and their envelopes."""
     traces = [_line_trace(_tank_edges(view), "tank", style.TANK_COLOR_HEX, 3),
@@ -206,7 +202,7 @@ def scene_figure_dict(view: PlanView, obstacles: Sequence[ObstacleLike],
     instants = critical_instants(view)
     labels = {round(i.time_s, 9): i.label for i in instants}
     times = frame_times(view, instants, options.max_frames)
-    traces = static_traces(view, options)
+    traces = world_traces(view, options) + _path_traces(view)
     bend = instants[0]
     if bend.joint is not None:
         point = bend.joints[bend.joint]

@@ -3,7 +3,7 @@ allocation-free). Use it to simulate a controller loop or to check a plan at the
 """
 from __future__ import annotations
 
-from typing import Sequence, Union
+from typing import Any, Sequence, Union
 
 from numpy.typing import ArrayLike
 
@@ -15,9 +15,11 @@ from snakeplan.manipulator import Manipulator
 Segments = Union[ArrayLike, Sequence[ArrayLike]]
 
 
-def _state(name: str) -> property:
-    """A read-only view of the engine tracker's field ``name``."""
-    return property(lambda self: getattr(self._core, name))
+# The tracker's state after the last call, read from the engine (arrays in radians, lengths in
+# the plan's unit): joints (n+1, 3); theta, phi_relative, phi_azimuth (n,); the rest floats but
+# tick and num_steps (int).
+STATE = ("joints", "theta", "phi_relative", "phi_azimuth", "base_s", "base_speed", "travelled", "remaining", "tick",
+         "total_travel", "num_steps", "period")
 
 
 class Tracker:
@@ -48,18 +50,12 @@ class Tracker:
         """Arc length from the entrance to the tip's stop at plan step ``step``."""
         return self._core.stop_travel(step)
 
-    # The tracker's state after the last call, read from the engine (arrays in radians, lengths
-    # in the plan's unit): joints (n+1, 3); theta, phi_relative, phi_azimuth (n,); the rest floats
-    # but tick and num_steps (int).
-    joints = _state("joints")
-    theta = _state("theta")
-    phi_relative = _state("phi_relative")
-    phi_azimuth = _state("phi_azimuth")
-    base_s = _state("base_s")
-    base_speed = _state("base_speed")
-    travelled = _state("travelled")
-    remaining = _state("remaining")
-    tick = _state("tick")
-    total_travel = _state("total_travel")
-    num_steps = _state("num_steps")
-    period = _state("period")
+    def __getattr__(self, name: str) -> Any:
+        if name in STATE:  # read-only: each read asks the engine's tracker
+            return getattr(self._core, name)
+        raise AttributeError(f"'Tracker' object has no attribute {name!r}")
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name in STATE:
+            raise AttributeError(f"Tracker.{name} is the engine's state: read-only")
+        super().__setattr__(name, value)

@@ -22,6 +22,8 @@ void bind_geometry(py::module_& m) {
       .def_readonly("theta_max", &Manipulator::theta_max)
       .def_readonly("feed_limit", &Manipulator::feed_limit)
       .def_property_readonly("arm_length", &Manipulator::arm_length)
+      .def_property_readonly("effective_feed_limit", &Manipulator::effective_feed_limit,
+                             "The base's largest rise: feed_limit, or the arm length when feed_limit <= 0.")
       .def("__repr__", [](const Manipulator& a) {
         return "Manipulator(num_links=" + std::to_string(a.num_links) + ", link_length=" + std::to_string(a.link_length) +
                ", diameter=" + std::to_string(a.diameter) + ", theta_max=" + std::to_string(a.theta_max) + ")";

@@ -28,6 +28,11 @@ class Manipulator:
     def diameter(self) -> float:
         ...
     @property
+    def effective_feed_limit(self) -> float:
+        """
+        The base's largest rise: feed_limit, or the arm length when feed_limit <= 0.
+        """
+    @property
     def feed_limit(self) -> float:
         ...
     @property

@@ -158,7 +158,7 @@ def order_problem(s: Scenario, targets: Sequence[InspectionTarget]) -> OrderProb
     tips = tuple(t.tip for t in targets)
     terminal = terminal_targets(tips, [t.approach for t in targets], low, high, turn_room)
     return OrderProblem(tuple(float(v) for v in s.tank.entrance), tips, terminal,  # type: ignore[arg-type]
-                        arm.feed_limit or arm.arm_length)
+                        arm.effective_feed_limit)
 
 
 def plan_scenario_inspection(s: Scenario, time_budget_s: float = 600.0) -> InspectionResult:

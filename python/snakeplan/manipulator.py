@@ -42,6 +42,11 @@ class Manipulator:
         return self.num_links * self.link_length
 
     @property
+    def effective_feed_limit(self) -> float:
+        """The base's largest rise: ``feed_limit``, or the arm length when it is <= 0 (the engine's rule)."""
+        return float(self.to_core().effective_feed_limit)
+
+    @property
     def theta_max(self) -> float:
         """The bend limit in radians."""
         return math.radians(self.theta_max_deg)

@@ -122,7 +122,7 @@ class Plan:
         details = result.extra.get("target_details")
         view = cls(
             name=s.name, unit=s.units, num_links=arm.num_links, link_length=arm.link_length, diameter=arm.diameter,
-            theta_max_deg=arm.theta_max_deg, feed_limit=arm.feed_limit if arm.feed_limit > 0 else arm.arm_length,
+            theta_max_deg=arm.theta_max_deg, feed_limit=arm.effective_feed_limit,
             tank_min=np.asarray(tank.min_corner, float), tank_max=np.asarray(tank.max_corner, float),
             entrance=np.asarray(tank.entrance, float), entrance_diameter=tank.entrance_diameter,
             wall_clearance=tank.wall_clearance, safety_margin=s.obstacles.safety_margin,

@@ -86,7 +86,7 @@ class PlanResult:
             "snakeplan_version": _core.__version__,
             "scenario": {"name": s.name, "description": s.description, "source": s.source, "units": s.units,
                          "planner": s.planner.to_dict()},
-            "manipulator": dict(arm.to_dict(), feed_limit=arm.feed_limit or arm.arm_length),
+            "manipulator": dict(arm.to_dict(), feed_limit=arm.effective_feed_limit),
             "limits": s.limits.to_dict(),
             "tank": s.tank.to_dict(),
             "safety_margin": s.obstacles.safety_margin,

@@ -136,7 +136,7 @@ def _feed(s: Scenario, kinds: set[str], max_theta_deg: float, max_base_s: float,
           replanned: Replanned, check: Check, tried: list, left: Callable[[], float]) -> Optional[Relaxation]:
     """A longer feed limit (up to the arm length) that the best attempt's base rise fits."""
     arm = s.manipulator
-    feed = arm.feed_limit if arm.feed_limit > 0 else arm.arm_length
+    feed = arm.effective_feed_limit
     if "feed" not in kinds or feed >= arm.arm_length:
         return None
     value = min(arm.arm_length, _round_up(max_base_s + 0.5 * ROUND_LENGTH, ROUND_LENGTH))

@@ -103,7 +103,7 @@ def _witness(rng: np.random.Generator, arm: Manipulator, tank: Tank, count: int,
         segments = cmap.segments(x)
         e = _evaluate(segments, core_arm, core_tank, [], settings.safety_margin, guide, planner.dense_substeps)
         if e.feasible and math.degrees(e.max_theta) < arm.theta_max_deg - 1.0 and \
-                e.max_base_s < 0.97 * (arm.feed_limit if arm.feed_limit > 0 else arm.arm_length):
+                e.max_base_s < 0.97 * arm.effective_feed_limit:
             return segments, e, targets
     return None
 

@@ -11,6 +11,8 @@ MAX_SPACING = float(_GUIDE.max_spacing)  # 0: no refinement between stops
 CHAIN = _core.ChainSpec([0.0, 0.0, 0.0], [[0.0, 0.0, 0.0]])  # ChainSpec's defaults (affine_map.hpp)
 BEZIER_ORDER = int(CHAIN.order)  # order of every segment (the paper's 4)
 TANGENT_ENTRY = bool(CHAIN.tangent_entry)  # False: the first inner point is free
+RAIL = CHAIN.rail_direction  # the rail's direction, (0, 0, 1): the arm is fed up through the floor
+RAIL.flags.writeable = False
 SAFETY_MARGIN = float(_core.DEFAULT_SAFETY_MARGIN)  # link surface to obstacle surface (planner.hpp: 1)
 MODULE = str(_core.DEFAULT_MODULE)  # "roll-bend": roll then bend, the paper (joint_trajectory.hpp)
 BEND_SIGN = str(_core.DEFAULT_BEND_SIGN)  # "positive": theta >= 0, the paper

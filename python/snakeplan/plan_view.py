@@ -8,7 +8,7 @@ from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
-from snakeplan.engine_defaults import BEND_SIGN, MODULE
+from snakeplan.engine_defaults import BEND_SIGN, MODULE, RAIL
 from snakeplan.obstacle import KINDS, ArrayObstacle
 
 _MISSING = object()
@@ -148,7 +148,7 @@ class Plan:
     @property
     def base_rest(self) -> np.ndarray:
         """Where the base sits before the insertion: n l below the entrance, on the rail."""
-        return self.path_points[self.entrance_index] - self.num_links * self.link_length * np.array([0.0, 0.0, 1.0])
+        return self.path_points[self.entrance_index] - self.num_links * self.link_length * RAIL
 
     @property
     def reason(self) -> str:

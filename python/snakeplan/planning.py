@@ -16,6 +16,7 @@ import numpy as np
 
 from snakeplan import _core, timing
 from snakeplan.chaining import ChainMap
+from snakeplan.engine_defaults import RAIL
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import FORMAT, VERSION, write_plan
 from snakeplan.relaxation import find_relaxation
@@ -120,7 +121,7 @@ class PlanResult:
         straight from the result's arrays (no ``Plan`` to build, obstacles and all)."""
         arm = self.scenario.manipulator
         points = np.asarray(self.path_points, dtype=float)
-        rest = points[self.entrance_index] - arm.num_links * arm.link_length * timing.RAIL
+        rest = points[self.entrance_index] - arm.num_links * arm.link_length * RAIL
         return timing.engine_timing(points, self.stops, self.entrance_index, self.joints, self.base_s, rest,
                                     arm.link_length, arm.module, arm.bend_sign, self.scenario.limits, substeps)
 
@@ -191,7 +192,7 @@ def scenario_core_map(s: Scenario) -> "_core.AffineMap":
     if not s.targets.has_approaches:
         return scenario_map(s).to_core()
     return _core.target_chain_map([t.to_core() for t in s.targets.inspection()], s.tank.to_core(), s.planner.bezier_order,
-                                  s.planner.tangent_entry, np.array([0.0, 0.0, 1.0]), s.manipulator.link_length)
+                                  s.planner.tangent_entry, RAIL, s.manipulator.link_length)
 
 
 def core_problem(s: Scenario) -> "_core.PlanProblem":

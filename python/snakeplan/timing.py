@@ -11,10 +11,10 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from snakeplan import _core
+from snakeplan.engine_defaults import RAIL
 from snakeplan.limits import MotionLimits, angle_names
 from snakeplan.plan_view import Plan, view_plan
 
-RAIL = np.array([0.0, 0.0, 1.0])
 # The engine's real-time follower of a timed motion (``TimedTracker(timed_motion(plan), period)``).
 TimedTracker = _core.TimedTracker
 TIMING_SUBSTEPS = int(_core.DEFAULT_TIMING_SUBSTEPS)  # timing grid points per plan interval

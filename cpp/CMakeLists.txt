@@ -5,6 +5,7 @@ add_library(snakeplan
   src/guide_path.cpp
   src/placement.cpp
   src/placement_motion.cpp
+  src/placement_motion_avx2.cpp
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp

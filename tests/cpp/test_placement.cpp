@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
+#include "../../cpp/src/placement_motion_kernels.hpp"
 #include "random_paths.hpp"
 #include "snakeplan/joint_commands.hpp"
 #include "snakeplan/motion.hpp"
@@ -139,29 +141,38 @@ TEST(Placement, TipBetweenStopsStaysOnThePath) {
 namespace {
 
 // place_motion against place_arm pose by pose: the same joints and arcs bit for bit, the same
-// first failing pose.
+// first failing pose; with each kernel (the scalar one and, where the CPU has it, AVX2) and the
+// automatic choice place_motion makes.
 void expect_motion_matches_per_pose(const GuidePath& path, const std::vector<PathLocation>& tips, int n, double l,
                                     const std::string& what) {
   const size_t stride = static_cast<size_t>(n) + 1;
-  Points joints(tips.size() * stride), expected(tips.size() * stride);
-  std::vector<double> arcs(joints.size()), expected_arcs(joints.size());
-  std::vector<int> segments(joints.size());
+  Points expected(tips.size() * stride);
+  std::vector<double> expected_arcs(expected.size());
   int expected_failure = -1;
   for (size_t p = 0; p < tips.size() && expected_failure < 0; ++p)
     if (place_arm(path, tips[p], n, l, &expected[p * stride], &expected_arcs[p * stride]) != Status::Ok)
       expected_failure = static_cast<int>(p);
-  int failed = -1;
-  const Status placed = place_motion(path, tips.data(), static_cast<int>(tips.size()), n, l, joints.data(), arcs.data(),
-                                     segments.data(), &failed);
-  ASSERT_EQ(placed == Status::Ok, expected_failure < 0) << what;
-  ASSERT_EQ(failed, expected_failure) << what;
-  const size_t compared = (expected_failure < 0 ? tips.size() : static_cast<size_t>(expected_failure)) * stride;
-  for (size_t k = 0; k < compared; ++k) {
-    ASSERT_EQ(joints[k], expected[k]) << what << " value " << k;  // exact, not near
-    ASSERT_EQ(arcs[k], expected_arcs[k]) << what << " value " << k;
-    const PathLocation at{segments[k], 0.0};
-    ASSERT_LE(path.arc[at.segment], arcs[k]) << what;
-    ASSERT_GE(path.arc[at.segment + 1], arcs[k]) << what;
+  using detail::PlacementKernel;
+  for (const PlacementKernel kernel : {PlacementKernel::Automatic, PlacementKernel::Scalar, PlacementKernel::Avx2}) {
+    if (kernel == PlacementKernel::Avx2 && !detail::avx2_placement_available()) continue;
+    const std::string with = what + (kernel == PlacementKernel::Scalar ? " [scalar]" : kernel == PlacementKernel::Avx2 ? " [avx2]" : "");
+    Points joints(expected.size(), Vec3::Constant(-7.0));
+    std::vector<double> arcs(joints.size(), -7.0);
+    std::vector<int> segments(joints.size(), -7);
+    int failed = -1;
+    const Status placed = detail::place_motion_with(kernel, path, tips.data(), static_cast<int>(tips.size()), n, l,
+                                                    joints.data(), arcs.data(), segments.data(), &failed);
+    ASSERT_EQ(placed == Status::Ok, expected_failure < 0) << with;
+    ASSERT_EQ(failed, expected_failure) << with;
+    const size_t compared = (expected_failure < 0 ? tips.size() : static_cast<size_t>(expected_failure)) * stride;
+    for (size_t k = 0; k < compared; ++k) {
+      // Exact, bit for bit (memcmp also tells -0 from +0).
+      ASSERT_EQ(std::memcmp(joints[k].data(), expected[k].data(), sizeof(Vec3)), 0) << with << " value " << k;
+      ASSERT_EQ(std::memcmp(&arcs[k], &expected_arcs[k], sizeof(double)), 0) << with << " value " << k;
+      const PathLocation at{segments[k], 0.0};
+      ASSERT_LE(path.arc[at.segment], arcs[k]) << with;
+      ASSERT_GE(path.arc[at.segment + 1], arcs[k]) << with;
+    }
   }
 }
 

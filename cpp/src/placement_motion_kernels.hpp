@@ -1,0 +1,30 @@
+#pragma once
+// The kernels behind place_motion (placement_motion.cpp): poses placed in lockstep, in portable
+// scalar code or with AVX2 (4 doubles per instruction, chosen at run time when the CPU has it). Both compute place_arm's expressions operation for operation
+// (no FMA contraction), so every kernel gives the same bits; tests pin each against place_arm.
+#include "snakeplan/guide_path.hpp"
+#include "snakeplan/placement.hpp"
+
+namespace snakeplan::detail {
+
+constexpr int kMotionLanes = 4;
+
+enum class PlacementKernel { Automatic, Scalar, Avx2 };
+
+/// True if this build has the AVX2 kernel and the CPU (and OS) can run it.
+bool avx2_placement_available() noexcept;
+
+/// place_motion with a chosen kernel (Automatic: AVX2 when available, else scalar; Avx2 when it
+/// is not available runs the scalar kernel).
+Status place_motion_with(PlacementKernel kernel, const GuidePath& path, const PathLocation* tips, int poses, int num_links,
+                         double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
+                         int* failed_pose) noexcept;
+
+/// The whole motion with the AVX2 kernel: writes every pose's joints, arcs and segments and
+/// returns true, or returns false (outputs partly written) if some pose ran out of polyline, for
+/// the scalar kernel to redo the motion and name the pose. Only call when
+/// avx2_placement_available().
+bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links, double link_length,
+                       Vec3* joints, double* joint_arcs, int* joint_segments) noexcept;
+
+}  // namespace snakeplan::detail

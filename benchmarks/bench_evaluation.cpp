@@ -12,6 +12,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/placement.hpp"
+#include "../cpp/src/placement_motion_kernels.hpp"
 #include "rib_mesh.hpp"
 
 using namespace snakeplan;
@@ -107,6 +108,12 @@ int main(int argc, char** argv) {
                  motion_arcs.data(), motion_segments.data());
     sink += motion_joints[0].x();
   }, per_batch, batches);
+  const double t_motion_scalar = median_us([&] {
+    detail::place_motion_with(detail::PlacementKernel::Scalar, path, tips.data(), static_cast<int>(tips.size()),
+                              arm.num_links, arm.link_length, motion_joints.data(), motion_arcs.data(),
+                              motion_segments.data(), nullptr);
+    sink += motion_joints[0].x();
+  }, per_batch, batches);
   const double t_empty = median_us([&] { sink += in_empty.evaluate(path).max_theta; }, per_batch, batches);
   const double t_path = median_us([&] { sink += evaluator.evaluate(path).max_theta; }, per_batch, batches);
   const double t_chain = median_us([&] { sink += evaluator.evaluate(chain).max_theta; }, per_batch, batches);
@@ -116,7 +123,9 @@ int main(int argc, char** argv) {
   std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
   std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
   std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
-  std::printf("%-58s %9.2f\n", "  of which core place_motion, 61 poses (what evaluate uses)", t_motion);
+  std::printf("%-58s %9.2f\n", detail::avx2_placement_available() ? "  of which core place_motion, 61 poses (AVX2 kernel: evaluate)"
+                                                                  : "  of which core place_motion, 61 poses (no AVX2: scalar)", t_motion);
+  std::printf("%-58s %9.2f\n", "  place_motion with its scalar kernel (the wheel's fallback)", t_motion_scalar);
   std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
   std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
 

@@ -123,9 +123,9 @@ int main(int argc, char** argv) {
   std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
   std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
   std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
-  std::printf("%-58s %9.2f\n", detail::avx2_placement_available() ? "  of which core place_motion, 61 poses (AVX2 kernel: evaluate)"
-                                                                  : "  of which core place_motion, 61 poses (no AVX2: scalar)", t_motion);
-  std::printf("%-58s %9.2f\n", "  place_motion with its scalar kernel (the wheel's fallback)", t_motion_scalar);
+  std::printf("%-58s %9.2f\n", detail::avx2_placement_available() ? "  of which core place_motion, 61 poses (AVX2 kernel)"
+                                                                  : "  of which core place_motion, 61 poses (scalar: no AVX2)", t_motion);
+  std::printf("%-58s %9.2f\n", "  core place_motion, 61 poses, scalar kernel (fallback)", t_motion_scalar);
   std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
   std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
 

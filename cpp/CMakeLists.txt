@@ -22,6 +22,7 @@ add_library(snakeplan
   src/mesh_distance_field.cpp
   src/triangle_tree.cpp
   src/evaluation.cpp
+  src/evaluation_scan.cpp
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp
   src/infeasibility_reason.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "snakeplan/joint_commands.hpp"
+#include "evaluation_scan.hpp"
 #include "snakeplan/placement.hpp"
 #include "validation.hpp"
 
@@ -20,18 +21,6 @@ Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const E
     return Outcome::error(Status::ErrorInvalidParameter, "the world's link_radius " + str(world.link_radius()) +
                                                              " is not half the manipulator diameter " + str(arm.diameter));
   return Outcome::success();
-}
-
-bool inside_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  return p.x() >= lo.x() && p.y() >= lo.y() && p.z() >= lo.z() && p.x() <= hi.x() && p.y() <= hi.y() && p.z() <= hi.z();
-}
-
-enum JointPlace { kInside, kOnRail, kElsewhere };
-
-bool near_axis(const Vec3& p, const Vec3& origin, const Vec3& axis, double radius2) {
-  const Vec3 v = p - origin;
-  const double along = v.dot(axis);
-  return v.squaredNorm() - along * along <= radius2;
 }
 
 PathEvaluation failed(const Outcome& why) {
@@ -176,7 +165,7 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
 void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
-  const double l = arm_.link_length, inv_l = 1.0 / l, l2 = l * l;
+  const double l = arm_.link_length;
   const Vec3 rail = path.rail_direction;
   // |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and free of cancellation
   // near 0; the exact angle is taken once, for the worst joint.
@@ -187,42 +176,24 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   const double floor = tank.min_corner.z();
   const double allowed = tank.entrance_radius() - world_->link_radius();
   const double allowed2 = allowed * allowed;
-  double worst_bend = -1.0, deviation = 0.0;
-  places_.resize(stride);
+  // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
+  // near the rail axis): a link with both ends inside, or both on the rail, is contained
+  // (convexity). The others are measured after the bends.
+  const detail::JointPlaceTest test{lo, hi, floor, tank.entrance, rail, allowed2};
+  places_.resize(poses * stride);
+  const detail::BendScan scan = detail::scan_joints(detail::ScanKernel::Automatic, joints_.data(), arcs_.data(), poses,
+                                                    n, l, rail, test, places_.data());
+  const double worst_bend = scan.worst_bend, deviation = scan.deviation;
+  out->max_theta_step = scan.pose;
+  out->max_theta_joint = scan.joint;
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
   for (int p = 0; p < poses; ++p) {
     const Vec3* joint = &joints_[p * stride];
     const double* arc = &arcs_[p * stride];
-    Vec3 previous = rail;
-    // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
-    // near the rail axis): a link with both ends inside, or both on the rail, is contained
-    // (convexity). The others are measured after the bends.
-    const auto where = [&](const Vec3& q) {
-      if (inside_box(q, lo, hi)) return kInside;
-      if (q.z() < floor && near_axis(q, tank.entrance, rail, allowed2)) return kOnRail;
-      return kElsewhere;
-    };
-    bool any_measured = false;
-    unsigned char* place = places_.data();
-    int here = place[0] = where(joint[0]);
+    const unsigned char* place = &places_[p * stride];
     for (int i = 0; i < n; ++i) {
-      const Vec3 u = (joint[i + 1] - joint[i]) * inv_l;
-      const double bend = (previous - u).squaredNorm();
-      if (bend > worst_bend) {
-        worst_bend = bend;
-        out->max_theta_step = p;
-        out->max_theta_joint = i;
-      }
-      previous = u;
-      const double span = arc[i + 1] - arc[i];
-      deviation = std::max(deviation, span * span - l2);
-      const int next = place[i + 1] = where(joint[i + 1]);
-      any_measured |= next != here || here == kElsewhere;
-      here = next;
-    }
-    for (int i = 0; i < n && any_measured; ++i) {
-      if (place[i] == place[i + 1] && place[i] != kElsewhere) continue;
+      if (place[i] == place[i + 1] && place[i] != detail::kElsewhere) continue;
       const ContainmentExcess excess = world_->containment_excess(joint[i], joint[i + 1], rail);
       if (excess.workspace > out->workspace_violation) {
         out->workspace_violation = excess.workspace;

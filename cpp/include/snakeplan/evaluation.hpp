@@ -151,7 +151,7 @@ class PathEvaluator {
   std::vector<double> arcs_;
   std::vector<int> segments_;     // polyline segment of each joint (pose-major, like joints_)
   std::vector<PathLocation> tips_;
-  std::vector<unsigned char> places_;  // where each joint of one pose lies (containment fast path)
+  std::vector<unsigned char> places_;  // where each joint of each pose lies (containment fast path)
   double max_chord_deviation_ = 0.0;
   double worst_bend_ = -1.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;

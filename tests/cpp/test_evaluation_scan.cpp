@@ -1,0 +1,128 @@
+// The per-joint pass of an evaluation (bends, chord deviation, joint places) with each kernel
+// against a plain loop written as the evaluator had it: the same values bit for bit.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "../../cpp/src/evaluation_scan.hpp"
+#include "random_paths.hpp"
+#include "snakeplan/guide_path.hpp"
+#include "snakeplan/manipulator.hpp"
+#include "snakeplan/placement.hpp"
+
+using namespace snakeplan;
+using detail::BendScan;
+using detail::JointPlaceTest;
+using detail::ScanKernel;
+
+namespace {
+
+// The evaluator's loop before the kernels (short-circuit tests, running maxima, pose by pose).
+BendScan plain_scan(const Points& joints, const std::vector<double>& arcs, int poses, int n, double l, const Vec3& rail,
+                    const JointPlaceTest& t, std::vector<unsigned char>* places) {
+  const size_t stride = static_cast<size_t>(n) + 1;
+  const double inv_l = 1.0 / l, l2 = l * l;
+  const auto where = [&](const Vec3& q) -> unsigned char {
+    if (q.x() >= t.lo.x() && q.y() >= t.lo.y() && q.z() >= t.lo.z() && q.x() <= t.hi.x() && q.y() <= t.hi.y() &&
+        q.z() <= t.hi.z())
+      return detail::kInside;
+    const Vec3 v = q - t.origin;
+    const double along = v.dot(t.axis);
+    if (q.z() < t.floor && v.squaredNorm() - along * along <= t.radius2) return detail::kOnRail;
+    return detail::kElsewhere;
+  };
+  BendScan out;
+  places->assign(poses * stride, 255);
+  for (int p = 0; p < poses; ++p) {
+    const Vec3* joint = &joints[p * stride];
+    const double* arc = &arcs[p * stride];
+    Vec3 previous = rail;
+    (*places)[p * stride] = where(joint[0]);
+    for (int i = 0; i < n; ++i) {
+      const Vec3 u = (joint[i + 1] - joint[i]) * inv_l;
+      const double bend = (previous - u).squaredNorm();
+      if (bend > out.worst_bend) {
+        out.worst_bend = bend;
+        out.pose = p;
+        out.joint = i;
+      }
+      previous = u;
+      const double span = arc[i + 1] - arc[i];
+      out.deviation = std::max(out.deviation, span * span - l2);
+      (*places)[p * stride + i + 1] = where(joint[i + 1]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(EvaluationScan, EveryKernelMatchesThePlainLoopBitForBit) {
+  std::mt19937_64 rng(2718);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int kernels_run = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Manipulator arm;
+    arm.num_links = std::uniform_int_distribution<int>(1, 20)(rng);
+    arm.link_length = 0.5 + 11.0 * unit(rng);
+    const BezierCurve curve = test_support::random_tank_curve(rng);
+    GuidePath path;
+    ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, arm, GuideOptions{}, &path).ok());
+    const int n = arm.num_links;
+    const size_t stride = static_cast<size_t>(n) + 1;
+    std::vector<PathLocation> tips;
+    for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
+    // 1 .. all poses: counts that are and are not multiples of the four lanes.
+    const int poses = std::uniform_int_distribution<int>(1, static_cast<int>(tips.size()))(rng);
+    Points joints(poses * stride);
+    std::vector<double> arcs(joints.size());
+    std::vector<int> segments(joints.size());
+    ASSERT_EQ(place_motion(path, tips.data(), poses, n, arm.link_length, joints.data(), arcs.data(), segments.data()),
+              Status::Ok);
+    // A box that some joints leave and a rail cylinder some leave too (every place occurs); on
+    // odd trials a box face through a joint, so the comparisons meet equality.
+    JointPlaceTest test{Vec3(-60 + 50 * unit(rng), -40 + 30 * unit(rng), 0.0), Vec3(10 + 50 * unit(rng), 5 + 35 * unit(rng), 10 + 20 * unit(rng)),
+                        0.0, Vec3::Zero(), path.rail_direction, std::pow(0.5 + 3.0 * unit(rng), 2)};
+    if (trial % 2 == 1) test.hi.x() = joints[std::uniform_int_distribution<size_t>(0, joints.size() - 1)(rng)].x();
+    std::vector<unsigned char> expected_places;
+    const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
+    for (const ScanKernel kernel : {ScanKernel::Automatic, ScanKernel::Scalar, ScanKernel::Avx2}) {
+      if (kernel == ScanKernel::Avx2 && !detail::avx2_scan_available()) continue;
+      ++kernels_run;
+      std::vector<unsigned char> places(joints.size(), 255);
+      const BendScan got = detail::scan_joints(kernel, joints.data(), arcs.data(), poses, n, arm.link_length,
+                                               path.rail_direction, test, places.data());
+      const std::string what = test_support::describe(curve) + " kernel " + std::to_string(static_cast<int>(kernel));
+      EXPECT_EQ(std::memcmp(&got.worst_bend, &expected.worst_bend, sizeof(double)), 0) << what;
+      EXPECT_EQ(std::memcmp(&got.deviation, &expected.deviation, sizeof(double)), 0) << what;
+      EXPECT_EQ(got.pose, expected.pose) << what;
+      EXPECT_EQ(got.joint, expected.joint) << what;
+      EXPECT_EQ(places, expected_places) << what;
+    }
+  }
+  EXPECT_GE(kernels_run, 120);
+}
+
+TEST(EvaluationScan, TiesGoToTheFirstPoseAndJoint) {
+  // A straight arm along the rail repeated: every bend is 0, so the first joint of the first
+  // pose must be named, whichever lane of which register held it.
+  const int n = 5, poses = 11;
+  const size_t stride = n + 1;
+  Points joints(poses * stride);
+  std::vector<double> arcs(joints.size());
+  for (int p = 0; p < poses; ++p)
+    for (int i = 0; i <= n; ++i) {
+      joints[p * stride + i] = Vec3(0, 0, 2.0 * i + p);
+      arcs[p * stride + i] = 2.0 * i + p;
+    }
+  const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
+  for (const ScanKernel kernel : {ScanKernel::Scalar, ScanKernel::Avx2}) {
+    std::vector<unsigned char> places(joints.size());
+    const BendScan got = detail::scan_joints(kernel, joints.data(), arcs.data(), poses, n, 2.0, Vec3::UnitZ(), test, places.data());
+    EXPECT_EQ(got.worst_bend, 0.0);
+    EXPECT_EQ(got.pose, 0);
+    EXPECT_EQ(got.joint, 0);
+    EXPECT_EQ(got.deviation, 0.0);
+  }
+}

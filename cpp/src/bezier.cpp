@@ -17,13 +17,25 @@ constexpr std::array<double, 5> kGaussWeights = {0.5688888888888889, 0.478628670
                                                  0.2369268850561891};
 constexpr int kArcPanels = 64;  // panels over [0, 1]; error ~1e-12 for smooth curves
 
-Vec3 de_casteljau(const Vec3* points, int count, double t) {
-  std::array<Vec3, kMaxBezierOrder + 1> work;
+// De Casteljau for `Count` points (at most `Capacity`): the loops are fully unrolled when Count
+// is a constant, with the same operations in the same order as for a run-time count.
+template <int Capacity>
+Vec3 de_casteljau_of(const Vec3* points, int count, double t) {
+  std::array<Vec3, Capacity> work;
   std::copy(points, points + count, work.begin());
   const double u = 1.0 - t;
   for (int level = count - 1; level > 0; --level)
     for (int i = 0; i < level; ++i) work[i] = u * work[i] + t * work[i + 1];
   return work[0];
+}
+
+Vec3 de_casteljau(const Vec3* points, int count, double t) {
+  switch (count) {  // the common orders (cubic, quartic and their derivatives), unrolled
+    case 3: return de_casteljau_of<3>(points, 3, t);
+    case 4: return de_casteljau_of<4>(points, 4, t);
+    case 5: return de_casteljau_of<5>(points, 5, t);
+    default: return de_casteljau_of<kMaxBezierOrder + 1>(points, count, t);
+  }
 }
 
 double gauss_arc(const BezierCurve& curve, double a, double b) {

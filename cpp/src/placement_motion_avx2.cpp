@@ -98,8 +98,6 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
       const double window = now->arc[k] - reach;
       if (s > 0 && arc[s] > window) {
         int h = previous >= 0 ? std::clamp(previous, 0, s - 1) : s - 1;
-        // Nearly always the answer is the hint or one of the two segments after it: two
-        // branch-free steps forward, then the scans (which then rarely move).
         if (arc[h] <= window) {
           while (h + 1 < s && arc[h + 1] <= window) ++h;
         } else {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "snakeplan/bezier.hpp"
@@ -116,4 +117,23 @@ TEST(Bezier, ValidationNamesTheProblem) {
   BezierChain gap{{curve_of({Vec3(0, 0, 0), Vec3(1, 0, 0)}), curve_of({Vec3(2, 0, 0), Vec3(3, 0, 0)})}};
   EXPECT_EQ(validate(gap).status, Status::ErrorDiscontinuousChain);
   EXPECT_EQ(validate(BezierChain{}).status, Status::ErrorTooFewControlPoints);
+}
+
+TEST(Bezier, UnrolledOrdersGiveTheSameBitsAsThePlainDeCasteljauLoop) {
+  // bezier_point unrolls de Casteljau for 3, 4 and 5 points; the plain loop for any count is
+  // the reference, compared bit for bit (memcmp also tells -0 from +0).
+  std::mt19937_64 rng(161);
+  std::uniform_real_distribution<double> coordinate(-80.0, 80.0), unit(0.0, 1.0);
+  for (int points = 2; points <= 8; ++points) {
+    for (int trial = 0; trial < 200; ++trial) {
+      BezierCurve curve;
+      for (int k = 0; k < points; ++k) curve.control_points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+      const double t = trial == 0 ? 0.0 : trial == 1 ? 1.0 : unit(rng);
+      Points work = curve.control_points;
+      for (int level = points - 1; level > 0; --level)
+        for (int i = 0; i < level; ++i) work[i] = (1.0 - t) * work[i] + t * work[i + 1];
+      const Vec3 got = bezier_point(curve, t);
+      ASSERT_EQ(std::memcmp(got.data(), work[0].data(), sizeof(Vec3)), 0) << points << " points, t = " << t;
+    }
+  }
 }

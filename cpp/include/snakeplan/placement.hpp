@@ -28,12 +28,14 @@ Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
                  double link_length, Vec3* joints, double* joint_arcs = nullptr) noexcept;
 
 /// Places the arm at every tip of a motion (tips[p], p in [0, poses)): bit-identical to place_arm
-/// pose by pose, and faster. Poses are placed in small groups in lockstep, so their dependency
-/// chains overlap, and each joint's backward search starts from the segment that joint held in
-/// the pose one group earlier (found by a short scan from there, not a walk back from the next
-/// joint). `joints` and `joint_arcs` hold poses x (n + 1) values, pose-major, base first;
-/// `joint_segments` (same size) receives each joint's segment. On ErrorPathTooShort
-/// `*failed_pose` (if not null) is the first pose that could not be placed.
+/// pose by pose, and faster. Poses are placed in lockstep, joint by joint from the tip back, so
+/// their dependency chains overlap; on a CPU with AVX2 (checked at run time; the build stays
+/// baseline x86-64) four poses share each register, else a scalar kernel places four at a time.
+/// Each joint's backward search starts from the segment that joint held in an earlier pose (found
+/// by a short scan from there, not a walk back from the next joint). `joints` and `joint_arcs`
+/// hold poses x (n + 1) values, pose-major, base first; `joint_segments` (same size) receives
+/// each joint's segment. On ErrorPathTooShort `*failed_pose` (if not null) is the first pose that
+/// could not be placed.
 Status place_motion(const GuidePath& path, const PathLocation* tips, int poses, int num_links, double link_length,
                     Vec3* joints, double* joint_arcs, int* joint_segments, int* failed_pose = nullptr) noexcept;
 

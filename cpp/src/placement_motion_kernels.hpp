@@ -1,13 +1,15 @@
 #pragma once
 // The kernels behind place_motion (placement_motion.cpp): poses placed in lockstep, in portable
-// scalar code or with AVX2 (4 doubles per instruction, chosen at run time when the CPU has it). Both compute place_arm's expressions operation for operation
-// (no FMA contraction), so every kernel gives the same bits; tests pin each against place_arm.
+// scalar code (four poses at a time) or with AVX2 (64 poses at a time, four per register, chosen
+// at run time when the CPU has it). Both compute place_arm's expressions operation for operation
+// (no FMA contraction), so every kernel gives the same bits; test_placement pins each against
+// place_arm.
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/placement.hpp"
 
 namespace snakeplan::detail {
 
-constexpr int kMotionLanes = 4;
+constexpr int kMotionLanes = 4;  // poses of the scalar kernel in lockstep
 
 enum class PlacementKernel { Automatic, Scalar, Avx2 };
 

@@ -5,6 +5,7 @@ add_library(snakeplan
   src/guide_path.cpp
   src/placement.cpp
   src/placement_motion.cpp
+  src/placement_motion_avx2.cpp
   src/joint_commands.cpp
   src/kinematics.cpp
   src/motion.cpp
@@ -21,6 +22,7 @@ add_library(snakeplan
   src/mesh_distance_field.cpp
   src/triangle_tree.cpp
   src/evaluation.cpp
+  src/evaluation_scan.cpp
   src/evaluation_clearance.cpp
   src/evaluation_split.cpp
   src/infeasibility_reason.cpp

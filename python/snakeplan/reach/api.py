@@ -82,15 +82,15 @@ def grid_layout(grid: TargetGrid, options: WaveOptions) -> tuple[list[np.ndarray
 def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: str | Sequence[str] = "floor",
              standoff: float = 0.0, seed: int | None = None, design: Manipulator | None = None,
              swarm_size: int | None = None, iterations: int | None = None, stop: str | None = None,
-             verify: bool = False, workers: int | None = None, scheduler: str | None = None,
+             verify: bool = True, workers: int | None = None, scheduler: str | None = None,
              out: str | Path | None = None, progress: bool = False, approach: str = "free",
              warm: bool = True, certify: bool = True, wave_options: WaveOptions | None = None) -> CoverageResult:
     """Plans to the centre of every ``spacing`` cell of ``surface`` ("floor", "walls",
     "ceiling", "all" or surface names) and returns the table and the share reached.
 
     Each plan uses one thread and a seed derived from ``seed`` (default: the scenario's) and the
-    target's coordinates. With ``verify``, a feasible plan counts as reached only if
-    ``snakeplan.verify`` also passes it (about 0.4 s more per reached target). ``workers`` local processes (default: all cores), or the Dask cluster at
+    target's coordinates. With ``verify`` (the default), a feasible plan counts as reached only if
+    ``snakeplan.verify`` also passes its path (about 0.03 s more per reached target). ``workers`` local processes (default: all cores), or the Dask cluster at
     ``scheduler``. ``approach="normal"``: each target is approached along its surface normal
     (the tip travels into the surface, within 5 deg). With ``out``, results are checkpointed there as they complete (a rerun resumes)
     and coverage.json, coverage.csv and coverage_map.png are written.

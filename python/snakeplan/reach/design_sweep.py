@@ -113,7 +113,7 @@ class SweepResult:
 def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths: Sequence[float],
           theta_max_deg: Sequence[float], spacing: float | None = None, surface: str | Sequence[str] = "floor",
           standoff: float = 0.0, seed: int | None = None, swarm_size: int | None = None,
-          iterations: int | None = None, stop: str | None = None, verify: bool = False,
+          iterations: int | None = None, stop: str | None = None, verify: bool = True,
           workers: int | None = None, scheduler: str | None = None, out: str | Path | None = None,
           progress: bool = False, warm: bool = True, certify: bool = True) -> SweepResult:
     """Plans every design x target. Targets: the scenario's, or with ``spacing`` the grid over

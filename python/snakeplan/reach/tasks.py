@@ -39,16 +39,21 @@ class PlanTask:
     warm_start: tuple = ()  # control points (S, m + 1, 3 nested lists) of paths the swarm starts from
     wave: int = 0  # the planning wave it ran in (reach/waves.py)
     max_attempts: int | None = None  # swarm runs at most (None: the scenario's planner.max_attempts)
+    max_iterations: int | None = None  # iterations per swarm run at most (None: the scenario's)
 
-    def warm(self, warm_start: Sequence[Any], wave: int, max_attempts: int | None = None) -> "PlanTask":
-        """This task seeded with ``warm_start``, with at most ``max_attempts`` swarm runs (None:
-        the scenario's); its key then covers the seeds and the limit too."""
+    def warm(self, warm_start: Sequence[Any], wave: int, max_attempts: int | None = None,
+             max_iterations: int | None = None) -> "PlanTask":
+        """This task seeded with ``warm_start``, with at most ``max_attempts`` swarm runs of at
+        most ``max_iterations`` iterations (None: the scenario's); its key then covers the seeds
+        and the limits too."""
         from dataclasses import replace
 
         seeds = tuple(warm_start)
-        changed = bool(seeds) or max_attempts is not None
-        key = fingerprint([self.key, [_rounded(s) for s in seeds], max_attempts]) if changed else self.key
-        return replace(self, warm_start=seeds, wave=wave, key=key, max_attempts=max_attempts)
+        changed = bool(seeds) or max_attempts is not None or max_iterations is not None
+        limits = [max_attempts] + ([max_iterations] if max_iterations is not None else [])
+        key = fingerprint([self.key, [_rounded(s) for s in seeds], *limits]) if changed else self.key
+        return replace(self, warm_start=seeds, wave=wave, key=key, max_attempts=max_attempts,
+                       max_iterations=max_iterations)
 
 
 def _quantised(value: float) -> str:
@@ -112,7 +117,7 @@ def run_task(task: PlanTask) -> dict[str, Any]:
         row.update(design_fields(task.design))
     try:
         metrics = plan_metrics(task.scenario, task.target, task.design, task.seed, task.verify, task.approach,
-                               task.warm_start, task.max_attempts)
+                               task.warm_start, task.max_attempts, task.max_iterations)
         row.update(status=STATUS_FEASIBLE if metrics["feasible"] else STATUS_INFEASIBLE,
                    feasible=bool(metrics["feasible"]),
                    max_theta_deg=_finite_or_none(metrics["max_theta_deg"]),

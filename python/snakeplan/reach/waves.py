@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from snakeplan.reach.design import design_fields
-from snakeplan.reach.tasks import STATUS_CERTIFIED, PlanTask
+from snakeplan.reach.tasks import STATUS_CERTIFIED, STATUS_ERROR, PlanTask
 
 RunWave = Callable[[list[PlanTask], str], list[dict[str, Any]]]
 
@@ -38,16 +38,24 @@ class WaveOptions:
     anchor_stride: int = 4   # wave 0 plans one cell in anchor_stride^2
     max_seeds: int = 3       # solved neighbours seeding each target at most
     radius: float = 1.5      # neighbours lie within radius * spacing
-    # swarm runs at most for a seeded target: a target next to reached ones is usually reached
-    # from their paths in the first run, and one that is not rarely is in later runs
-    warm_attempts: int = 2
+    # swarm runs at most for a seeded target, and iterations per run (None: the scenario's): a
+    # target next to reached ones is usually reached from their paths within a few iterations of
+    # the first run (whole tank at 2 cm: median 1 iteration, 99 % within 100), and one that is
+    # not rarely is later, while every miss burns the whole budget
+    warm_attempts: int = 1
+    warm_iterations: int | None = 100
     # swarm runs at most for the targets of a last cold wave (None: the scenario's, as a cold run).
     # They touch no reached target, so most are unreachable; but with retry_cold a capped run that
     # misses is planned again in full from the same seed, repeating its first runs, so uncapped
     # is cheaper then (measured on paper-5.1's floor: 17 such targets, 26 CPU-s repeated)
-    rest_attempts: int | None = None
+    rest_attempts: int | None = 1
+    # swarm runs at most for the anchors of wave 0 (None: the scenario's, as a cold run)
+    anchor_attempts: int | None = None
+    # a missed target is planned warm again (at most this many times) when solved neighbours
+    # would now seed it otherwise than in its last run
+    second_chances: int = 1
     # a target a seeded or capped run missed is planned again as in a cold run (a final wave)
-    retry_cold: bool = True
+    retry_cold: bool = False
 
 
 def neighbour_lists(points: np.ndarray, spacing: float, radius: float = 1.5) -> list[np.ndarray]:
@@ -98,6 +106,13 @@ def certified_row(task: PlanTask, reason: str) -> dict[str, Any]:
     return row
 
 
+def _after(earlier: dict[str, Any] | None, row: dict[str, Any]) -> dict[str, Any]:
+    """A target's result planned again: the new row, its time and CPU including the earlier runs'."""
+    if earlier is None:
+        return row
+    return {**row, **{name: float(row.get(name) or 0.0) + float(earlier.get(name) or 0.0) for name in ("time_s", "cpu_s")}}
+
+
 def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequence[str],
                   neighbours: Sequence[np.ndarray] | None, anchors: np.ndarray | None,
                   options: WaveOptions = WaveOptions(),
@@ -120,27 +135,43 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
         batch = [k for k in pending if anchors is None or anchors[k] or k in prior]
     left = set(pending)
     altered: set[int] = set()  # targets run seeded or capped: not as a cold run would
+    used: dict[int, tuple[int, ...]] = {}  # target -> the solved neighbours its last run was seeded from
+    chances = dict.fromkeys(pending, 0)  # warm reruns of a missed target so far
+
+    def sources(k: int) -> tuple[int, ...]:
+        near = [int(j) for j in (neighbours[k] if neighbours is not None else ()) if int(j) in solved]
+        return tuple(near[:options.max_seeds])
+
+    def rerun(k: int) -> bool:  # missed, and now seeded otherwise than in its last run
+        return (chances[k] < options.second_chances and not rows[k].get("feasible")
+                and rows[k].get("status") != STATUS_ERROR and sources(k) not in ((), used.get(k, ())))
+
     wave = 0
-    while left:
+    while True:
         rest = False
         if not batch:
-            batch = [k for k in sorted(left) if neighbours is not None and any(int(j) in solved for j in neighbours[k])]
+            front = [k for k in sorted(left) if sources(k)]
+            again = [k for k in pending if k not in left and rerun(k)] if options.warm else []
+            batch = sorted(front + again)
+            for k in again:
+                chances[k] += 1
             rest = not batch
             batch = batch or sorted(left)
+        if not batch:
+            break
         wave_tasks = []
         for k in batch:
             seeds = [prior[k]] if options.warm and k in prior else []
-            for j in (neighbours[k] if neighbours is not None else ()):
-                if len(seeds) >= options.max_seeds + (k in prior):
-                    break
-                if int(j) in solved:
-                    seeds.append(moved_segments(solved[int(j)], tasks[int(j)].target, tasks[k].target))
-            attempts = options.warm_attempts if seeds else options.rest_attempts if rest and options.warm else None
-            wave_tasks.append(tasks[k].warm(seeds, wave, attempts))
+            used[k] = sources(k) if options.warm else ()
+            seeds += [moved_segments(solved[j], tasks[j].target, tasks[k].target) for j in used[k]]
+            attempts = (options.warm_attempts if seeds else options.rest_attempts if rest and options.warm
+                        else options.anchor_attempts if options.warm else None)
+            iterations = options.warm_iterations if seeds else None
+            wave_tasks.append(tasks[k].warm(seeds, wave, attempts, iterations))
             if seeds or attempts is not None:
                 altered.add(k)
         for k, row in zip(batch, run(wave_tasks, f"wave {wave}")):
-            rows[k] = row
+            rows[k] = _after(rows[k], row)
             left.discard(k)
             if row.get("feasible") and row.get("segments") is not None:
                 solved[k] = row["segments"]
@@ -149,5 +180,5 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
     retry = sorted(k for k in altered if options.retry_cold and not rows[k].get("feasible"))
     if retry:
         for k, row in zip(retry, run([tasks[k].warm([], wave) for k in retry], f"wave {wave} (cold retry)")):
-            rows[k] = row
+            rows[k] = _after(rows[k], row)
     return [row for row in rows if row is not None]

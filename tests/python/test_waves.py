@@ -72,12 +72,16 @@ def test_waves_grow_from_the_anchors_and_certified_targets_never_run():
     assert log[1] == [(3, 1, 1), (5, 1, 1)]
     assert log[2] == [(2, 1, 2), (6, 1, 2)]
     assert log[3] == [(1, 1, 3), (7, 1, 3)]  # tried from their reached neighbours, not reached
-    assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold with the full budget
-    assert log[5] == [(1, 0, 5), (7, 0, 5)]  # missed by a seeded run: again, as cold (the rest already was)
+    assert log[4] == [(0, 0, 4), (8, 0, 4)]  # touch no reached cell: the rest, cold (capped)
+    assert log[5] == [(7, 2, 5)]  # missed, and now seeded from 6 and 8 (8 reached in the rest wave): again
     assert len(log) == 6 and all(i != 9 for wave in log for i, _, _ in wave)
+    cold_retry: list = []
+    plan_in_waves(tasks, fake_run({2, 3, 4, 5, 6, 8}, cold_retry), certified=certified, neighbours=neighbours,
+                  anchors=anchors, options=WaveOptions(rest_attempts=None, second_chances=0, retry_cold=True))
+    assert cold_retry[5] == [(1, 0, 5), (7, 0, 5)]  # missed by a seeded run: again, as cold (the rest already was)
     capped: list = []
     plan_in_waves(tasks, fake_run({2, 3, 4, 5, 6, 8}, capped), certified=certified, neighbours=neighbours,
-                  anchors=anchors, options=WaveOptions(rest_attempts=2))
+                  anchors=anchors, options=WaveOptions(rest_attempts=2, second_chances=0, retry_cold=True))
     assert capped[5] == [(0, 0, 5), (1, 0, 5), (7, 0, 5)]  # a capped rest run that missed is retried too
     # the moved seed of target 3 ends on target 3
     again: list = []
@@ -98,3 +102,32 @@ def test_cold_plans_everything_in_one_wave_and_a_prior_seeds_wave_zero():
     plan_in_waves(tasks, fake_run(set(range(6)), log), certified=[""] * 6, neighbours=neighbours,
                   anchors=np.zeros(6, dtype=bool), prior=prior)
     assert log[0] == [(1, 1, 0)] and log[1] == [(0, 1, 1), (2, 1, 1)]
+
+
+def test_a_missed_target_runs_again_once_when_new_neighbours_are_solved_and_its_cpu_adds_up():
+    tasks = fake_tasks(6)
+    neighbours = neighbour_lists(line_grid(6), 2.0)  # only the adjacent targets
+    anchors = np.zeros(6, dtype=bool)
+    anchors[4] = True
+    log: list = []
+
+    def run(wave_tasks, label):  # 1, 3, 4, 5 always reached; 2 only seeded from both sides; 0 never
+        log.append([(t.index, len(t.warm_start), t.wave) for t in wave_tasks])
+        rows = []
+        for t in wave_tasks:
+            ok = t.index in (1, 3, 4, 5) or (t.index == 2 and len(t.warm_start) == 2)
+            rows.append({"key": t.key, "index": t.index, "feasible": ok, "status": "feasible" if ok else "infeasible",
+                         "segments": [[[0, 0, 0], list(t.target)]] if ok else None, "cpu_s": 1.0, "time_s": 2.0})
+        return rows
+
+    rows = plan_in_waves(tasks, run, certified=[""] * 6, neighbours=neighbours, anchors=anchors)
+    assert log[:3] == [[(4, 0, 0)], [(3, 1, 1), (5, 1, 1)], [(2, 1, 2)]]  # 2 misses from 3 alone
+    assert log[3] == [(0, 0, 3), (1, 0, 3)]  # the rest, cold: 1 reached
+    assert log[4] == [(0, 1, 4), (2, 2, 4)]  # seeded otherwise now: 0 from 1, 2 from 1 and 3
+    assert len(log) == 5  # a second chance at most (0 is not tried a third time)
+    assert rows[2]["feasible"] and rows[2]["cpu_s"] == 2.0 and rows[2]["time_s"] == 4.0
+    assert not rows[0]["feasible"] and rows[0]["cpu_s"] == 2.0
+    log.clear()
+    plan_in_waves(tasks, run, certified=[""] * 6, neighbours=neighbours, anchors=anchors,
+                  options=WaveOptions(second_chances=0))
+    assert len(log) == 4

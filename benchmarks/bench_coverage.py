@@ -9,8 +9,11 @@ full design sweep (12-16 modules x 5-9 cm x 30-60 deg) at 2 cm on a 100-core Das
     python benchmarks/bench_coverage.py --summarise DIR   (a finished `snakeplan coverage --out DIR`)
 
 The old runs may plan every K-th target only (--old-every, --tank-old-every); their totals are
-then extrapolated (printed as such). Throughput is targets decided per CPU-second of the plans
-(not inflated by other load on the machine); wall times are as measured.
+then extrapolated (printed as such; their shares are those of the sample). Throughput is plans
+run (reruns included) and targets decided per CPU-second of the plans (not inflated by other
+load on the machine); wall times are as measured. The new default verifies every reached cell
+(snakeplan.verify's path checks). The last lines compare the whole tank's new run with the target
+(<= 4 min wall with the largest worker count, a reached share no lower than the cold run's).
 """
 from __future__ import annotations
 
@@ -42,8 +45,9 @@ def old_run(spacing: float, surface: str, every: int, workers: int) -> dict:
     rows = run_tasks(tasks, workers=workers)
     wall = time.perf_counter() - start
     reached = sum(bool(r["feasible"]) for r in rows)
-    return {"targets": len(targets), "planned": len(tasks), "wall": wall, "cpu": sum(r["cpu_s"] for r in rows),
-            "reached": reached, "certified": 0, "not_found": len(rows) - reached, "rows": rows}
+    return {"targets": len(targets), "planned": len(tasks), "plans": len(tasks), "wall": wall,
+            "cpu": sum(r["cpu_s"] for r in rows), "reached": reached, "certified": 0, "not_found": len(rows) - reached,
+            "rows": rows}
 
 
 def new_run(spacing: float, surface: str, workers: int) -> dict:
@@ -52,7 +56,8 @@ def new_run(spacing: float, surface: str, workers: int) -> dict:
     wall = time.perf_counter() - start
     table = result.table
     total = result.summary["total"]
-    return {"targets": len(table), "planned": int((table["outcome"] != "certified").sum()), "wall": wall,
+    return {"targets": len(table), "planned": int((table["outcome"] != "certified").sum()),
+            "plans": int(result.metadata["plans"]), "wall": wall,
             "cpu": float(table["cpu_s"].sum()), "reached": total["reached"], "certified": total["certified"],
             "not_found": total["not_found"], "waves": result.metadata["waves"], "table": table, "result": result}
 
@@ -68,10 +73,28 @@ def report(label: str, run: dict, workers: int) -> None:
     cpu = run["cpu"] * (scale if sampled else 1.0)
     note = f" (planned {run['planned']} of {run['targets']}, totals extrapolated x{scale:.1f})" if sampled else ""
     base = run["targets"] if not sampled else run["planned"]
+    plans = run["plans"] * (scale if sampled else 1.0)
     print(f"  {label:<26} {workers} worker{'s' if workers > 1 else ' '}: wall {wall:8.1f} s, CPU {cpu:8.1f} s, "
-          f"{run['targets'] / cpu if cpu else float('inf'):6.2f} targets per CPU-s; reached "
+          f"{plans / cpu if cpu else float('inf'):6.2f} plans and {run['targets'] / cpu if cpu else float('inf'):6.2f} "
+          f"targets per CPU-s; reached "
           f"{100 * run['reached'] / base:.1f} %, certified {100 * run['certified'] / base:.1f} %, not found "
           f"{100 * run['not_found'] / base:.1f} %" + (f", {run['waves']} waves" if "waves" in run else "") + note)
+
+
+def compare(old: dict, new: dict, surface: str, workers: int) -> None:
+    """The same-run comparison, and for the whole tank the target: <= 4 min wall, reached share no
+    lower than the cold run's (the cold one's from its sample when sampled)."""
+    scale = old["targets"] / old["planned"] if old["planned"] else 1.0
+    old_share, new_share = 100 * old["reached"] / old["planned"], 100 * new["reached"] / new["targets"]
+    sampled = f" (cold: {old['planned']} of {old['targets']} targets planned, CPU x{scale:.1f} projected)" \
+        if old["planned"] < old["targets"] else ""
+    print(f"  new vs old, {workers} worker{'s' if workers > 1 else ''}: {old['cpu'] * scale / new['cpu']:.1f}x less CPU"
+          f", wall {old['wall'] * scale / new['wall']:.1f}x; reached {new_share:.1f} % vs {old_share:.1f} %{sampled}")
+    if surface == "all":
+        met = new["wall"] <= 240.0 and new_share >= old_share
+        print(f"  TARGET whole tank, {workers} worker{'s' if workers > 1 else ''}: wall {new['wall']:.1f} s (<= 240 s), "
+              f"reached {new_share:.1f} % (>= the cold run's {old_share:.1f} %), every reached cell verified: "
+              f"{'met' if met else 'NOT met'}")
 
 
 def verify_sample(run: dict, count: int) -> str:
@@ -171,6 +194,7 @@ def main() -> None:
             if new_rows is not None:
                 assert strip == new_rows, "1 and 2 workers must give identical coverage"
             new_rows = strip
+            compare(old, new, surface, w)
         print(f"  the new default gave identical tables with {args.workers} workers")
         print(f"  {verify_sample(new, args.verify_sample)}")
         per_target_cpu = new["cpu"] / new["targets"]  # the last case's: the whole tank's when it ran

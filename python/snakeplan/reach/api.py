@@ -116,10 +116,17 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     certified = certify_unreachable(plain, grid.targets) if options.certify else [""] * len(tasks)
     with wave_runner(workers=workers, scheduler=scheduler, progress=progress, label="coverage",
                      checkpoint=out_dir / CHECKPOINT_NAME if out_dir else None) as run:
-        rows = plan_in_waves(tasks, run, certified=certified, neighbours=neighbours, anchors=anchors, options=options)
+        plans: list[int] = []  # tasks per wave (reruns included)
+
+        def counted(wave_tasks: list[PlanTask], wave: str) -> list[dict[str, Any]]:
+            plans.append(len(wave_tasks))
+            return run(wave_tasks, wave)
+
+        rows = plan_in_waves(tasks, counted, certified=certified, neighbours=neighbours, anchors=anchors,
+                             options=options)
     table = coverage_table(grid, rows)
     metadata = {**scenario_metadata(plain), "seed": base_seed, "standoff": float(standoff), "verify": verify,
-                "warm_start": options.warm, "certificates": options.certify, "waves": 1 + max([int(r.get("wave", 0)) for r in rows] + [0]),
+                "warm_start": options.warm, "certificates": options.certify, "waves": 1 + max([int(r.get("wave", 0)) for r in rows] + [0]), "plans": sum(plans),
                 **({"approach": approach} if approach != "free" else {})}
     result = CoverageResult(table=table, grid=grid, summary=surface_summary(grid, table), metadata=metadata,
                             paths=tuple(row.get("segments") for row in rows))

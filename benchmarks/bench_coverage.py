@@ -148,7 +148,8 @@ def summarise(out_dir: str) -> None:
     count = len(points)
     where = f"{','.join(document['grid']['surfaces'])} at {document['grid']['spacing']:g}"
     print(f"{out_dir}: {count} targets ({where}); {len(planned)} plans run ({document['waves']} waves, cold retries "
-          f"included), CPU {cpu:.1f} s, {count / cpu if cpu else float('inf'):.2f} targets per CPU-s; reached "
+          f"included), CPU {cpu:.1f} s, {len(planned) / cpu if cpu else float('inf'):.2f} plans and "
+          f"{count / cpu if cpu else float('inf'):.2f} targets per CPU-s; reached "
           f"{100 * total['reached'] / count:.1f} %, certified {100 * total['certified'] / count:.1f} %, not found "
           f"{100 * total['not_found'] / count:.1f} %")
     spent = {"reached": 0.0, "not_found": 0.0}

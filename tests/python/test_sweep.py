@@ -144,8 +144,11 @@ def test_a_sweep_over_a_grid_plans_what_coverage_plans_for_each_design():
 
 
 def test_a_warm_sweep_starts_each_design_from_the_nearest_one():
+    from snakeplan.reach.waves import WaveOptions
+
     kwargs = dict(spacing=40.0, surface="floor", seed=5, workers=2, **FAST)
-    warm = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], **kwargs)
+    warm = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], **kwargs,
+                 wave_options=WaveOptions(retry_cold=True))
     first, second = warm.tasks[:6], warm.tasks[6:]
     reached_first = first["feasible"]
     assert reached_first.any()
@@ -156,8 +159,8 @@ def test_a_warm_sweep_starts_each_design_from_the_nearest_one():
     assert seeded.sum() >= reached_first.sum() - 1
     assert second["feasible"][reached_first].all()  # a 35 deg arm can follow a 30 deg arm's path
     cold = sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0, 35.0], warm=False, **kwargs)
-    # a target a seeded or capped run misses is planned again as the cold run plans it, so a warm
-    # sweep reaches every target the cold one reaches
+    # with retry_cold, a target a seeded or capped run misses is planned again as the cold run
+    # plans it, so a warm sweep reaches every target the cold one reaches
     assert not (cold.tasks["feasible"] & ~warm.tasks["feasible"]).any()
     # the targets the first design reached cost the second no more than from scratch
     assert second["evaluations"][reached_first].sum() <= cold.tasks["evaluations"][6:][reached_first].sum()

@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from snakeplan.reach.grid import SURFACE_GROUPS, SURFACES
+from snakeplan.reach.waves import WaveOptions
 from snakeplan.reach.ranges import parse_range
 
 SURFACE_HELP = f"{', '.join(SURFACE_GROUPS)} or surface names ({', '.join(SURFACES[1:5])}), comma-separated"
@@ -26,6 +27,7 @@ def _execution_options(command):
         click.option("--iterations", type=click.IntRange(min=1), default=None, help="Override the scenario's planner.iterations."),
         click.option("--stop", type=click.Choice(["converged", "first-feasible"]), default=None, help="first-feasible (default): a target is reached by its first feasible path (densely re-checked); converged: refine each reached target's path."),
         click.option("--warm/--cold", default=True, show_default=True, help="warm: plan in waves growing from reached cells, each target seeded with its solved neighbours' paths (and, in a sweep, with the nearest design's); cold: every target from scratch."),
+        click.option("--cold-retry", is_flag=True, help="With --warm: plan every target a seeded or capped run missed once more exactly as --cold plans it (a final wave), so the result reaches every target a cold one reaches; the misses then cost their full budget once more."),
         click.option("--certify/--no-certify", default=True, show_default=True, help="Skip targets a cheap certificate proves unreachable (beyond the feed; no chain bending at most theta_max per joint ends there, or none below the ceiling; the tip outside the interior or in an obstacle envelope); they are reported as certified."),
         click.option("--verify/--no-verify", default=True, show_default=True, help="Count a plan as reaching its target only if `snakeplan verify`'s independent re-check of the path (every pose against the limits, obstacles, workspace, entrance and feed; not the timed commands) also passes it (about 0.03 s per reached target)."),
         click.option("--quiet", "-q", is_flag=True, help="No progress bar (as for plan and report)."),
@@ -60,7 +62,8 @@ def _interrupted(out: Path) -> None:
 @click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
 @_execution_options
 def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg, seed,
-                     workers, scheduler, swarm_size, iterations, stop, warm, certify, verify, quiet, progress, out):
+                     workers, scheduler, swarm_size, iterations, stop, warm, cold_retry, certify, verify, quiet, progress,
+                     out):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
@@ -72,7 +75,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
         result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
                           swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
                           scheduler=scheduler, out=out, progress=progress and not quiet, approach=approach,
-                          warm=warm, certify=certify)
+                          wave_options=WaveOptions(warm=warm, certify=certify, retry_cold=cold_retry))
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:
@@ -105,7 +108,7 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
 @click.option("--standoff", type=float, default=0.0, show_default=True, help="With --grid: targets this far inside the surfaces.")
 @_execution_options
 def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, seed, workers, scheduler,
-                  swarm_size, iterations, stop, warm, certify, verify, quiet, progress, out):
+                  swarm_size, iterations, stop, warm, cold_retry, certify, verify, quiet, progress, out):
     """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
     of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
     sweep_plans.csv and sweep_map.png into --out."""
@@ -117,7 +120,8 @@ def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, 
                        theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface,
                        standoff=standoff, seed=seed, swarm_size=swarm_size, iterations=iterations, stop=stop,
                        verify=verify, workers=workers, scheduler=scheduler, out=out,
-                       progress=progress and not quiet, warm=warm, certify=certify)
+                       progress=progress and not quiet,
+                       wave_options=WaveOptions(warm=warm, certify=certify, retry_cold=cold_retry))
     except ValueError as error:
         _fail(error)
     except KeyboardInterrupt:

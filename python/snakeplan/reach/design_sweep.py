@@ -115,16 +115,19 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
           standoff: float = 0.0, seed: int | None = None, swarm_size: int | None = None,
           iterations: int | None = None, stop: str | None = None, verify: bool = True,
           workers: int | None = None, scheduler: str | None = None, out: str | Path | None = None,
-          progress: bool = False, warm: bool = True, certify: bool = True) -> SweepResult:
+          progress: bool = False, warm: bool = True, certify: bool = True,
+          wave_options: WaveOptions | None = None) -> SweepResult:
     """Plans every design x target. Targets: the scenario's, or with ``spacing`` the grid over
     ``surface``. Execution, seeds and resuming as in ``snakeplan.coverage``; with ``out`` the
-    tables (sweep.json, sweep.csv, sweep_plans.csv) and sweep_map.png are written there."""
+    tables (sweep.json, sweep.csv, sweep_plans.csv) and sweep_map.png are written there.
+    ``wave_options`` sets every scheduling option at once (then ``warm`` and ``certify`` are ignored)."""
     base = prepare_scenario(scenario, swarm_size=swarm_size, iterations=iterations, stop=stop)
     designs = design_grid(links, link_lengths, theta_max_deg, base)  # every design a valid arm, or a clear error now
     if not designs:
         raise ValueError("sweep: no design (links, link lengths and theta_max must each have a value)")
     plain = task_scenario(base)
-    options = WaveOptions(warm=warm, certify=certify)
+    options = wave_options or WaveOptions(warm=warm, certify=certify)
+    warm, certify = options.warm, options.certify
     neighbours = anchors = None
     if spacing is None:
         targets = np.asarray(base.targets.points, dtype=float).reshape(-1, 3)

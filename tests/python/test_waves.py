@@ -131,3 +131,20 @@ def test_a_missed_target_runs_again_once_when_new_neighbours_are_solved_and_its_
     plan_in_waves(tasks, run, certified=[""] * 6, neighbours=neighbours, anchors=anchors,
                   options=WaveOptions(second_chances=0))
     assert len(log) == 4
+
+
+def test_a_task_s_limits_cap_its_evaluations_and_enter_its_key():
+    """max_attempts x max_iterations bound a run's evaluations (swarm size per iteration, the
+    initial swarm included); the key changes with the limits, so a resumed run never mixes them."""
+    from snakeplan.reach.api import prepare_scenario, task_scenario
+    from snakeplan.reach.scenario_dict import plan_metrics
+
+    plain = task_scenario(prepare_scenario("paper-5.1", swarm_size=10, iterations=50))
+    target = (5.0, -15.0, 0.0)  # on the floor next to the entrance: not found within these budgets
+    capped = plan_metrics(plain, target, None, seed=3, max_attempts=1, max_iterations=4)
+    assert not capped["feasible"] and 0 < capped["evaluations"] <= 10 * (4 + 1)
+    wider = plan_metrics(plain, target, None, seed=3, max_attempts=2, max_iterations=4)
+    assert capped["evaluations"] < wider["evaluations"] <= 2 * 10 * (4 + 1)
+    task = fake_tasks(1)[0]
+    keys = {task.key, task.warm([], 1, 1).key, task.warm([], 1, 1, 4).key, task.warm([], 1, None, 4).key}
+    assert len(keys) == 4 and task.warm([], 2).key == task.key

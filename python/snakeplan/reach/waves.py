@@ -45,12 +45,13 @@ class WaveOptions:
     warm_attempts: int = 1
     warm_iterations: int | None = 100
     # swarm runs at most for the targets of a last cold wave (None: the scenario's, as a cold run).
-    # They touch no reached target, so most are unreachable; but with retry_cold a capped run that
-    # misses is planned again in full from the same seed, repeating its first runs, so uncapped
-    # is cheaper then (measured on paper-5.1's floor: 17 such targets, 26 CPU-s repeated)
+    # They touch no reached target, so most are unreachable (whole tank at 2 cm: 6 of 177 reached,
+    # 4 of them within 100 iterations of the first run, for 0.78 CPU-s each uncapped)
     rest_attempts: int | None = 1
-    # swarm runs at most for the anchors of wave 0 (None: the scenario's, as a cold run)
-    anchor_attempts: int | None = None
+    rest_iterations: int | None = 100  # iterations per run for that last cold wave (None: the scenario's)
+    # swarm runs at most for the anchors of wave 0 (None: the scenario's, as a cold run): an anchor
+    # missed in 2 runs usually gets a second, seeded chance from its reached neighbours
+    anchor_attempts: int | None = 2
     # a missed target is planned warm again (at most this many times) when solved neighbours
     # would now seed it otherwise than in its last run
     second_chances: int = 1
@@ -166,7 +167,8 @@ def plan_in_waves(tasks: Sequence[PlanTask], run: RunWave, *, certified: Sequenc
             seeds += [moved_segments(solved[j], tasks[j].target, tasks[k].target) for j in used[k]]
             attempts = (options.warm_attempts if seeds else options.rest_attempts if rest and options.warm
                         else options.anchor_attempts if options.warm else None)
-            iterations = options.warm_iterations if seeds else None
+            iterations = (options.warm_iterations if seeds else options.rest_iterations if rest and options.warm
+                          else None)
             wave_tasks.append(tasks[k].warm(seeds, wave, attempts, iterations))
             if seeds or attempts is not None:
                 altered.add(k)

@@ -48,10 +48,11 @@ class WaveOptions:
     # They touch no reached target, so most are unreachable (whole tank at 2 cm: 6 of 177 reached,
     # 4 of them within 100 iterations of the first run, for 0.78 CPU-s each uncapped)
     rest_attempts: int | None = 1
-    rest_iterations: int | None = 100  # iterations per run for that last cold wave (None: the scenario's)
-    # swarm runs at most for the anchors of wave 0 (None: the scenario's, as a cold run): an anchor
-    # missed in 2 runs usually gets a second, seeded chance from its reached neighbours
-    anchor_attempts: int | None = 2
+    # iterations per run for that last cold wave, and swarm runs at most for the anchors of wave 0
+    # (None: the scenario's, as a cold run). Capping them (100 iterations, 2 runs) saved 6 % of the
+    # CPU of a whole tank at 2 cm but reached 0.8 % fewer cells (docs/performance.md)
+    rest_iterations: int | None = None
+    anchor_attempts: int | None = None
     # a missed target is planned warm again (at most this many times) when solved neighbours
     # would now seed it otherwise than in its last run
     second_chances: int = 1

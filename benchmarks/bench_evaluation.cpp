@@ -1,7 +1,7 @@
 // Path evaluation cost: the paper's case (12 links x 9 cm, d = 4, 60 portions, 42 spheres) and how
 // it grows with links and obstacles. Times are thread CPU time per evaluation on one core
 // (median of repeated batches), so other load on the machine inflates them little.
-//   bench_evaluation [--quick]
+//   bench_evaluation [--quick] [--rib]   (--rib: only the 42-sphere base and the rib rows)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -69,7 +69,11 @@ CollisionWorld world_of(std::vector<Obstacle> obstacles, double link_radius) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false, rib_only = false;
+  for (int a = 1; a < argc; ++a) {
+    quick = quick || std::strcmp(argv[a], "--quick") == 0;
+    rib_only = rib_only || std::strcmp(argv[a], "--rib") == 0;
+  }
   const int per_batch = quick ? 200 : 2000, batches = quick ? 3 : 7;
   const Manipulator arm;  // 12 x 9 cm, d = 4, theta_max 30 deg
   const BezierChain chain = paper_path();
@@ -89,56 +93,59 @@ int main(int argc, char** argv) {
   std::printf("paper case: feasible=%d  J=%.3f deg  min clearance=%.4f cm (obstacle %d)  checks=%lld\n", result.feasible,
               rad_to_deg(result.max_theta), result.min_clearance, result.clearance_obstacle_id, result.clearance_checks);
 
-  Points joints(arm.num_links + 1);
-  std::vector<double> arcs(arm.num_links + 1);
-  const double t_guide = median_us([&] { GuidePath p; build_guide_path(chain, arm, GuideOptions{}, &p); sink += p.arc.back(); }, per_batch, batches);
-  const double t_place = median_us([&] {
-    for (int k = 0; k < path.num_steps(); ++k)
-      place_arm(path, locate_point(path, path.stops[k]), arm.num_links, arm.link_length, joints.data(), arcs.data());
-    sink += joints[0].x();
-  }, per_batch, batches);
-  std::vector<PathLocation> tips;
-  for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
-  Points motion_joints(tips.size() * (arm.num_links + 1));
-  std::vector<double> motion_arcs(motion_joints.size());
-  std::vector<int> motion_segments(motion_joints.size());
-  const double t_motion = median_us([&] {
-    place_motion(path, tips.data(), static_cast<int>(tips.size()), arm.num_links, arm.link_length, motion_joints.data(),
-                 motion_arcs.data(), motion_segments.data());
-    sink += motion_joints[0].x();
-  }, per_batch, batches);
-  const double t_empty = median_us([&] { sink += in_empty.evaluate(path).max_theta; }, per_batch, batches);
-  const double t_path = median_us([&] { sink += evaluator.evaluate(path).max_theta; }, per_batch, batches);
-  const double t_chain = median_us([&] { sink += evaluator.evaluate(chain).max_theta; }, per_batch, batches);
-  std::printf("\n%-58s %9s\n", "one evaluation of the paper's case", "us");
-  std::printf("%-58s %9.2f\n", "  evaluate(chain): guide path + motion + all checks", t_chain);
-  std::printf("%-58s %9.2f\n", "  evaluate(guide path): motion + all checks", t_path);
-  std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
-  std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
-  std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
-  std::printf("%-58s %9.2f\n", "  of which core place_motion, 61 poses (what evaluate uses)", t_motion);
-  std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
-  std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
+  if (!rib_only) {
+    Points joints(arm.num_links + 1);
+    std::vector<double> arcs(arm.num_links + 1);
+    const double t_guide = median_us([&] { GuidePath p; build_guide_path(chain, arm, GuideOptions{}, &p); sink += p.arc.back(); }, per_batch, batches);
+    const double t_place = median_us([&] {
+      for (int k = 0; k < path.num_steps(); ++k)
+        place_arm(path, locate_point(path, path.stops[k]), arm.num_links, arm.link_length, joints.data(), arcs.data());
+      sink += joints[0].x();
+    }, per_batch, batches);
+    std::vector<PathLocation> tips;
+    for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
+    Points motion_joints(tips.size() * (arm.num_links + 1));
+    std::vector<double> motion_arcs(motion_joints.size());
+    std::vector<int> motion_segments(motion_joints.size());
+    const double t_motion = median_us([&] {
+      place_motion(path, tips.data(), static_cast<int>(tips.size()), arm.num_links, arm.link_length, motion_joints.data(),
+                   motion_arcs.data(), motion_segments.data());
+      sink += motion_joints[0].x();
+    }, per_batch, batches);
+    const double t_empty = median_us([&] { sink += in_empty.evaluate(path).max_theta; }, per_batch, batches);
+    const double t_path = median_us([&] { sink += evaluator.evaluate(path).max_theta; }, per_batch, batches);
+    const double t_chain = median_us([&] { sink += evaluator.evaluate(chain).max_theta; }, per_batch, batches);
+    std::printf("\n%-58s %9s\n", "one evaluation of the paper's case", "us");
+    std::printf("%-58s %9.2f\n", "  evaluate(chain): guide path + motion + all checks", t_chain);
+    std::printf("%-58s %9.2f\n", "  evaluate(guide path): motion + all checks", t_path);
+    std::printf("%-58s %9.2f\n", "  evaluate(guide path), no obstacles", t_empty);
+    std::printf("%-58s %9.2f\n", "  of which core build_guide_path", t_guide);
+    std::printf("%-58s %9.2f\n", "  of which core place_arm x 61 poses", t_place);
+    std::printf("%-58s %9.2f\n", "  of which core place_motion, 61 poses (what evaluate uses)", t_motion);
+    std::printf("%-58s %9.2f\n", "  clearance of 42 spheres (difference)", t_path - t_empty);
+    std::printf("%-58s %9.0f\n", "  evaluations / second (one core)", 1e6 / t_chain);
 
-  std::printf("\n%-8s %-10s %-9s %8s %10s %12s\n", "links", "link (cm)", "portions", "poses", "us/eval", "vs 12 links");
-  double base = 0.0;
-  for (int n : {12, 25, 50, 100}) {
-    Manipulator many = arm;
-    many.num_links = n;
-    many.link_length = 108.0 / n;  // the same 108 cm arm in more, shorter modules
-    GuideOptions guide;
-    guide.portions_per_segment = 5 * n;  // fixed portions per link (60 for 12)
-    PathEvaluator e(many, paper, guide);
-    const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, std::max(10, per_batch * 12 / (n * n / 12 + 1)), batches);
-    if (n == 12) base = t;
-    std::printf("%-8d %-10.2f %-9d %8d %10.2f %11.1fx\n", n, many.link_length, guide.portions_per_segment, e.evaluate(chain).num_poses, t, t / base);
+    std::printf("\n%-8s %-10s %-9s %8s %10s %12s\n", "links", "link (cm)", "portions", "poses", "us/eval", "vs 12 links");
+    double base = 0.0;
+    for (int n : {12, 25, 50, 100}) {
+      Manipulator many = arm;
+      many.num_links = n;
+      many.link_length = 108.0 / n;  // the same 108 cm arm in more, shorter modules
+      GuideOptions guide;
+      guide.portions_per_segment = 5 * n;  // fixed portions per link (60 for 12)
+      PathEvaluator e(many, paper, guide);
+      const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, std::max(10, per_batch * 12 / (n * n / 12 + 1)), batches);
+      if (n == 12) base = t;
+      std::printf("%-8d %-10.2f %-9d %8d %10.2f %11.1fx\n", n, many.link_length, guide.portions_per_segment, e.evaluate(chain).num_poses, t, t / base);
+    }
+
   }
 
   std::printf("\n%-10s %-36s %10s %12s %9s %10s\n", "spheres", "placement", "us/eval", "vs 42", "checks", "clearance");
   double base_obstacles = 0.0;
   for (double keep_out : {8.0, 0.0}) {
     for (int total : {42, 1000, 10000}) {
-      if (keep_out == 0.0 && total == 42) continue;
+      if ((keep_out == 0.0 && total == 42) || (rib_only && total != 42)) continue;
       const CollisionWorld world = world_of(spheres(total, keep_out, path, rng), 2.0);
       PathEvaluator e(arm, world);
       const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, per_batch, batches);

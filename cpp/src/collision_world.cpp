@@ -327,6 +327,26 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
   return bound - inflation() - tolerance;
 }
 
+double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const {
+  const Obstacle& o = impl_->obstacles[index];
+  const double none = -std::numeric_limits<double>::infinity();
+  if (o.type != ObstacleType::Mesh) return none;
+  const Mat3 to_local = o.rotation.transpose();
+  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  const auto& [centre, half] = impl_->mesh_boxes[index];
+  // Far above the rounding of a computed distance (~1e-16 of the coordinates), like the field's.
+  const double tolerance = 1e-9 * (1.0 + half.norm() + centre.cwiseAbs().maxCoeff() + la.cwiseAbs().maxCoeff() +
+                                   lb.cwiseAbs().maxCoeff());
+  const double apart = impl_->distance_trees[index].distance(o.vertices, o.triangles, la, lb, cutoff + tolerance);
+  if (!(apart > 2.0 * tolerance)) return none;
+  // Apart from the surface: the whole segment is on one side of a closed mesh (its start tells).
+  if (impl_->closed_mesh[index]) {
+    const bool in_box = ((la - centre).cwiseAbs() - half).maxCoeff() <= 0.0;
+    if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) return none;
+  }
+  return apart - tolerance;
+}
+
 long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }
 
 double CollisionWorld::link_clearance_fcl(const Vec3& a, const Vec3& b, int index) const {

@@ -48,6 +48,9 @@ PathEvaluator::PathEvaluator(const Manipulator& arm, const CollisionWorld& world
     : arm_(arm), world_(&world), guide_(guide), options_(options), setup_(check_setup(arm, world, options)) {
   last_interval_.assign(world.num_obstacles(), -1);
   last_segment_.assign(world.num_obstacles(), -1);
+  mesh_slot_.assign(world.num_obstacles(), -1);
+  for (int o = 0; o < world.num_obstacles(); ++o)
+    if (world.obstacles()[o].type == ObstacleType::Mesh) mesh_slot_[o] = num_meshes_++;
 }
 
 PathEvaluation PathEvaluator::evaluate(const BezierChain& chain) {

@@ -18,6 +18,17 @@
 // (4) Hence if the smallest checked clearance m satisfies m <= s, m is the global minimum. If
 //     m > s, one more pass with s = m checks every pair with clearance <= m and is exact; if
 //     nothing was checked the slack grows until a pair is found or the reach covers the scene.
+//     A later pass starts from that m: it measures only pairs that could lower it.
+// (7) Meshes, many links at once: by (1) every point of link (p, i) is within delta of the
+//     polyline segments its joints lie on and between them, and the signed distance is
+//     1-Lipschitz, so the link's axis has a signed distance >= min over those segments of a lower
+//     bound on the segment, minus delta (delta from the link's own span, the arcs' rounding
+//     added). A polyline segment is shared by the links of most poses: its bound is computed once
+//     per evaluation (cheap: the box and the distance field; exact: the triangle tree). When that
+//     bound exceeds the inflation the capsule is apart from the surface, its clearance is the
+//     axis distance minus the inflation, so a link whose bound is >= max(best so far, 0) cannot
+//     lower the minimum and is not measured. (Not below 0: an overlapping capsule's EPA depth is
+//     no such bound.)
 #include <algorithm>
 #include <cmath>
 
@@ -50,12 +61,20 @@ void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, in
 
 void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out) {
   if (world_->num_obstacles() == 0) return;
+  if (num_meshes_ > 0) {
+    const int segments = static_cast<int>(path.points.size()) - 1;
+    segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0});
+    measured_.assign(static_cast<size_t>(num_meshes_) * out->num_poses * arm_.num_links, 0);
+    // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
+    arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
+  }
   // Distance beyond which a pass has certainly examined every obstacle at every link.
   Vec3 lo = path.points.front(), hi = lo;
   for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   double slack = kInitialSlackInLinkRadii * world_->link_radius();
+  double found = std::numeric_limits<double>::infinity();
   for (int pass = 0;; ++pass) {
-    const double found = clearance_pass(path, slack, out);
+    found = clearance_pass(path, slack, found, out);
     if (found <= slack) return;
     if (std::isfinite(found)) {
       slack = found;  // the next pass is exact
@@ -72,13 +91,39 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
   }
 }
 
-bool PathEvaluator::is_seed(int obstacle, int pose, int link) const {
-  for (const Seed& seed : seeds_)
-    if (seed.obstacle == obstacle && seed.pose == pose && seed.link == link) return true;
-  return false;
+double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need) {
+  const size_t stride = static_cast<size_t>(arm_.num_links) + 1, at = pose * stride + link;
+  const Vec3 &a = joints_[at], &b = joints_[at + 1];
+  const double span = arcs_[at + 1] - arcs_[at] + arc_tolerance_;
+  const double delta = 0.5 * std::sqrt(std::max(0.0, span * span - (b - a).squaredNorm()));
+  const double inflation = world_->inflation();
+  const double target = need + inflation + delta;  // every segment at least this settles the link
+  const int segments = static_cast<int>(path.points.size()) - 1;
+  const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1);
+  const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
+  SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
+  double least = std::numeric_limits<double>::infinity();
+  for (int j = first; j <= last; ++j) {
+    SegmentBound& bound = bounds[j];
+    if (bound.level == 0) {
+      bound.value = world_->mesh_clearance_lower_bound(path.points[j], path.points[j + 1], obstacle) + inflation;
+      bound.level = 1;
+    }
+    // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped
+    // at a cutoff below this target). The cutoff covers the targets of the later links (the best
+    // so far only decreases; delta is at most about the largest over the motion).
+    if (bound.value < target && (bound.level == 1 || bound.value >= bound.cutoff)) {
+      bound.cutoff = target + std::max(0.0, max_chord_deviation_ - delta) + arc_tolerance_;
+      bound.value = std::max(bound.value, world_->mesh_segment_lower_bound(path.points[j], path.points[j + 1], obstacle, bound.cutoff));
+      bound.level = 2;
+    }
+    least = std::min(least, bound.value);
+    if (least < target) break;  // not settled: the caller measures it
+  }
+  return least - delta - inflation;
 }
 
-double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEvaluation* out) {
+double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
   const double inflation = world_->inflation();
@@ -134,12 +179,11 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
   std::sort(intervals_.begin(), intervals_.end(),
             [](const Interval& a, const Interval& b) { return a.lower_bound < b.lower_bound; });
 
-  // (6) Meshes: for each mesh, the link with the smallest cheap lower bound
-  // (mesh_clearance_lower_bound) is measured exactly first, so that every other mesh link is
-  // asked only whether it clears its mesh by the smallest of those (mostly answered by the
-  // distance field). Only the order changes: the minimum is the same value (ties may name
-  // another link of equal clearance).
-  double found = std::numeric_limits<double>::infinity();
+  // (6) Meshes, in the first pass: for each mesh, the link with the smallest cheap bound (7) is
+  // measured first, so that every other link is settled by its bound or asked only whether it
+  // clears its mesh below the best clearance so far (mostly answered by the distance field). Only
+  // the order changes: the minimum is the same value (ties may name another link of equal
+  // clearance). A later pass starts from the best so far.
   const auto record = [&](double clearance, int pose, int link, int obstacle_id) {
     if (clearance < found) found = clearance;
     if (clearance < out->min_clearance) {
@@ -149,8 +193,17 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
       out->clearance_obstacle_id = obstacle_id;
     }
   };
+  // Whether mesh pair (obstacle, pose, link) was measured in this evaluation (and mark it so):
+  // once measured its clearance is >= the best so far, so it is never measured again.
+  const auto measured = [&](int obstacle, int pose, int link) {
+    unsigned char& m = measured_[(static_cast<size_t>(mesh_slot_[obstacle]) * poses + pose) * n + link];
+    const bool was = m != 0;
+    m = 1;
+    return was;
+  };
   seeds_.clear();
   for (const Interval& interval : intervals_) {
+    if (std::isfinite(found)) break;
     if (obstacles[interval.obstacle].type != ObstacleType::Mesh) continue;
     Seed* seed = nullptr;
     for (Seed& s : seeds_)
@@ -160,14 +213,14 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
       seed = &seeds_.back();
     }
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
-                          [&](int p, int i, const Vec3* joint) {
-                            const double bound =
-                                world_->mesh_clearance_lower_bound(joint[i], joint[i + 1], interval.obstacle);
+                          [&](int p, int i, const Vec3*) {
+                            const double bound = mesh_link_bound(path, interval.obstacle, p, i,
+                                                                 -std::numeric_limits<double>::infinity());
                             if (bound < seed->bound) seed->bound = bound, seed->pose = p, seed->link = i;
                           });
   }
   for (const Seed& seed : seeds_) {
-    if (seed.pose < 0) continue;
+    if (seed.pose < 0 || measured(seed.obstacle, seed.pose, seed.link)) continue;
     const Vec3* joint = &joints_[seed.pose * stride];
     const double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
     ++out->clearance_checks;
@@ -181,16 +234,23 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, PathEv
     const bool sphere = obstacle.type == ObstacleType::Sphere, mesh = obstacle.type == ObstacleType::Mesh;
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
                           [&](int p, int i, const Vec3* joint) {
-      if (mesh && is_seed(interval.obstacle, p, i)) return;  // measured above
-      // A mesh link is measured only as far as it matters: below the best clearance so far it
-      // is exact; at or above it (which cannot change the minimum; ties keep the earlier link)
-      // the distance field or the triangle tree stops early. (Capping this at the pass's slack
-      // as well reported a wrong minimum: random_invariants --seed 1 --only 2063.)
-      const double threshold = found;
-      const double clearance =
-          sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-          : mesh ? world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, threshold)
-                 : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+      double clearance;
+      if (mesh) {
+        // (7): settled by the bound of its polyline piece, else measured only as far as it
+        // matters: below the best clearance so far it is exact; at or above it (which cannot
+        // change the minimum; ties keep the earlier link) the distance field or the triangle tree
+        // stops early. (Capping this at the pass's slack as well reported a wrong minimum:
+        // random_invariants --seed 1 --only 2063.)
+        if (std::isfinite(found)) {
+          const double need = std::max(found, 0.0);
+          if (mesh_link_bound(path, interval.obstacle, p, i, need) >= need) return;
+        }
+        if (measured(interval.obstacle, p, i)) return;
+        clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, found);
+      } else {
+        clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
+                           : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+      }
       ++out->clearance_checks;
       record(clearance, p, i, obstacle.id);
                           });

@@ -79,6 +79,13 @@ class CollisionWorld {
   /// positive (the capsule apart from the surface), and <= 0 otherwise (FCL's EPA depth of an
   /// overlapping capsule can exceed the axis's depth, so there it is no lower bound).
   double mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const;
+  /// A lower bound of the signed distance (unsigned for an open mesh) from every point of the
+  /// segment a-b to the surface of mesh `index`, to settle many links near that segment at once:
+  /// the exact computed distance of the segment to the triangles (when below `cutoff`, else some
+  /// value >= cutoff) less a tolerance far above its rounding, or -inf when the segment comes that
+  /// near the surface or starts inside a closed mesh (-inf for other types). When positive, every
+  /// point of the segment is outside the mesh (apart from an open one).
+  double mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.

@@ -135,8 +135,8 @@ class PathEvaluator {
   void measure_angles_and_containment(const GuidePath& path, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
-  double clearance_pass(const GuidePath& path, double slack, PathEvaluation* out);
-  bool is_seed(int obstacle, int pose, int link) const;
+  double clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out);
+  double mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need);
   void measure_approach(const BezierChain& chain, PathEvaluation* out) const;
   void finish(PathEvaluation* out) const;
 
@@ -160,6 +160,19 @@ class PathEvaluator {
   std::vector<int> last_interval_;  // per obstacle: index into intervals_ of its open interval
   std::vector<int> last_segment_;   // per obstacle: last polyline segment marked
   std::vector<Seed> seeds_;
+  // Meshes (see mesh_link_bound): each mesh obstacle's slot (-1: not a mesh), per slot and
+  // polyline segment a lower bound of the mesh's signed distance over the segment (level 0: not
+  // yet known, 1: the cheap bound, 2: the exact one below its cutoff), and per slot, pose and link whether that
+  // pair was measured in this evaluation.
+  struct SegmentBound {
+    double value, cutoff;  // exact (level 2) when below the cutoff of its search
+    unsigned char level;
+  };
+  std::vector<int> mesh_slot_;
+  int num_meshes_ = 0;
+  std::vector<SegmentBound> segment_bounds_;
+  std::vector<unsigned char> measured_;
+  double arc_tolerance_ = 0.0;
 };
 
 }  // namespace snakeplan

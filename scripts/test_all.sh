@@ -37,7 +37,7 @@ bash tests/sanitize.sh "$root/build/sanitize"
 
 stage "C++: valgrind memcheck"
 bash tests/memcheck.sh "$root/build/memcheck" \
-  -E "ClearanceParity|MillionTicks|PrunedClearance|Planner\.|random_invariants|random_motion|SameSeed|MeshDistanceField\.Evaluations"
+  -E "ClearanceParity|MillionTicks|PrunedClearance|Planner\.|random_invariants|random_motion|SameSeed|MeshDistanceField\.Evaluations|MeshClearance\.EvaluationsWithDistanceField"
 
 stage "C++: installed package and examples"
 BUILD_DIR="$root/build/ctest" PYTHON="$root/.venv/bin/python" bash tests/run_examples.sh

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -118,16 +119,18 @@ TEST(MeshClearance, RibAndCubeLinksAgainstFclDistance) {
   EXPECT_GT(counts[2], 10);
 }
 
-// Whole evaluations through the rib: the pruned pass gives the brute-force result (every link of
-// every pose against every mesh, exact) field for field.
-TEST(MeshClearance, EvaluationsMatchBruteForce) {
-  const CollisionWorld world = rib_world(2);
+// Whole evaluations through the rib (k x k quads per face): the pruned pass (links settled in
+// groups by their polyline segments, the distance field when k >= 7) gives the brute-force result
+// (every link of every pose against every mesh, exact) field for field, and FCL's distance at
+// the pair it names agrees (to FCL's tolerance; on overlap both say so).
+void expect_evaluations_match_brute_force(int k, unsigned seed, int cases) {
+  const CollisionWorld world = rib_world(k);
   const Manipulator arm;
-  std::mt19937_64 rng(77);
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> wiggle(-6, 6);
   PathEvaluator evaluator(arm, world);
   int feasible = 0;
-  for (int c = 0; c < 12; ++c) {
+  for (int c = 0; c < cases; ++c) {
     const BezierChain chain{{BezierCurve{{Vec3(0, 0, 0), Vec3(3 + wiggle(rng), 5 + wiggle(rng), 20),
                                           Vec3(25 + wiggle(rng), 15 + wiggle(rng), 20 + wiggle(rng)),
                                           Vec3(42, 26 + wiggle(rng), 20 + wiggle(rng)), Vec3(50, 30, 0)}}}};
@@ -135,17 +138,33 @@ TEST(MeshClearance, EvaluationsMatchBruteForce) {
     ASSERT_TRUE(build_guide_path(chain, arm, GuideOptions{}, &path).ok());
     const PathEvaluation fast = evaluator.evaluate(path);
     const PathEvaluation brute = evaluator.evaluate_brute_force(path);
-    const std::string what = "case " + std::to_string(c) + ": control points " + show(chain.segments[0].control_points[1]) +
-                             " " + show(chain.segments[0].control_points[2]) + " " + show(chain.segments[0].control_points[3]);
+    const std::string what = "k " + std::to_string(k) + " case " + std::to_string(c) + ": control points " +
+                             show(chain.segments[0].control_points[1]) + " " +
+                             show(chain.segments[0].control_points[2]) + " " + show(chain.segments[0].control_points[3]);
     ASSERT_EQ(fast.feasible, brute.feasible) << what;
     ASSERT_EQ(fast.min_clearance, brute.min_clearance) << what;
     ASSERT_EQ(fast.clearance_step, brute.clearance_step) << what;
     ASSERT_EQ(fast.clearance_link, brute.clearance_link) << what;
     ASSERT_EQ(fast.clearance_obstacle_id, brute.clearance_obstacle_id) << what;
+    ASSERT_LT(fast.clearance_checks, brute.clearance_checks) << what;
+    // FCL's own distance at the pair named (every pair is against FCL in RibAndCubeLinks...).
+    const Points& joints = evaluator.last_joints();  // the brute force's motion: the same poses
+    const size_t at = static_cast<size_t>(fast.clearance_step) * (arm.num_links + 1) + fast.clearance_link;
+    const double by_fcl = world.link_clearance_fcl(joints[at], joints[at + 1], world.index_of_id(fast.clearance_obstacle_id));
+    if (fast.min_clearance > 0.0)
+      EXPECT_NEAR(fast.min_clearance, by_fcl, 1e-6) << what;
+    else
+      EXPECT_LE(by_fcl, 1e-6) << what;
     feasible += fast.min_clearance > 0.0;
   }
   EXPECT_GT(feasible, 0);
-  EXPECT_LT(feasible, 12);
+  EXPECT_LT(feasible, cases);
+}
+
+TEST(MeshClearance, EvaluationsMatchBruteForce) { expect_evaluations_match_brute_force(2, 77, 12); }
+
+TEST(MeshClearance, EvaluationsWithDistanceFieldMatchBruteForce) {
+  expect_evaluations_match_brute_force(10, 80, 6);  // 4,800 triangles: with a field
 }
 
 }  // namespace

@@ -7,9 +7,9 @@ the surface is at least q - c and at most q away. A link sampled at spacing s ha
 within s / 2 of a sample: its distance to the mesh is at least (least q over its samples) - c -
 s / 2 and at most that q.
 Only the links whose lower bound is at most the smallest exact value so far can hold the minimum:
-they are measured best first (increasing lower bound), each exactly against the triangles with
-samples near enough to matter (a k-d tree of the samples finds them), until the next lower bound
-exceeds the best exact value. Links starting inside the mesh's box get the
+they are measured best first (increasing lower bound), each exactly against the triangles whose
+circumscribed sphere comes near enough to matter (a k-d tree of the centroids finds them), until
+the next lower bound exceeds the best exact value. Links starting inside the mesh's box get the
 winding-number inside test, and the inside ones are measured exactly against every triangle.
 """
 from __future__ import annotations
@@ -85,19 +85,29 @@ def pruned_mesh_distance(a: np.ndarray, b: np.ndarray, obstacle: ObstacleLike) -
     outside = ~inside
     if outside.any():
         # Best first: in increasing lower bound, each link measured exactly against the triangles
-        # that can be within `best` of it (a triangle within best of a link point has a sample
-        # within best + cover of it, so within best + cover + half_step of a link sample), until
-        # the next lower bound exceeds the best exact value.
+        # that can be within `best` of it, until the next lower bound exceeds the best exact value.
+        # A triangle within best of a link point is within best + its circumradius of its centroid
+        # so within best + radius + |ab| / 2 of the link's midpoint: a ball query of the centroids
+        # finds them all; those whose circumsphere is not nearer the link than best are dropped.
+        centroids = triangles.mean(axis=1)
+        radii = np.linalg.norm(triangles - centroids[:, None, :], axis=-1).max(axis=1) * (1.0 + 1e-9) + 1e-12
+        by_centroid = cKDTree(centroids)
+        widest = float(radii.max())
+        middles = 0.5 * (la + lb)
         best = float(upper[outside].min())
         order = np.flatnonzero(outside)
         order = order[np.argsort(lower[order], kind="stable")]
         for index in order:
             if lower[index] > best:
                 break
-            near = tree.query_ball_point(points[index], best + cover + half_step[index] + 1e-9)
-            union = np.unique(owner[np.concatenate([np.asarray(n, dtype=np.int64) for n in near])])
-            if len(union):
+            near = np.asarray(by_centroid.query_ball_point(middles[index], best + widest + 0.5 * lengths[index] + 1e-9,
+                                                           return_sorted=False), dtype=np.int64)
+            if not len(near):
+                continue
+            spheres = shapes.point_segment_distance(centroids[near], la[index], lb[index]) - radii[near]
+            near = np.sort(near[spheres <= best + 1e-9])
+            if len(near):
                 result[index] = shapes.segment_triangles_distance(la[index:index + 1], lb[index:index + 1],
-                                                                  triangles[union])[0]
+                                                                  triangles[near])[0]
                 best = min(best, float(result[index]))
     return result.reshape(shape)

@@ -15,7 +15,7 @@ float float_below(double v) {
 }
 
 // Most sphere-tracing steps from each end of a segment before the rest is left to the exact query.
-constexpr int kMaxStepsPerEnd = 4;
+constexpr int kMaxStepsPerEnd = 2;
 
 }  // namespace
 

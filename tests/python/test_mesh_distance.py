@@ -69,3 +69,28 @@ def test_far_links_are_not_measured():
     brute = shapes.segment_signed_distance(a.reshape(-1, 3), b.reshape(-1, 3), mesh).reshape(1, 3)
     assert fast.min() == brute.min() == pytest.approx(4.0)
     assert np.isinf(fast[0, 2])  # 34 cm off: cannot hold the minimum
+
+
+@pytest.mark.parametrize("seed", [4, 5])
+def test_fine_mesh_and_near_ties_match_brute_force(seed):
+    """Small triangles (one sample per vertex, circumspheres much smaller than the links) and
+    links nearly parallel to a face at nearly the same distance: the candidate triangles found
+    around each link's midpoint and kept by their circumspheres still give the exact minimum."""
+    rng = np.random.default_rng(seed)
+    lo, hi = np.array([24.0, 7.0, 0.0]), np.array([26.0, 23.0, 12.0])
+    mesh = tessellated_box(lo, hi, 16)
+    # Links 2-6 cm above the top face, nearly horizontal, plus some anywhere around the box.
+    start = rng.uniform([20.0, 5.0, 14.0], [30.0, 25.0, 18.0], size=(20, 4, 3))
+    direction = np.concatenate([rng.normal(size=(20, 4, 2)), rng.normal(scale=0.02, size=(20, 4, 1))], axis=-1)
+    a = np.concatenate([start, rng.uniform(lo - 6, hi + 6, size=(20, 2, 3))], axis=1)
+    direction = np.concatenate([direction, rng.normal(size=(20, 2, 3))], axis=1)
+    b = a + 9.0 * direction / np.linalg.norm(direction, axis=-1, keepdims=True)
+    brute = shapes.segment_signed_distance(a.reshape(-1, 3), b.reshape(-1, 3), mesh).reshape(a.shape[:2])
+    fast = pruned_mesh_distance(a, b, mesh)
+    where = np.unravel_index(int(np.argmin(brute)), brute.shape)
+    case = f"seed {seed}: brute min {brute[where]!r} at {where}, fast min {fast.min()!r}"
+    assert fast.min() == brute[where], case
+    assert np.unravel_index(int(np.argmin(fast)), fast.shape) == where, case
+    measured = np.isfinite(fast) & (fast <= brute.min())
+    assert np.all(fast[measured] == brute[measured]), case
+    assert np.all(fast >= brute.min()), case

@@ -267,6 +267,11 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
   const double t = std::max(threshold, 0.0) + inflation;
   double s0 = 0.0, s1 = 0.0;
   if (!field.empty() && std::isfinite(t)) {
+    // The mesh lies in its box: a link farther than t from the box needs no lookup (the links
+    // asked are mostly near their threshold, where tracing through the field rarely succeeds).
+    const auto& [centre, half] = impl_->mesh_boxes[index];
+    if (segment_box_signed_distance(la - centre, lb - centre, half) >= t + 1e-6 * (1.0 + half.norm()))
+      return std::max(threshold, 0.0);
     if (field.clears(la, lb, t, &s0, &s1)) return std::max(threshold, 0.0);
     const double length = (lb - la).norm();
     if (s0 > 0.0 || s1 < length) {

@@ -9,10 +9,12 @@
 namespace snakeplan::detail {
 namespace {
 
-// A lower bound of the distance from the segment a-b to anything in the box [lo, hi]: the exact
-// segment-box distance (boxes are grown far beyond its rounding).
-double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) {
-  return segment_aabb_distance(a, b, lo, hi);
+// A lower bound of the distance from the segment a-b to anything in the box [lo, hi] (boxes are
+// grown far beyond rounding): the gap between the box and the segment's own box, which is enough
+// when it is not below `best` (the node is skipped), else the exact segment-box distance.
+double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi, double best) {
+  const double gap = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).norm();
+  return gap < best ? segment_aabb_distance(a, b, lo, hi) : gap;
 }
 
 }  // namespace
@@ -48,7 +50,7 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi)};
+  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi, best)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (!(entry.gap < best)) continue;
@@ -64,8 +66,8 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi);
-    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi);
+    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best);
+    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best);
     if (gl <= gr) {
       stack[top++] = {node.right, gr};
       stack[top++] = {node.left, gl};

@@ -24,8 +24,10 @@ double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi, do
 TriangleDistanceTree::TriangleDistanceTree(const Points& vertices, const std::vector<std::array<int, 3>>& triangles)
     : tree_(build_triangle_tree(vertices, triangles, 1e-9)) {
   spheres_.resize(tree_.order.size());
+  corners_.resize(tree_.order.size());
   for (size_t i = 0; i < tree_.order.size(); ++i) {
     const auto& t = triangles[tree_.order[i]];
+    corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
     const Vec3 centre = (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]) / 3.0;
     double radius = 0.0;
     for (int k : t) radius = std::max(radius, (vertices[k] - centre).norm());
@@ -38,7 +40,8 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
   return distance(vertices, triangles, a, b, a, b, cutoff);
 }
 
-double TriangleDistanceTree::distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles,
+// The mesh the tree was built from (vertices, triangles) is read from the tree's own copy.
+double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vector<std::array<int, 3>>& /*triangles*/,
                                       const Vec3& a, const Vec3& b, const Vec3& pa, const Vec3& pb,
                                       double cutoff) const {
   if (tree_.nodes.empty()) return std::numeric_limits<double>::infinity();
@@ -60,8 +63,8 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
         // The triangle's circumscribed sphere (grown by the margin) first: most are skipped so.
         const Sphere& bound = spheres_[i];
         if (!(segment_point_distance(pa, pb, bound.centre) - bound.radius < best)) continue;
-        const auto& t = triangles[tree_.order[i]];
-        best = std::min(best, segment_triangle_distance(a, b, vertices[t[0]], vertices[t[1]], vertices[t[2]]));
+        const auto& t = corners_[i];
+        best = std::min(best, segment_triangle_distance(a, b, t[0], t[1], t[2]));
       }
       continue;
     }

@@ -34,6 +34,9 @@ class TriangleDistanceTree {
   };
   TriangleTree tree_;
   std::vector<Sphere> spheres_;  // per position in tree_.order: the triangle's bounding sphere
+  // Per position in tree_.order: the triangle's corners (a copy, so that a leaf's triangles are
+  // read from one place rather than through the index and vertex arrays: fewer cache misses).
+  std::vector<std::array<Vec3, 3>> corners_;
 };
 
 }  // namespace snakeplan::detail

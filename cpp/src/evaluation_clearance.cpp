@@ -222,7 +222,12 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   for (const Seed& seed : seeds_) {
     if (seed.pose < 0 || measured(seed.obstacle, seed.pose, seed.link)) continue;
     const Vec3* joint = &joints_[seed.pose * stride];
-    const double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
+    // Asked first below a guess a little above its bound (the field and the tree's cutoff then
+    // apply), exactly when it is not below the guess; either way the value recorded is exact.
+    const double guess = std::max(seed.bound, 0.0) + inflation + 2.0 * max_chord_deviation_;
+    double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, std::min(guess, found));
+    if (!(clearance < std::min(guess, found)))
+      clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
     ++out->clearance_checks;
     record(clearance, seed.pose, seed.link, obstacles[seed.obstacle].id);
   }

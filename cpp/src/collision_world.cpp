@@ -280,7 +280,8 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
       // than t runs around the rest; every triangle is measured against the whole link.
       const Vec3 u = (lb - la) / length;
       const double apart = tree.distance(o.vertices, o.triangles, la, lb, la + s0 * u, la + s1 * u, t);
-      if (!(apart < t)) return apart - inflation;  // >= max(threshold, 0)
+      // Not below t: at least max(threshold, 0) (so said outright: apart - inflation may round below it).
+      if (!(apart < t)) return std::max(apart - inflation, std::max(threshold, 0.0));
       if (apart <= inflation) {
         const fcl::CollisionObjectd link = link_object(a, b, inflation);
         return -fcl_penetration_depth(link, *impl_->objects[index]);
@@ -292,6 +293,7 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
   // stays above the inflation so that an overlap is always told apart.
   const double cutoff = std::max(threshold + inflation, 2.0 * inflation);
   double apart = tree.distance(o.vertices, o.triangles, la, lb, cutoff);
+  const bool beyond = !(apart < cutoff);  // then the value returned is only some value >= threshold
   if (apart <= inflation) {
     // The capsule overlaps the surface: FCL's penetration depth (EPA), as the exact path has it.
     const fcl::CollisionObjectd link = link_object(a, b, inflation);
@@ -303,11 +305,12 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
     const auto& [centre, half] = impl_->mesh_boxes[index];
     const bool in_box = ((la - centre).cwiseAbs() - half).maxCoeff() <= 0.0;  // else outside the mesh
     if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) {
-      if (!(apart < cutoff)) apart = tree.distance(o.vertices, o.triangles, la, lb, std::numeric_limits<double>::infinity());
+      if (beyond) apart = tree.distance(o.vertices, o.triangles, la, lb, std::numeric_limits<double>::infinity());
       return -apart - inflation;
     }
   }
-  return apart - inflation;
+  // Beyond the cutoff, apart - inflation may round below the threshold: not a value to report.
+  return beyond ? std::max(apart - inflation, threshold) : apart - inflation;
 }
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {

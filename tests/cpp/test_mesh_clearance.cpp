@@ -106,6 +106,25 @@ void expect_links_match_fcl(const std::vector<Obstacle>& boxes, const std::vecto
   }
 }
 
+// Beyond the threshold link_clearance_below answers "some value >= threshold": never below it by
+// rounding (distance - inflation with distance = threshold + inflation can round below the
+// threshold; recorded as a clearance it gave a wrong minimum: random_invariants --seed 1 --only
+// 364, on a 4-vertex mesh).
+TEST(MeshClearance, BelowThresholdNeverRoundsBelowIt) {
+  const CollisionWorld world = rib_world(1);
+  std::mt19937_64 rng(365);
+  std::uniform_real_distribution<double> threshold(0.0, 40.0);
+  const Vec3 a(-50, 0, 15), b(-41, 0, 15);  // 65 cm from the plate
+  for (int o = 0; o < world.num_obstacles(); ++o) {
+    const double exact = world.link_clearance(a, b, o);
+    for (int c = 0; c < 2000; ++c) {
+      const double t = threshold(rng);
+      const double below = world.link_clearance_below(a, b, o, t);
+      ASSERT_GE(below, t) << "obstacle " << o << " threshold " << t << " exact " << exact;
+    }
+  }
+}
+
 TEST(MeshClearance, RibAndCubeLinksAgainstFclDistance) {
   int counts[3] = {0, 0, 0};  // apart, inside, overlapping
   const std::vector<std::pair<Vec3, Vec3>> rib = {

@@ -267,6 +267,11 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
   const double t = std::max(threshold, 0.0) + inflation;
   double s0 = 0.0, s1 = 0.0;
   if (!field.empty() && std::isfinite(t)) {
+    // The mesh lies in its box: a link farther than t from the box needs no lookup (the links
+    // asked are mostly near their threshold, where tracing through the field rarely succeeds).
+    const auto& [centre, half] = impl_->mesh_boxes[index];
+    if (segment_box_signed_distance(la - centre, lb - centre, half) >= t + 1e-6 * (1.0 + half.norm()))
+      return std::max(threshold, 0.0);
     if (field.clears(la, lb, t, &s0, &s1)) return std::max(threshold, 0.0);
     const double length = (lb - la).norm();
     if (s0 > 0.0 || s1 < length) {
@@ -275,7 +280,8 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
       // than t runs around the rest; every triangle is measured against the whole link.
       const Vec3 u = (lb - la) / length;
       const double apart = tree.distance(o.vertices, o.triangles, la, lb, la + s0 * u, la + s1 * u, t);
-      if (!(apart < t)) return apart - inflation;  // >= max(threshold, 0)
+      // Not below t: at least max(threshold, 0) (so said outright: apart - inflation may round below it).
+      if (!(apart < t)) return std::max(apart - inflation, std::max(threshold, 0.0));
       if (apart <= inflation) {
         const fcl::CollisionObjectd link = link_object(a, b, inflation);
         return -fcl_penetration_depth(link, *impl_->objects[index]);
@@ -287,6 +293,7 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
   // stays above the inflation so that an overlap is always told apart.
   const double cutoff = std::max(threshold + inflation, 2.0 * inflation);
   double apart = tree.distance(o.vertices, o.triangles, la, lb, cutoff);
+  const bool beyond = !(apart < cutoff);  // then the value returned is only some value >= threshold
   if (apart <= inflation) {
     // The capsule overlaps the surface: FCL's penetration depth (EPA), as the exact path has it.
     const fcl::CollisionObjectd link = link_object(a, b, inflation);
@@ -298,11 +305,12 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
     const auto& [centre, half] = impl_->mesh_boxes[index];
     const bool in_box = ((la - centre).cwiseAbs() - half).maxCoeff() <= 0.0;  // else outside the mesh
     if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) {
-      if (!(apart < cutoff)) apart = tree.distance(o.vertices, o.triangles, la, lb, std::numeric_limits<double>::infinity());
+      if (beyond) apart = tree.distance(o.vertices, o.triangles, la, lb, std::numeric_limits<double>::infinity());
       return -apart - inflation;
     }
   }
-  return apart - inflation;
+  // Beyond the cutoff, apart - inflation may round below the threshold: not a value to report.
+  return beyond ? std::max(apart - inflation, threshold) : apart - inflation;
 }
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {
@@ -325,6 +333,26 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
     bound = std::max(bound, ends - 0.25 * (lb - la).norm());
   }
   return bound - inflation() - tolerance;
+}
+
+double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const {
+  const Obstacle& o = impl_->obstacles[index];
+  const double none = -std::numeric_limits<double>::infinity();
+  if (o.type != ObstacleType::Mesh) return none;
+  const Mat3 to_local = o.rotation.transpose();
+  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  const auto& [centre, half] = impl_->mesh_boxes[index];
+  // Far above the rounding of a computed distance (~1e-16 of the coordinates), like the field's.
+  const double tolerance = 1e-9 * (1.0 + half.norm() + centre.cwiseAbs().maxCoeff() + la.cwiseAbs().maxCoeff() +
+                                   lb.cwiseAbs().maxCoeff());
+  const double apart = impl_->distance_trees[index].distance(o.vertices, o.triangles, la, lb, cutoff + tolerance);
+  if (!(apart > 2.0 * tolerance)) return none;
+  // Apart from the surface: the whole segment is on one side of a closed mesh (its start tells).
+  if (impl_->closed_mesh[index]) {
+    const bool in_box = ((la - centre).cwiseAbs() - half).maxCoeff() <= 0.0;
+    if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) return none;
+  }
+  return apart - tolerance;
 }
 
 long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }

@@ -9,10 +9,12 @@
 namespace snakeplan::detail {
 namespace {
 
-// A lower bound of the distance from the segment a-b to anything in the box [lo, hi]: the exact
-// segment-box distance (boxes are grown far beyond its rounding).
-double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) {
-  return segment_aabb_distance(a, b, lo, hi);
+// A lower bound of the distance from the segment a-b to anything in the box [lo, hi] (boxes are
+// grown far beyond rounding): the gap between the box and the segment's own box, which is enough
+// when it is not below `best` (the node is skipped), else the exact segment-box distance.
+double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi, double best) {
+  const double gap = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).norm();
+  return gap < best ? segment_aabb_distance(a, b, lo, hi) : gap;
 }
 
 }  // namespace
@@ -22,8 +24,10 @@ double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) {
 TriangleDistanceTree::TriangleDistanceTree(const Points& vertices, const std::vector<std::array<int, 3>>& triangles)
     : tree_(build_triangle_tree(vertices, triangles, 1e-9)) {
   spheres_.resize(tree_.order.size());
+  corners_.resize(tree_.order.size());
   for (size_t i = 0; i < tree_.order.size(); ++i) {
     const auto& t = triangles[tree_.order[i]];
+    corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
     const Vec3 centre = (vertices[t[0]] + vertices[t[1]] + vertices[t[2]]) / 3.0;
     double radius = 0.0;
     for (int k : t) radius = std::max(radius, (vertices[k] - centre).norm());
@@ -36,7 +40,8 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
   return distance(vertices, triangles, a, b, a, b, cutoff);
 }
 
-double TriangleDistanceTree::distance(const Points& vertices, const std::vector<std::array<int, 3>>& triangles,
+// The mesh the tree was built from (vertices, triangles) is read from the tree's own copy.
+double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vector<std::array<int, 3>>& /*triangles*/,
                                       const Vec3& a, const Vec3& b, const Vec3& pa, const Vec3& pb,
                                       double cutoff) const {
   if (tree_.nodes.empty()) return std::numeric_limits<double>::infinity();
@@ -48,7 +53,7 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi)};
+  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi, best)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (!(entry.gap < best)) continue;
@@ -58,14 +63,14 @@ double TriangleDistanceTree::distance(const Points& vertices, const std::vector<
         // The triangle's circumscribed sphere (grown by the margin) first: most are skipped so.
         const Sphere& bound = spheres_[i];
         if (!(segment_point_distance(pa, pb, bound.centre) - bound.radius < best)) continue;
-        const auto& t = triangles[tree_.order[i]];
-        best = std::min(best, segment_triangle_distance(a, b, vertices[t[0]], vertices[t[1]], vertices[t[2]]));
+        const auto& t = corners_[i];
+        best = std::min(best, segment_triangle_distance(a, b, t[0], t[1], t[2]));
       }
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi);
-    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi);
+    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best);
+    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best);
     if (gl <= gr) {
       stack[top++] = {node.right, gr};
       stack[top++] = {node.left, gl};

@@ -3,6 +3,7 @@ schedule that depends only on the results (never on the order they come back in)
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from snakeplan.reach.design import Design
 from snakeplan.reach.tasks import PlanTask
@@ -148,3 +149,22 @@ def test_a_task_s_limits_cap_its_evaluations_and_enter_its_key():
     task = fake_tasks(1)[0]
     keys = {task.key, task.warm([], 1, 1).key, task.warm([], 1, 1, 4).key, task.warm([], 1, None, 4).key}
     assert len(keys) == 4 and task.warm([], 2).key == task.key
+
+
+@pytest.mark.parametrize("field, value", [("warm_attempts", 0), ("warm_attempts", -1), ("warm_iterations", 0),
+                                          ("rest_attempts", 1.5), ("anchor_stride", 0), ("max_seeds", -1),
+                                          ("second_chances", True), ("radius", 0.0), ("radius", float("nan")),
+                                          ("retry_cold", "yes")])
+def test_wave_options_refuse_a_bad_field_by_name(field, value):
+    with pytest.raises(ValueError, match=rf"wave_options\.{field} must be"):
+        WaveOptions(**{field: value})
+
+
+def test_coverage_and_sweep_refuse_wave_options_of_another_type():
+    from snakeplan.reach.api import coverage
+    from snakeplan.reach.design_sweep import sweep
+    for call in (lambda: coverage("paper-5.1", spacing=20, wave_options="x"),
+                 lambda: sweep("paper-5.1", links=[12], link_lengths=[9.0], theta_max_deg=[30.0], spacing=20,
+                               wave_options={"warm": True})):
+        with pytest.raises(TypeError, match="wave_options must be a WaveOptions"):
+            call()

@@ -111,7 +111,9 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
     tasks = build_tasks(plain, grid.targets, [design], base_seed, verify=verify,
                         approaches=grid.target_approaches() if approach == "normal" else None)
     out_dir = Path(out) if out is not None else None
-    options = wave_options or WaveOptions(warm=warm, certify=certify)
+    if wave_options is not None and not isinstance(wave_options, WaveOptions):
+        raise TypeError(f"wave_options must be a WaveOptions (got {type(wave_options).__name__})")
+    options = wave_options or WaveOptions(warm=bool(warm), certify=bool(certify))
     neighbours, anchors = grid_layout(grid, options)
     certified = certify_unreachable(plain, grid.targets) if options.certify else [""] * len(tasks)
     with wave_runner(workers=workers, scheduler=scheduler, progress=progress, label="coverage",

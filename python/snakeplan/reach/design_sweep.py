@@ -126,7 +126,9 @@ def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths
     if not designs:
         raise ValueError("sweep: no design (links, link lengths and theta_max must each have a value)")
     plain = task_scenario(base)
-    options = wave_options or WaveOptions(warm=warm, certify=certify)
+    if wave_options is not None and not isinstance(wave_options, WaveOptions):
+        raise TypeError(f"wave_options must be a WaveOptions (got {type(wave_options).__name__})")
+    options = wave_options or WaveOptions(warm=bool(warm), certify=bool(certify))
     warm, certify = options.warm, options.certify
     neighbours = anchors = None
     if spacing is None:

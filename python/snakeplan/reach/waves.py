@@ -59,6 +59,25 @@ class WaveOptions:
     # a target a seeded or capped run missed is planned again as in a cold run (a final wave)
     retry_cold: bool = False
 
+    def __post_init__(self) -> None:
+        """Every field checked by name: an API caller builds these by hand."""
+        for name in ("warm", "certify", "retry_cold"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"wave_options.{name} must be true or false (got {getattr(self, name)!r})")
+        # (name, smallest, largest, None allowed): the largest as the scenario's planner fields
+        for name, low, high, optional in (("anchor_stride", 1, 1_000, False), ("max_seeds", 0, 1_000, False),
+                                          ("warm_attempts", 1, 100_000, False), ("second_chances", 0, 1_000, False),
+                                          ("warm_iterations", 1, 10_000_000, True), ("rest_attempts", 1, 100_000, True),
+                                          ("rest_iterations", 1, 10_000_000, True), ("anchor_attempts", 1, 100_000, True)):
+            value = getattr(self, name)
+            if value is None and optional:
+                continue
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+                allowed = f"an integer in [{low}, {high:,}]" + (" or None" if optional else "")
+                raise ValueError(f"wave_options.{name} must be {allowed} (got {value!r})")
+        if isinstance(self.radius, bool) or not isinstance(self.radius, (int, float)) or not 0 < self.radius <= 100:
+            raise ValueError(f"wave_options.radius must be a number in (0, 100] (got {self.radius!r})")
+
 
 def neighbour_lists(points: np.ndarray, spacing: float, radius: float = 1.5) -> list[np.ndarray]:
     """For each point, the other points within ``radius * spacing``, nearest first (ties by index)."""

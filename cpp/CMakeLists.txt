@@ -34,6 +34,7 @@ add_library(snakeplan
   src/target_chain_map.cpp
   src/planner_seeds.cpp
   src/route_search.cpp
+  src/last_rung.cpp
   src/via_points.cpp
   src/multi_start.cpp
   src/planner.cpp
@@ -45,7 +46,7 @@ target_compile_features(snakeplan PUBLIC cxx_std_17)
 target_include_directories(snakeplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(snakeplan PUBLIC Eigen3::Eigen PRIVATE fcl OpenMP::OpenMP_CXX)
+target_link_libraries(snakeplan PUBLIC Eigen3::Eigen PRIVATE fcl OpenMP::OpenMP_CXX Threads::Threads)
 target_compile_options(snakeplan PRIVATE -Wall -Wextra -Wpedantic)
 
 # Install rules: headers, the library and a CMake package (find_package(snakeplan) ->

@@ -2,10 +2,12 @@
 #include "snakeplan/planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
+#include "last_rung.hpp"
 #include "snakeplan/multi_start.hpp"
 #include "snakeplan/route_search.hpp"
 #include "validation.hpp"
@@ -120,6 +122,8 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   if (!dense.front().setup().ok()) return dense.front().setup();
   std::vector<BezierChain> scratch(threads);
 
+  // While the route search's last rung runs beside the swarm, the swarm has one thread less.
+  std::atomic<int> team{threads};
   PsoProblem problem;
   problem.lower = map.lower;
   problem.upper = map.upper;
@@ -129,19 +133,38 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   };
   problem.refine = [&](const double* x, int worker) {
     apply(map, x, &scratch[worker]);
-    return to_fitness(dense[worker].evaluate(scratch[worker], threads), options.objective);
+    return to_fitness(dense[worker].evaluate(scratch[worker], team.load()), options.objective);
   };
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;
+  problem.thread_limit = &team;
   const std::vector<std::vector<double>> arches = arch_guesses(map, world.tank(), guide.rail_direction, 15);
+  // The route seeds. With threads to spare the ladder's last rung (the costliest, an exhaustive
+  // search when no route exists) runs on a thread of its own while the swarm starts from the
+  // other rungs' routes, as if it found none; if it does find one the search starts over from
+  // the full set, so the plan is the one a single thread makes.
+  std::vector<Route> routes;
+  std::unique_ptr<detail::LastRung> last;
+  const int route_count = options.initializer == Initializer::Arches ? options.route_seeds : 0;
+  if (route_count > 0) {
+    const std::vector<Vec3> targets = map_targets(map);
+    const bool overlap = threads > 1;
+    routes = search_routes(arm, world, targets, guide.rail_direction, route_count, nullptr, threads,
+                           overlap ? kRouteRungs - 1 : kRouteRungs);
+    if (overlap && static_cast<int>(routes.size()) < route_count && !targets.empty()) {
+      last = std::make_unique<detail::LastRung>(arm, world, targets, guide.rail_direction);
+      team.store(threads - 1);
+    }
+  }
   // Warm starts first (in the first run and as the first centres of later runs).
   const int warm = std::min(static_cast<int>(options.initial_guesses.size()), options.pso.swarm_size);
-  problem.initial_positions.assign(options.initial_guesses.begin(), options.initial_guesses.begin() + warm);
-  std::vector<std::vector<double>> guesses = problem.initial_positions;  // later runs: warm, routes, arches
-  int routes = 0;
-  if (options.initializer == Initializer::Arches) {
-    const std::vector<std::vector<double>> found_routes = route_guesses(arm, world, map, guide.rail_direction, options.route_seeds, nullptr, threads);
-    routes = static_cast<int>(found_routes.size());
+  std::vector<std::vector<double>> guesses;  // later runs: warm, routes, arches
+  auto seed_swarm = [&] {
+    problem.initial_positions.assign(options.initial_guesses.begin(), options.initial_guesses.begin() + warm);
+    guesses = problem.initial_positions;
+    if (options.initializer != Initializer::Arches) return;
+    std::vector<std::vector<double>> found_routes;
+    for (const Route& route : routes) found_routes.push_back(fit_route(map, route));
     const int seeded = std::max(warm, static_cast<int>(std::lround(options.seeded_fraction * options.pso.swarm_size)));
     for (size_t g = 0; g < found_routes.size() && static_cast<int>(problem.initial_positions.size()) < seeded; ++g)
       problem.initial_positions.push_back(found_routes[g]);
@@ -149,14 +172,25 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
       problem.initial_positions.push_back(arches[g]);
     guesses.insert(guesses.end(), found_routes.begin(), found_routes.end());
     guesses.insert(guesses.end(), arches.begin(), arches.end());
-  }
+  };
 
   // Runs until one finds a feasible path, the attempts are spent, the caller stops or time is up.
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   auto elapsed = [&start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  bool time_limited = false;
+  bool time_limited = false, start_over = false;
+  // The last rung's route changes the seeds: stop this search (its progress was a guess).
+  auto last_rung_changes_seeds = [&] {
+    if (!last || !last->pending()) return false;
+    const bool changed = last->take(&routes, route_count);
+    team.store(threads);
+    return changed;
+  };
   const PsoProgressCallback hook = [&](const PsoProgress& info) {
+    if (last && last->pending() && last->finished() && last_rung_changes_seeds()) {
+      start_over = true;
+      return false;
+    }
     if (progress && !progress(info)) return false;
     if (options.time_limit_s > 0.0 && elapsed() > options.time_limit_s) {
       time_limited = true;
@@ -170,43 +204,58 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   int attempts = 0, restarts = 0, iterations = 0;
   double time_to_first_feasible = -1.0;
   long evaluations_to_first_feasible = -1;
-  size_t next_guess = 0;
-  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    PsoOptions pso = options.pso;
-    pso.seed = attempt_seed(options.pso.seed, attempt);
-    if (attempt > 0) {
-      problem.initial_positions.clear();
-      // Odd runs explore round the next guess; even runs look closer round the best so far.
-      const bool closer = attempt % 2 == 0 && !found.best_position.empty();
-      if (closer || !guesses.empty()) {
-        const int gathered = static_cast<int>(std::lround(options.gathered_fraction * pso.swarm_size));
-        const std::vector<double>& centre = closer ? found.best_position : guesses[next_guess++ % guesses.size()];
-        problem.initial_positions = gathered_swarm(centre, map.lower, map.upper, gathered,
-                                                   (closer ? 0.5 : 1.0) * options.gathered_spread, options.pso.seed, attempt);
+  auto run_attempts = [&]() -> Outcome {
+    found = PsoResult{};
+    history.clear();
+    evaluations = refinements = 0;
+    attempts = restarts = iterations = 0;
+    time_to_first_feasible = -1.0;
+    evaluations_to_first_feasible = -1;
+    time_limited = false;
+    seed_swarm();
+    size_t next_guess = 0;
+    for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
+      PsoOptions pso = options.pso;
+      pso.seed = attempt_seed(options.pso.seed, attempt);
+      if (attempt > 0) {
+        problem.initial_positions.clear();
+        // Odd runs explore round the next guess; even runs look closer round the best so far.
+        const bool closer = attempt % 2 == 0 && !found.best_position.empty();
+        if (closer || !guesses.empty()) {
+          const int gathered = static_cast<int>(std::lround(options.gathered_fraction * pso.swarm_size));
+          const std::vector<double>& centre = closer ? found.best_position : guesses[next_guess++ % guesses.size()];
+          problem.initial_positions = gathered_swarm(centre, map.lower, map.upper, gathered,
+                                                     (closer ? 0.5 : 1.0) * options.gathered_spread, options.pso.seed, attempt);
+        }
       }
+      const double before = elapsed();
+      const long evaluations_before = evaluations + refinements;
+      PsoResult run;
+      if (Outcome ok = minimize_pso(problem, pso, hook, &run); !ok.ok()) return ok;
+      ++attempts;
+      evaluations += run.evaluations;
+      refinements += run.refinements;
+      restarts += run.restarts;
+      iterations += run.iterations;
+      for (const Fitness& f : run.history) history.push_back(history.empty() || better(f, history.back()) ? f : history.back());
+      if (run.found_feasible && time_to_first_feasible < 0.0) {
+        time_to_first_feasible = before + run.time_to_first_feasible_s;
+        evaluations_to_first_feasible = evaluations_before + run.evaluations_to_first_feasible;
+      }
+      const bool stopped = run.stop_reason == PsoStopReason::Requested;
+      if (attempt == 0 || better(run.best, found.best)) {
+        found = std::move(run);
+      } else {
+        found.stop_reason = run.stop_reason;
+      }
+      if (found.found_feasible || stopped) break;
     }
-    const double before = elapsed();
-    const long evaluations_before = evaluations + refinements;
-    PsoResult run;
-    if (Outcome ok = minimize_pso(problem, pso, hook, &run); !ok.ok()) return ok;
-    ++attempts;
-    evaluations += run.evaluations;
-    refinements += run.refinements;
-    restarts += run.restarts;
-    iterations += run.iterations;
-    for (const Fitness& f : run.history) history.push_back(history.empty() || better(f, history.back()) ? f : history.back());
-    if (run.found_feasible && time_to_first_feasible < 0.0) {
-      time_to_first_feasible = before + run.time_to_first_feasible_s;
-      evaluations_to_first_feasible = evaluations_before + run.evaluations_to_first_feasible;
-    }
-    const bool stopped = run.stop_reason == PsoStopReason::Requested;
-    if (attempt == 0 || better(run.best, found.best)) {
-      found = std::move(run);
-    } else {
-      found.stop_reason = run.stop_reason;
-    }
-    if (found.found_feasible || stopped) break;
-  }
+    return Outcome::success();
+  };
+  Outcome searched = run_attempts();
+  if (last_rung_changes_seeds()) start_over = true;  // a search that ended before the last rung did
+  if (start_over) searched = run_attempts();
+  if (!searched.ok()) return searched;
   found.history = std::move(history);
   found.evaluations = evaluations;
   found.refinements = refinements;
@@ -215,6 +264,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   found.time_to_first_feasible_s = time_to_first_feasible;
   found.evaluations_to_first_feasible = evaluations_to_first_feasible;
   found.total_time_s = elapsed();
+  const int routes_found = static_cast<int>(routes.size());
 
   PlanResult r;
   r.decision = found.best_position;
@@ -232,7 +282,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
                              : std::string("stopped by the caller")) +
                " before a feasible path was found; best attempt: " + r.reason;
   r.attempts = attempts;
-  r.route_seeds = routes;
+  r.route_seeds = routes_found;
   r.time_limited = time_limited;
 
   if (!arches.empty()) {

@@ -50,7 +50,7 @@ class Swarm {
 
   // New positions for every particle (seeds first on the first run) and their evaluation.
   void initialise(int restart) {
-#pragma omp parallel for num_threads(o_.threads) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(team()) schedule(dynamic, 1)
     for (int i = 0; i < n_; ++i) {
       detail::CounterRng rng(o_.seed, kInitStream + static_cast<std::uint64_t>(restart), static_cast<std::uint64_t>(i));
       double* x = position(i);
@@ -74,7 +74,7 @@ class Swarm {
   void move(int iteration) {
     const double w = inertia(iteration);
     const double* g = run_best_.data();
-#pragma omp parallel for num_threads(o_.threads) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(team()) schedule(dynamic, 1)
     for (int i = 0; i < n_; ++i) {
       detail::CounterRng rng(o_.seed, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(i));
       double* x = position(i);
@@ -126,6 +126,8 @@ class Swarm {
 
  private:
   double* position(int i) { return x_.data() + i * d_; }
+
+  int team() const { return p_.thread_limit ? std::clamp(p_.thread_limit->load(), 1, o_.threads) : o_.threads; }
   double* velocity(int i) { return v_.data() + i * d_; }
 
   double inertia(int iteration) const {
@@ -183,7 +185,7 @@ class Swarm {
       refine_one(candidates_[0], 0);
       return;
     }
-#pragma omp parallel for num_threads(std::min(o_.threads, std::max(count, 1))) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(std::min(team(), std::max(count, 1))) schedule(dynamic, 1)
     for (int c = 0; c < count; ++c) refine_one(candidates_[c], omp_get_thread_num());
   }
 

@@ -272,41 +272,59 @@ std::vector<Vec3> map_targets(const AffineMap& map) {
   return targets;
 }
 
+namespace {
+
+struct Rung { double turn, clearance, weight; };
+
+// The ladder: gentle and roomy first, then tighter turns and less clearance, then shorter.
+std::array<Rung, kRouteRungs> route_ladder(const Manipulator& arm) {
+  const double d = arm.diameter;
+  return {{{0.8, 0.25 * d, 2.0}, {0.95, 0.05 * d, 2.0}, {0.95, 0.05 * d, 1.2}, {0.7, 0.5 * d, 1.5}, {1.0, 0.0, 3.0}}};
+}
+
+}  // namespace
+
+Outcome search_route_rung(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
+                          const Vec3& rail_direction, int rung, Route* out) {
+  if (rung < 0 || rung >= kRouteRungs)
+    return Outcome::error(Status::ErrorInvalidParameter, "rung must be in [0, " + detail::str(kRouteRungs) + ")");
+  const Rung r = route_ladder(arm)[rung];
+  RouteSearchOptions o;
+  o.turn_fraction = r.turn;
+  o.clearance = r.clearance;
+  o.heuristic_weight = r.weight;
+  if (r.turn == 1.0) o.max_expansions = 60000;
+  return search_route(arm, world, targets, rail_direction, o, out);
+}
+
+bool take_route(std::vector<Route>* routes, Route route, int count) {
+  if (static_cast<int>(routes->size()) >= count || !route.found) return false;
+  if (std::any_of(routes->begin(), routes->end(), [&](const Route& x) { return x.points == route.points; })) return false;
+  routes->push_back(std::move(route));
+  return true;
+}
+
 std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
-                                 const Vec3& rail_direction, int count, long* stats_expansions, int threads) {
+                                 const Vec3& rail_direction, int count, long* stats_expansions, int threads, int rungs) {
   std::vector<Route> routes;
   if (stats_expansions != nullptr) *stats_expansions = 0;
   if (count <= 0 || targets.empty()) return routes;
-  // The ladder: gentle and roomy first, then tighter turns and less clearance, then shorter.
-  const double d = arm.diameter;
-  struct Rung { double turn, clearance, weight; };
-  constexpr int kRungs = 5;
-  const std::array<Rung, kRungs> ladder = {{{0.8, 0.25 * d, 2.0}, {0.95, 0.05 * d, 2.0}, {0.95, 0.05 * d, 1.2},
-                                            {0.7, 0.5 * d, 1.5}, {1.0, 0.0, 3.0}}};
+  const int used = std::clamp(rungs, 0, kRouteRungs);
   // The rungs are independent searches: `threads` of them run side by side, and their results
   // are taken in ladder order as one thread would (the ones past the stop are discarded), so
   // the routes do not depend on the thread count.
-  const int batch = std::clamp(threads, 1, kRungs);
-  std::array<Route, kRungs> found;
-  std::array<bool, kRungs> ok{};
-  for (int first = 0; first < kRungs; first += batch) {
+  const int batch = std::clamp(threads, 1, kRouteRungs);
+  std::array<Route, kRouteRungs> found;
+  std::array<bool, kRouteRungs> ok{};
+  for (int first = 0; first < used; first += batch) {
     if (static_cast<int>(routes.size()) >= count) break;
-    const int end = std::min(kRungs, first + batch);
+    const int end = std::min(used, first + batch);
 #pragma omp parallel for num_threads(end - first) schedule(static, 1) if (end - first > 1 && !omp_in_parallel())
-    for (int r = first; r < end; ++r) {
-      RouteSearchOptions o;
-      o.turn_fraction = ladder[r].turn;
-      o.clearance = ladder[r].clearance;
-      o.heuristic_weight = ladder[r].weight;
-      if (ladder[r].turn == 1.0) o.max_expansions = 60000;
-      ok[r] = search_route(arm, world, targets, rail_direction, o, &found[r]).ok();
-    }
+    for (int r = first; r < end; ++r) ok[r] = search_route_rung(arm, world, targets, rail_direction, r, &found[r]).ok();
     for (int r = first; r < end; ++r) {
       if (static_cast<int>(routes.size()) >= count || !ok[r]) return routes;
       if (stats_expansions != nullptr) *stats_expansions += found[r].expansions;
-      if (!found[r].found) continue;
-      const bool seen = std::any_of(routes.begin(), routes.end(), [&](const Route& x) { return x.points == found[r].points; });
-      if (!seen) routes.push_back(std::move(found[r]));
+      take_route(&routes, std::move(found[r]), count);
     }
   }
   return routes;

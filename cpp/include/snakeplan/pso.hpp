@@ -2,6 +2,7 @@
 // Generic particle swarm optimiser (Sec. 4.2, Eq. 13) with feasibility-rule constraint handling,
 // OpenMP over particles and counter-based random streams: the same seed gives bit-identical
 // results whatever the thread count.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -108,6 +109,10 @@ struct PsoProblem {
   int max_refinements_per_iteration = 0;
   /// Positions for the first particles (clamped into the bounds); the rest start uniformly.
   std::vector<std::vector<double>> initial_positions;
+  /// Optional: how many of options.threads each parallel step may use now (read as the step
+  /// starts, clamped to [1, options.threads]). The result does not depend on it: the planner
+  /// lowers it while the route search's last rung runs beside the swarm.
+  const std::atomic<int>* thread_limit = nullptr;
 
   int dimension() const { return static_cast<int>(lower.size()); }
 };

@@ -61,12 +61,24 @@ std::vector<double> fit_route(const AffineMap& map, const Route& route, double* 
 /// The targets of a map: the fixed ends of the segments in target_segments(map).
 std::vector<Vec3> map_targets(const AffineMap& map);
 
+/// Rungs of the ladder that search_routes climbs.
+constexpr int kRouteRungs = 5;
+/// The search of one rung of that ladder (0 .. kRouteRungs - 1) alone. The last rung (the whole
+/// bending budget, no clearance, 60,000 expansions) is by far the costliest when no route exists.
+Outcome search_route_rung(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
+                          const Vec3& rail_direction, int rung, Route* out);
+/// Takes a later rung's route as search_routes does: appended if found, not already in `routes`
+/// and fewer than `count` routes so far. Returns whether `routes` changed.
+bool take_route(std::vector<Route>* routes, Route route, int count);
 /// Up to `count` distinct routes through `targets` from a fixed ladder of search settings
 /// (gentler turns and more clearance first). `stats_expansions` (optional): total expansions.
 /// `threads` > 1 runs that many settings side by side; the result does not depend on it.
+/// `rungs` < kRouteRungs climbs only the first `rungs`: taking a rung that failed validation
+/// ends the ladder, so search_routes(all) = search_routes(first kRouteRungs - 1), then
+/// take_route(search_route_rung(last)) when that rung's search succeeds (the planner overlaps it).
 std::vector<Route> search_routes(const Manipulator& arm, const CollisionWorld& world, const std::vector<Vec3>& targets,
                                  const Vec3& rail_direction, int count, long* stats_expansions = nullptr,
-                                 int threads = 1);
+                                 int threads = 1, int rungs = kRouteRungs);
 
 /// Route seeds for the planner: up to `count` routes from a fixed ladder of search settings
 /// (gentler turns and more clearance first), each fitted to `map`; distinct routes only.

@@ -100,6 +100,7 @@ void expect_same_plan_with_one_or_two_threads(const PlanProblem& problem, Planne
   EXPECT_EQ(one.evaluation.clearance_step, two.evaluation.clearance_step);
   EXPECT_EQ(one.evaluation.clearance_checks, two.evaluation.clearance_checks);
   EXPECT_EQ(one.reason, two.reason);
+  EXPECT_EQ(one.route_seeds, two.route_seeds);
   EXPECT_EQ(two.threads, 2);
 }
 
@@ -119,6 +120,25 @@ TEST(Planner, PaperCase52SameWithOneOrTwoThreads) {
   options.pso.seed = 3;
   options.pso.max_iterations = 40;
   expect_same_plan_with_one_or_two_threads(problem, options);
+}
+
+// With two threads the route ladder's last rung runs beside the swarm, which starts from the
+// other rungs' routes; at these targets the last rung adds a route (quickly at (60, 30, 0),
+// after ~8,000 expansions at (60, 10, 20)), so the two-thread search starts over from the full
+// set of seeds: the plan must still be the one-thread plan.
+TEST(Planner, SamePlanWhenTheLastRouteRungAddsASeed) {
+  for (const Vec3& target : {Vec3(60, 30, 0), Vec3(60, 10, 20)}) {
+    const PlanProblem problem = paper_problem(target);
+    PlannerOptions options;
+    options.pso.seed = 5;
+    options.pso.max_iterations = 30;
+    options.time_limit_s = 0.0;
+    expect_same_plan_with_one_or_two_threads(problem, options);
+    PlanResult one;
+    options.pso.threads = 1;
+    ASSERT_TRUE(plan(problem, options, nullptr, &one).ok());
+    EXPECT_EQ(one.route_seeds, 2) << target.transpose();  // one from the early rungs, one from the last
+  }
 }
 
 TEST(Planner, RestartsFromGuessesAreBitIdenticalWithOneOrTwoThreads) {

@@ -152,5 +152,31 @@ TEST(RouteSearch, RoutesDoNotDependOnTheThreadCount) {
   }
 }
 
+// The planner overlaps the last rung with the swarm: the first kRouteRungs - 1 rungs, then the
+// last rung taken with take_route, must give exactly the whole ladder's routes, both where the
+// last rung adds a route and where it is not needed; a bad rung index is an error.
+TEST(RouteSearch, LastRungApartGivesTheWholeLadder) {
+  const CollisionWorld world = paper_world();
+  const Manipulator arm;
+  int added = 0;
+  for (const Vec3& target : {Vec3(50, 30, 0), Vec3(60, 30, 0), Vec3(60, 20, 10)}) {
+    const std::vector<Vec3> targets = {target};
+    for (int count : {1, 2, 4}) {
+      const std::vector<Route> whole = search_routes(arm, world, targets, Vec3::UnitZ(), count);
+      std::vector<Route> apart = search_routes(arm, world, targets, Vec3::UnitZ(), count, nullptr, 2, kRouteRungs - 1);
+      Route last;
+      ASSERT_TRUE(search_route_rung(arm, world, targets, Vec3::UnitZ(), kRouteRungs - 1, &last).ok());
+      EXPECT_EQ(last.turn_fraction, 1.0);
+      added += take_route(&apart, last, count);
+      ASSERT_EQ(apart.size(), whole.size()) << target.transpose() << ", count " << count;
+      for (size_t r = 0; r < whole.size(); ++r) EXPECT_EQ(apart[r].points, whole[r].points);
+    }
+  }
+  EXPECT_GT(added, 0);  // the case the planner must start over for is covered
+  Route route;
+  test_support::expect_error(search_route_rung(arm, world, {Vec3(50, 30, 0)}, Vec3::UnitZ(), kRouteRungs, &route),
+                             Status::ErrorInvalidParameter, "rung");
+}
+
 }  // namespace
 }  // namespace snakeplan

@@ -131,7 +131,10 @@ struct PlanResult {
 
 /// Plans in a prebuilt world (reuse it across plans). `world` must be built with the arm's link
 /// radius. Errors are for bad input only; an unreachable target is a result with
-/// feasible == false, a reason and the best attempt.
+/// feasible == false, a reason and the best attempt. With pso.threads > 1 the route search's
+/// last rung runs beside the swarm on a thread of its own; if it adds a route seed the search
+/// starts over from the full seeds (the result is the one-thread plan), so `progress` may then
+/// see the iterations start again from 0.
 Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMap& map, const GuideOptions& guide,
              const PlannerOptions& options, const PsoProgressCallback& progress, PlanResult* out);
 

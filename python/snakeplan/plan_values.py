@@ -1,4 +1,4 @@
-"""The values of a plan.json that ``verify`` and ``export`` read, each checked before use.
+"""The values of a plan.json that ``verify``, ``export`` and the report read, each checked before use.
 
 ``plan_io.check_plan`` checks the structure (sections, keys, shapes); this checks every number
 the verifier relies on: finite, in range, integers where indices are meant. A plan that fails is
@@ -16,7 +16,7 @@ import numpy as np
 from snakeplan import _core
 from snakeplan.engine_defaults import MAX_MAGNITUDE
 from snakeplan.limits import BEND_SIGNS, MODULES, MotionLimits, angle_names
-from snakeplan.plan_view import OBSTACLE_TYPES
+from snakeplan.obstacle import KINDS, ArrayObstacle
 from snakeplan.sizes import MAX_DENSE_SUBSTEPS, MAX_LINKS
 
 
@@ -114,7 +114,7 @@ def _check_values(plan: Mapping[str, Any]) -> None:
     if dense is not None:
         _integer(dense, "metrics.dense_substeps", 1, MAX_DENSE_SUBSTEPS)
     for k, obstacle in enumerate(plan["obstacles"]):
-        _check_obstacle(obstacle, f"obstacles[{k}]")
+        plan_obstacle(obstacle, k)
     _check_blockers(plan.get("metrics", {}))
     _check_motion_options(arm, plan.get("limits"), "manipulator", "limits")
     if plan.get("timing") is not None:
@@ -222,34 +222,43 @@ def _all_finite(node: Any, field: str) -> None:
         _fail(field, f"must be finite, got {node!r}")
 
 
-def _check_obstacle(obstacle: Mapping[str, Any], where: str) -> None:
-    if not isinstance(obstacle, dict) or "id" not in obstacle:
+def plan_obstacle(raw: Any, index: int) -> ArrayObstacle:
+    """plan.json's ``obstacles[index]``: the one reader of a plan's obstacles (verify, export and
+    the report all come here through ``view_plan``). Refuses with ``PlanValueError`` naming the
+    field: a table with an integer ``id`` in [0, 2**31 - 1] and a known ``type`` (no default, no
+    case folding: the writer writes both), finite bounded arrays, an orthonormal rotation (to 1e-6:
+    the numpy checks need no more, so a hand-rounded or mirrored frame is still checked), sizes >= 0
+    (the engine's rule: a radius-0 sphere or a flat box is an obstacle the Python API plans with, so
+    ``> 0`` would refuse a plan the planner wrote) and a mesh of at least one triangle indexing
+    its vertices. The engine is not asked: the verifier stays independent of it."""
+    where = f"obstacles[{index}]"
+    if not isinstance(raw, Mapping):
+        _fail(where, f"must be a table, got {type(raw).__name__}")
+    if "id" not in raw:
         _fail(f"{where}.id", "missing")
-    _integer(obstacle["id"], f"{where}.id", 0, 2**31 - 1)  # the scenario's id range
-    kind = obstacle.get("type")
-    if kind not in OBSTACLE_TYPES:
-        _fail(f"{where}.type", f"must be one of {', '.join(OBSTACLE_TYPES)}, got {kind!r}")
-    if _array(obstacle["center"], f"{where}.center").shape != (3,):
+    _integer(raw["id"], f"{where}.id", 0, 2**31 - 1)  # the scenario's id range
+    kind = raw.get("type")
+    if kind not in KINDS:
+        _fail(f"{where}.type", f"must be one of {', '.join(KINDS)}, got {kind!r}")
+    if _array(raw.get("center"), f"{where}.center").shape != (3,):
         _fail(f"{where}.center", "must be three numbers")
-    if obstacle.get("rotation") is not None:
-        rotation = _array(obstacle["rotation"], f"{where}.rotation", (3, 3))
+    if raw.get("rotation") is not None:
+        rotation = _array(raw["rotation"], f"{where}.rotation", (3, 3))
         if rotation.shape != (3, 3) or not np.allclose(rotation.T @ rotation, np.eye(3), atol=1e-6):
             _fail(f"{where}.rotation", "must be a 3 x 3 rotation matrix")
-    if kind in ("sphere", "cylinder", "capsule"):
-        _number(obstacle.get("radius"), f"{where}.radius", positive, "> 0")
-    if kind in ("cylinder", "capsule"):
-        _number(obstacle.get("length"), f"{where}.length", positive if kind == "cylinder" else non_negative,
-                "> 0" if kind == "cylinder" else ">= 0")
+    for key in {"sphere": ("radius",), "cylinder": ("radius", "length"), "capsule": ("radius", "length")}.get(kind, ()):
+        _number(raw.get(key), f"{where}.{key}", non_negative, ">= 0")
     if kind == "box":
-        half = _array(obstacle.get("half_extents"), f"{where}.half_extents")
-        if half.shape != (3,) or not (half > 0).all():
-            _fail(f"{where}.half_extents", "must be three numbers > 0")
+        half = _array(raw.get("half_extents"), f"{where}.half_extents")
+        if half.shape != (3,) or not (half >= 0).all():
+            _fail(f"{where}.half_extents", "must be three numbers >= 0")
     if kind == "mesh":
-        vertices = _array(obstacle.get("vertices"), f"{where}.vertices")
+        vertices = _array(raw.get("vertices"), f"{where}.vertices")
         try:
-            triangles = np.asarray(obstacle.get("triangles"), dtype=np.int64)
-        except (TypeError, ValueError, OverflowError):
+            triangles = np.asarray(raw.get("triangles"), dtype=np.int64)
+        except (TypeError, ValueError, OverflowError):  # 1e308, NaN or 2**70 as an index: no index at all
             _fail(f"{where}.triangles", "must be an array of vertex indices")
         if (vertices.ndim != 2 or triangles.ndim != 2 or triangles.shape[1:] != (3,) or len(triangles) == 0
                 or triangles.min() < 0 or triangles.max() >= len(vertices)):
             _fail(f"{where}.triangles", f"must be (k >= 1, 3) indices into the {len(vertices)} vertices")
+    return ArrayObstacle.from_dict(raw, check=False)

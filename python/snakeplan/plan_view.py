@@ -9,7 +9,8 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from snakeplan.engine_defaults import BEND_SIGN, MODULE, RAIL
-from snakeplan.obstacle import KINDS, ArrayObstacle
+from snakeplan.obstacle import ArrayObstacle
+from snakeplan.plan_values import plan_obstacle
 
 _MISSING = object()
 
@@ -37,35 +38,7 @@ def _array(value: Any, name: str, shape_tail: tuple[int, ...] = (), ndim: Option
     return out
 
 
-OBSTACLE_TYPES = KINDS  # the engine's name table
 ObstacleView = ArrayObstacle  # the earlier name of a plan's obstacle
-
-
-def _obstacle(raw: Mapping[str, Any], index: int) -> ArrayObstacle:
-    """plan.json's obstacle ``index`` (errors name the field)."""
-    name = f"obstacles[{index}]"
-    if not isinstance(raw, Mapping):
-        raise ValueError(f"plan: field '{name}' must be a table, got {type(raw).__name__}")
-    kind = str(_get(raw, "type", "sphere")).lower()
-    if kind not in OBSTACLE_TYPES:
-        raise ValueError(f"plan: field '{name}.type' is '{kind}', expected one of {', '.join(OBSTACLE_TYPES)}")
-    rotation = _array(_get(raw, "rotation", np.eye(3)), f"{name}.rotation")
-    if rotation.size != 9:
-        raise ValueError(f"plan: field '{name}.rotation' must be 3 x 3, got shape {rotation.shape}")
-    for key in ("center", "half_extents"):
-        _array(_get(raw, key, np.zeros(3)), f"{name}.{key}", (3,), 1)
-    try:
-        np.asarray(_get(raw, "triangles", np.zeros((0, 3))), dtype=int)
-    except (TypeError, ValueError, OverflowError):  # 1e308, NaN or 2**70 as an index: no index at all
-        raise ValueError(f"plan: field '{name}.triangles' must be an array of vertex indices") from None
-    try:
-        obstacle = ArrayObstacle.from_dict({**raw, "id": _get(raw, "id", index), "type": kind}, check=False)
-    except (TypeError, ValueError) as problem:
-        raise ValueError(f"plan: field '{name}': {problem}") from None
-    if kind == "mesh" and obstacle.triangles is not None and obstacle.triangles.size and (
-            obstacle.triangles.min() < 0 or obstacle.vertices is None or obstacle.triangles.max() >= len(obstacle.vertices)):
-        raise ValueError(f"plan: field '{name}.triangles' indexes a vertex that does not exist")
-    return obstacle
 
 
 @dataclass(frozen=True)
@@ -257,7 +230,7 @@ def view_plan(plan: Union[Plan, Mapping[str, Any]]) -> Plan:
         entrance_diameter=float(_get(plan, "tank.entrance_diameter")),
         wall_clearance=float(_get(plan, "tank.wall_clearance", 0.0)),
         safety_margin=float(_get(plan, "safety_margin", 0.0)),
-        obstacles=[_obstacle(raw, k) for k, raw in enumerate(_get(plan, "obstacles", []))],
+        obstacles=[plan_obstacle(raw, k) for k, raw in enumerate(_get(plan, "obstacles", []))],
         targets=targets,
         segments=_segments(_get(plan, "segments"), "segments"),
         initial_segments=None if initial_segments is None else _segments(initial_segments, "initial_segments"),

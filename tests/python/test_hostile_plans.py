@@ -142,6 +142,78 @@ def test_cli_verify_and_export_exit_2_naming_the_field(good_plan, edit, field, t
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]
 
 
+def _obstacle_edit(index, **fields):
+    def edit(plan):
+        plan["obstacles"][index] = {**plan["obstacles"][index], **fields}
+    return edit
+
+
+def _drop(index, key):
+    def edit(plan):
+        del plan["obstacles"][index][key]
+    return edit
+
+
+# One reader (plan_values.plan_obstacle) for verify, export and the report: each refuses these
+# naming the field (the good plan's first obstacles are spheres).
+BAD_OBSTACLES = [
+    (_obstacle_edit(3, type="Sphere"), "obstacles[3].type"),       # no case folding: the writer writes lower case
+    (_drop(3, "type"), "obstacles[3].type"),                       # no default type
+    (_drop(3, "id"), "obstacles[3].id"),
+    (_obstacle_edit(3, id=-1), "obstacles[3].id"),                 # -1 means 'none' in results
+    (_obstacle_edit(3, radius=float("nan")), "obstacles[3].radius"),
+    (_obstacle_edit(3, center=[0.0, 1.0]), "obstacles[3].center"),
+    (_obstacle_edit(3, rotation=[[2.0, 0, 0], [0, 1, 0], [0, 0, 1]]), "obstacles[3].rotation"),
+    (lambda plan: plan["obstacles"].__setitem__(1, "sphere"), "obstacles[1]"),
+    (_mesh_triangle(3), "obstacles[2].triangles"),                 # an index past the three vertices
+    (_obstacle_edit(2, type="mesh", vertices=[[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles=[]), "obstacles[2].triangles"),
+]
+
+
+@pytest.mark.parametrize("edit, field", BAD_OBSTACLES)
+def test_api_verify_export_and_report_refuse_a_bad_obstacle_naming_the_field(good_plan, edit, field, tmp_path):
+    from snakeplan.export import trajectory
+    from snakeplan.report import build_report
+
+    plan = copy.deepcopy(good_plan)
+    edit(plan)
+    pattern = "not a well-formed plan: " + field.replace("[", r"\[").replace("]", r"\]")
+    for call in (lambda: verify_plan(plan), lambda: trajectory(plan, 0.05), lambda: build_report(plan, tmp_path / "r")):
+        with pytest.raises(PlanValueError, match=pattern):
+            call()
+    assert not (tmp_path / "r").exists()  # refused before anything is written
+
+
+def test_the_lenient_sizes_the_engine_accepts_are_read_by_all_three(good_plan):
+    """Sizes >= 0, not > 0: the engine plans with a radius-0 sphere or a flat box, so the readers
+    must not refuse a plan holding one."""
+    from snakeplan.export import trajectory
+    from snakeplan.obstacle import Obstacle
+    from snakeplan.plan_view import view_plan
+
+    plan = copy.deepcopy(good_plan)
+    point, flat = Obstacle.sphere(90, (50.0, 30.0, 25.0), 0.0), Obstacle.box(91, (50.0, -30.0, 25.0), (1.0, 0.0, 1.0))
+    point.to_core(), flat.to_core()  # the engine takes both
+    plan["obstacles"] += [point.to_dict(), flat.to_dict()]
+    assert verify_plan(plan).passed
+    assert [o.id for o in view_plan(plan).obstacles][-2:] == [90, 91]
+    assert len(trajectory(plan, 0.05).time) > 0
+
+
+@pytest.mark.parametrize("edit, field", BAD_OBSTACLES[:3] + BAD_OBSTACLES[8:9])
+def test_cli_verify_report_and_export_exit_2_naming_the_obstacle_field(good_plan, edit, field, tmp_path):
+    plan = copy.deepcopy(good_plan)
+    edit(plan)
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(plan))
+    for command in (["verify", str(path)], ["report", str(path), "--out", str(tmp_path / "r"), "-q"],
+                    ["export", str(path), "--out", str(tmp_path / "t.csv")]):
+        result = CliRunner().invoke(cli.main, command)
+        assert result.exit_code == 2, (command, result.output)
+        assert field in result.output and "Traceback" not in result.output, (command, result.output)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]
+
+
 @pytest.mark.parametrize("substeps", [10 ** 6, 10 ** 12])
 def test_a_dense_replay_that_cannot_fit_is_refused_before_allocating(good_plan, tmp_path, substeps):
     with pytest.raises(SizeError, match="substeps"):

@@ -14,7 +14,6 @@ from typing import Any, Mapping, Optional, Sequence
 import numpy as np
 
 DEFAULT_TOLERANCE_DEG = 5.0
-ENTRY_KEYS = ("at", "approach", "approach_tolerance_deg", "standoff")
 
 
 @dataclass(frozen=True)
@@ -81,21 +80,6 @@ def make_target(at: Sequence[float], approach: Optional[Sequence[float]] = None,
     if errors or point is None:
         return None, errors
     return InspectionTarget(point, direction, float(approach_tolerance_deg), float(standoff)), errors  # type: ignore[arg-type]
-
-
-def parse_entry(value: Any, name: str) -> tuple[Optional[InspectionTarget], list[tuple[str, str]]]:
-    """One ``points`` entry: ``[x, y, z]`` or a table with ``at`` and optional approach fields."""
-    if isinstance(value, Mapping):
-        unknown = sorted(set(value) - set(ENTRY_KEYS))
-        errors = [(f"{name}.{key}", f"unknown field (known: {', '.join(ENTRY_KEYS)})") for key in unknown]
-        if "at" not in value:
-            errors.append((f"{name}.at", "missing (required): the point [x, y, z]"))
-            return None, errors
-        target, more = make_target(value["at"], value.get("approach"),
-                                   value.get("approach_tolerance_deg", DEFAULT_TOLERANCE_DEG),
-                                   value.get("standoff", 0.0), name)
-        return (target if not errors else None), errors + more
-    return make_target(value, name=name)
 
 
 def _finite_number(value: Any) -> bool:

@@ -165,14 +165,6 @@ def _no_motion(reason: str) -> tuple[None, dict[str, Any]]:
     return _untimed(f"there is no motion to time ({reason or 'no path'})")
 
 
-def with_timing(plan: dict[str, Any], limits: MotionLimits) -> dict[str, Any]:
-    """The plan dict with its ``timing`` table and the timing metrics (``PlanResult.timing_fields``)."""
-    plan["timing"], added = _timing(len(plan["motion"]["joints"]) > 0, plan["metrics"].get("reason"),
-                                    lambda: timing.timed_motion(plan), plan["metrics"], limits)
-    plan["metrics"].update(added)
-    return plan
-
-
 def scenario_chain_spec(s: Scenario) -> "_core.ChainSpec":
     """The scenario's plain chain (no approach directions); free points bounded by the tank box
     (shrunk by the wall clearance at the sides and ceiling)."""

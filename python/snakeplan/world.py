@@ -6,12 +6,12 @@ link is clear when its axis stays farther than ``d/2 + safety_margin`` from ever
 """
 from __future__ import annotations
 
-from typing import Any, Sequence, Union
+from typing import Sequence, Union
 
 from snakeplan import _core
 from snakeplan.geometry import Segments, as_segments
 from snakeplan.manipulator import Manipulator
-from snakeplan.obstacle import Obstacle, ObstacleLike, as_obstacle, core_obstacle
+from snakeplan.obstacle import ObstacleLike, core_obstacle
 from snakeplan.engine_defaults import MAX_SPACING, PORTIONS_PER_SEGMENT, SAFETY_MARGIN, SAMPLING
 from snakeplan.tank import Tank
 
@@ -28,14 +28,6 @@ def _arm(manipulator: ArmLike) -> _core.Manipulator:
 def paper_obstacles() -> list[_core.Obstacle]:
     """The 42 spheres of Sec. 5 (6 rows of 7, radius 1 cm), ids 0..41."""
     return _core.paper_obstacles()
-
-
-obstacle_from_dict = Obstacle.from_dict  # an obstacle from its plan.json form
-
-
-def obstacle_to_dict(obstacle: ObstacleLike) -> dict[str, Any]:
-    """The plan.json form of an obstacle."""
-    return as_obstacle(obstacle).to_dict()
 
 
 def build_world(tank: Union[Tank, _core.Tank], obstacles: Sequence[ObstacleLike],

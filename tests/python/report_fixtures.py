@@ -12,7 +12,8 @@ import numpy as np
 import snakeplan
 from snakeplan.limits import MotionLimits
 from snakeplan.plan_io import dumps_plan
-from snakeplan.planning import with_timing
+from snakeplan.planning import timed_fields
+from snakeplan.timing import timed_motion
 
 # §5 of the paper: six rows of seven spheres, r = 1 cm (rows "Obstacle 1" .. "Obstacle 6")
 PAPER_ROWS = ((30, 10), (-30, 10), (0, 10), (50, 20), (-50, 20), (0, 20))  # (x, z); y = -30 .. 30
@@ -149,7 +150,10 @@ def make_plan(segments=None, initial_segments=None, targets=None, obstacles=None
         initial_motion = _motion_dict(initial_segments, manipulator, period)[0]
         plan["initial_segments"] = [[list(map(float, p)) for p in s] for s in initial_segments]
         plan["initial_motion"] = {"theta_deg": initial_motion["theta_deg"]}
-    return with_timing(json.loads(dumps_plan(plan)), MotionLimits())  # the timing table, as plan() writes it
+    plan = json.loads(dumps_plan(plan))
+    plan["timing"], added = timed_fields(timed_motion(plan), plan["metrics"], MotionLimits())  # as plan() writes it
+    plan["metrics"].update(added)
+    return plan
 
 
 def paper_51_plan() -> dict:

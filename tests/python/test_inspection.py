@@ -9,7 +9,7 @@ import pytest
 
 from snakeplan import _core
 from snakeplan.inspection import plan_inspection, plan_insertion
-from snakeplan.inspection_targets import make_target, parse_entry
+from snakeplan.inspection_targets import make_target
 from snakeplan.plan_io import read_plan
 from snakeplan.planning import scenario_map
 from snakeplan.scenario import ObstacleSpec, ObstaclesSpec, load_scenario
@@ -108,25 +108,35 @@ def test_two_floor_targets_approached_downwards_need_two_insertions_that_both_ve
     assert summary["total_feed"] == pytest.approx(2 * sum(p.metrics["max_base_s"] for p in best.insertions))
 
 
+def _entry(entry: str):
+    """The scenario reader's verdict on one ``targets.points`` entry (the second): (targets, problems)."""
+    from snakeplan.scenario import ScenarioError, parse_scenario
+
+    try:
+        return parse_scenario(f'name = "e"\n[targets]\npoints = [[10, 20, 5], {entry}]\n').targets, []
+    except ScenarioError as error:
+        return None, error.errors
+
+
 def test_entries_are_validated_naming_the_field():
-    assert parse_entry([1, 2, 3], "targets.points[0]")[0].approach is None
-    t, errors = parse_entry({"at": [1, 2, 3], "approach": [0, 0, -2], "standoff": 1.5}, "targets.points[1]")
-    assert not errors and t.approach == (0.0, 0.0, -1.0) and t.tip == (1.0, 2.0, 4.5)
-    assert t.approach_tolerance_deg == 5.0
+    targets, problems = _entry("{ at = [1, 2, 3], approach = [0, 0, -2], standoff = 1.5 }")
+    assert not problems and targets.details[0].approach is None
+    t = targets.details[1]
+    assert t.approach == (0.0, 0.0, -1.0) and t.tip == (1.0, 2.0, 4.5) and t.approach_tolerance_deg == 5.0
     cases = {
-        "targets.points[2].approach": {"at": [1, 2, 3], "approach": [0, 0, 0]},
-        "targets.points[2].approach_tolerance_deg": {"at": [1, 2, 3], "approach": [0, 0, 1], "approach_tolerance_deg": 95},
-        "targets.points[2].standoff": {"at": [1, 2, 3], "standoff": 2.0},
-        "targets.points[2].tolerance": {"at": [1, 2, 3], "tolerance": 2.0},
-        "targets.points[2].at": {"approach": [0, 0, 1]},
+        "targets.points[1].approach": "{ at = [1, 2, 3], approach = [0, 0, 0] }",
+        "targets.points[1].approach_tolerance_deg": "{ at = [1, 2, 3], approach = [0, 0, 1], approach_tolerance_deg = 95 }",
+        "targets.points[1].standoff": "{ at = [1, 2, 3], standoff = 2.0 }",
+        "targets.points[1].tolerance": "{ at = [1, 2, 3], tolerance = 2.0 }",
+        "targets.points[1].at": "{ approach = [0, 0, 1] }",
     }
     for field, entry in cases.items():
-        t, errors = parse_entry(entry, "targets.points[2]")
-        assert t is None and any(name == field for name, _ in errors), (field, errors)
-    t, errors = parse_entry({"at": [1, 2, 3], "approach": [float("nan"), 0, 1]}, "targets.points[2]")
-    assert t is None and errors[0][0] == "targets.points[2].approach" and "finite" in errors[0][1]
-    t, errors = parse_entry({"at": [1, 2, 3], "approach": [0, 0, 1], "approach_tolerance_deg": -1}, "p")
-    assert errors and "[0, 90]" in errors[0][1]
+        targets, problems = _entry(entry)
+        assert targets is None and any(name == field for name, _ in problems), (field, problems)
+    _, problems = _entry("{ at = [1, 2, 3], approach = [nan, 0, 1] }")
+    assert problems[0][0].startswith("targets.points[1].approach") and "finite" in problems[0][1]
+    _, problems = _entry("{ at = [1, 2, 3], approach = [0, 0, 1], approach_tolerance_deg = -1 }")
+    assert problems and "[0, 90]" in problems[0][1]
 
 
 def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):

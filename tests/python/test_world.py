@@ -10,7 +10,6 @@ import pytest
 
 import snakeplan as sp
 from snakeplan import _core
-from snakeplan import world as sw
 
 from _shared import reference_numpy as ref  # benchmarks/_shared, on pytest's pythonpath
 
@@ -48,7 +47,7 @@ def test_obstacle_errors_name_the_obstacle_and_field():
     with pytest.raises(ValueError, match=r"id 3 is used twice"):
         sp.build_world(sp.Tank(), [sp.Obstacle.sphere(3, np.array([0, 0, 5.0]), 1), sp.Obstacle.sphere(3, np.array([9, 0, 5.0]), 1)], ARM)
     with pytest.raises(ValueError, match=r"type must be"):
-        sw.obstacle_from_dict({"id": 1, "type": "torus", "center": [0, 0, 0]})
+        sp.Obstacle.from_dict({"id": 1, "type": "torus", "center": [0, 0, 0]})
 
 
 def test_paper_obstacles_are_the_42_spheres_of_section_5():
@@ -68,7 +67,7 @@ def test_obstacle_dict_round_trip_keeps_clearances():
               sp.Obstacle.capsule(3, np.array([10.0, 10, 15]), 0.5, 6.0),
               sp.Obstacle.mesh(4, np.array([[0, 0, 0], [4, 0, 0], [0, 4, 0]], float), [(0, 1, 2)], np.array([20.0, 0, 5]))]
     world = sp.build_world(sp.Tank(), shapes, ARM)
-    again = sp.build_world(sp.Tank(), [sw.obstacle_from_dict(sw.obstacle_to_dict(o)) for o in shapes], ARM)
+    again = sp.build_world(sp.Tank(), [sp.Obstacle.from_dict(o.to_dict()) for o in shapes], ARM)
     rng = np.random.default_rng(3)
     for _ in range(50):
         a = rng.uniform([-15, -15, 0], [25, 15, 25])

@@ -27,7 +27,8 @@ from snakeplan.reach.api import coverage, prepare_scenario, task_scenario
 from snakeplan.reach.design_sweep import design_grid
 from snakeplan.reach.grid import target_grid
 from snakeplan.reach.runner import run_tasks
-from snakeplan.reach.tasks import TIMING_FIELDS, Design, build_tasks
+from snakeplan.reach.design import Design
+from snakeplan.reach.tasks import TIMING_FIELDS, build_tasks
 
 SWEEP = dict(links=range(12, 17), link_lengths=[5.0, 6.0, 7.0, 8.0, 9.0], theta_max_deg=range(30, 61, 5))
 CLUSTER_CORES = 100

@@ -17,8 +17,8 @@ def new_figure(width: float, height: float, **kwargs) -> Figure:
     return figure
 
 
-def png_bytes(figure: Figure) -> bytes:
+def png_bytes(figure: Figure, **savefig_options) -> bytes:
     buffer = io.BytesIO()
     # no Software/URL text chunk: the HTML page must not contain external references
-    figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
+    figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None}, **savefig_options)
     return buffer.getvalue()

@@ -13,7 +13,8 @@ from snakeplan.reach.api import coverage, prepare_scenario, task_scenario
 from snakeplan.reach.grid import SURFACES, resolve_surfaces, target_grid
 from snakeplan.reach.runner import read_checkpoint, run_tasks
 from snakeplan.reach.scenario_dict import scenario_from_dict, scenario_to_dict, single_target_scenario
-from snakeplan.reach.tasks import TIMING_FIELDS, Design, build_tasks, run_task, target_seed
+from snakeplan.reach.design import Design
+from snakeplan.reach.tasks import TIMING_FIELDS, build_tasks, run_task, target_seed
 from snakeplan.scenario import load_scenario
 
 # small budgets: the tests check the machinery, not the optimiser's reach

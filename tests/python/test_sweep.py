@@ -9,7 +9,7 @@ from click.testing import CliRunner
 
 from snakeplan.reach.ranges import parse_range
 from snakeplan.reach.design_sweep import DESIGN_COLUMNS, design_grid, design_table, smallest_design, sweep
-from snakeplan.reach.tasks import Design
+from snakeplan.reach.design import Design
 
 FAST = {"swarm_size": 24, "iterations": 80, "stop": "first-feasible"}
 

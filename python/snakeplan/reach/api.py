@@ -11,7 +11,7 @@ import numpy as np
 
 from snakeplan.reach.certificates import certify_unreachable
 from snakeplan.reach.grid import TargetGrid, target_grid
-from snakeplan.reach.results import (CoverageResult, coverage_document, coverage_table, surface_summary,
+from snakeplan.reach.results import (CoverageResult, coverage_table, surface_summary,
                                        write_coverage)
 from snakeplan.manipulator import Manipulator
 from snakeplan.reach.design import design_fields

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any, Callable, TypeVar
 
 import click
 from rich.console import Console
@@ -15,6 +16,7 @@ from snakeplan.reach.grid import SURFACE_GROUPS, SURFACES
 from snakeplan.reach.waves import WaveOptions
 from snakeplan.reach.ranges import parse_range
 
+T = TypeVar("T")
 SURFACE_HELP = f"{', '.join(SURFACE_GROUPS)} or surface names ({', '.join(SURFACES[1:5])}), comma-separated"
 
 
@@ -39,15 +41,22 @@ def _execution_options(command):
     return command
 
 
-def _fail(error: Exception) -> None:
-    click.echo(f"error: {error}", err=True)
-    sys.exit(2)
-
-
-def _interrupted(out: Path) -> None:
-    click.echo(f"interrupted: the plans finished so far are kept in {out}; run the same command again to resume",
-               err=True)
-    sys.exit(130)
+def _run(execution: dict[str, Any], call: Callable[..., T]) -> T:
+    """``call(**options)`` with the ``_execution_options`` as coverage() and sweep() take them;
+    bad input exits 2, an interruption 130 (the plans finished so far stay in --out)."""
+    e = execution
+    try:
+        return call(seed=e["seed"], swarm_size=e["swarm_size"], iterations=e["iterations"], stop=e["stop"],
+                    verify=e["verify"], workers=e["workers"], scheduler=e["scheduler"], out=e["out"],
+                    progress=e["progress"] and not e["quiet"],
+                    wave_options=WaveOptions(warm=e["warm"], certify=e["certify"], retry_cold=e["cold_retry"]))
+    except ValueError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        click.echo(f"interrupted: the plans finished so far are kept in {e['out']}; run the same command again to "
+                   "resume", err=True)
+        sys.exit(130)
 
 
 @click.command("coverage", short_help="Share of the tank's surfaces the arm reaches (a grid).")
@@ -61,25 +70,21 @@ def _interrupted(out: Path) -> None:
 @click.option("--length", "link_length", type=float, default=None, help="Override manipulator.link_length.")
 @click.option("--theta-max", "theta_max_deg", type=float, default=None, help="Override manipulator.theta_max_deg.")
 @_execution_options
-def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg, seed,
-                     workers, scheduler, swarm_size, iterations, stop, warm, cold_retry, certify, verify, quiet, progress,
-                     out):
+def coverage_command(scenario, spacing, surface, standoff, approach, num_links, link_length, theta_max_deg,
+                     **execution):
     """Plan to every grid target on the tank's surfaces (SCENARIO: a built-in name or a TOML
     file); write coverage.json, coverage.csv and coverage_map.png into --out."""
     from snakeplan.reach.api import coverage, prepare_scenario
 
-    try:
+    def run(**options):
         base = prepare_scenario(scenario)
         given = {"num_links": num_links or None, "link_length": link_length, "theta_max_deg": theta_max_deg}
         design = base.with_overrides(**{k: v for k, v in given.items() if v is not None}).manipulator
-        result = coverage(base, spacing=spacing, surface=surface, standoff=standoff, seed=seed, design=design,
-                          swarm_size=swarm_size, iterations=iterations, stop=stop, verify=verify, workers=workers,
-                          scheduler=scheduler, out=out, progress=progress and not quiet, approach=approach,
-                          wave_options=WaveOptions(warm=warm, certify=certify, retry_cold=cold_retry))
-    except ValueError as error:
-        _fail(error)
-    except KeyboardInterrupt:
-        _interrupted(out)
+        return base, design, coverage(base, spacing=spacing, surface=surface, standoff=standoff, design=design,
+                                      approach=approach, **options)
+
+    base, design, result = _run(execution, run)
+    out = execution["out"]
     table = Table(title=f"coverage of {base.name} ({design.num_links} x {design.link_length:g}, "
                         f"theta_max {design.theta_max_deg:g} deg, grid {spacing:g})")
     for column in ("surface", "cells", "targets", "reached", "certified", "not found", "share of targets",
@@ -107,25 +112,17 @@ def coverage_command(scenario, spacing, surface, standoff, approach, num_links, 
 @click.option("--surface", default="floor", show_default=True, help=f"With --grid: {SURFACE_HELP}")
 @click.option("--standoff", type=float, default=0.0, show_default=True, help="With --grid: targets this far inside the surfaces.")
 @_execution_options
-def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, seed, workers, scheduler,
-                  swarm_size, iterations, stop, warm, cold_retry, certify, verify, quiet, progress, out):
+def sweep_command(scenario, links, lengths, thetas, spacing, surface, standoff, **execution):
     """For every design (links x link length x theta_max), the share of SCENARIO's targets (or
     of a --grid) reached, and the smallest design reaching all; writes sweep.json, sweep.csv,
     sweep_plans.csv and sweep_map.png into --out."""
     from snakeplan.reach.design_sweep import sweep
 
-    try:
-        result = sweep(scenario, links=parse_range(links, int, "--links"),
-                       link_lengths=parse_range(lengths, float, "--length"),
-                       theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface,
-                       standoff=standoff, seed=seed, swarm_size=swarm_size, iterations=iterations, stop=stop,
-                       verify=verify, workers=workers, scheduler=scheduler, out=out,
-                       progress=progress and not quiet,
-                       wave_options=WaveOptions(warm=warm, certify=certify, retry_cold=cold_retry))
-    except ValueError as error:
-        _fail(error)
-    except KeyboardInterrupt:
-        _interrupted(out)
+    result = _run(execution, lambda **options: sweep(
+        scenario, links=parse_range(links, int, "--links"), link_lengths=parse_range(lengths, float, "--length"),
+        theta_max_deg=parse_range(thetas, float, "--theta-max"), spacing=spacing, surface=surface, standoff=standoff,
+        **options))
+    out = execution["out"]
     count = len(result.targets)
     table = Table(title=f"sweep of {result.metadata['scenario']['name']}: {count} target{'s' if count != 1 else ''} "
                         "per design")

@@ -23,7 +23,7 @@ import numpy as np
 from snakeplan.reach.api import grid_layout, prepare_scenario, scenario_metadata, task_scenario, wave_runner
 from snakeplan.reach.certificates import certify_unreachable
 from snakeplan.reach.grid import target_grid
-from snakeplan.reach.results import result_table, table_csv, table_records
+from snakeplan.reach.results import data_frame, result_table, table_csv, table_records
 from snakeplan.manipulator import Manipulator
 from snakeplan.reach.design import Design, design_fields
 from snakeplan.reach.tasks import build_tasks
@@ -105,9 +105,7 @@ class SweepResult:
 
     def to_pandas(self):
         """The design table as a pandas DataFrame (needs pandas)."""
-        import pandas
-
-        return pandas.DataFrame(self.designs)
+        return data_frame(self.designs)
 
 
 def sweep(scenario: Scenario | str | Path, *, links: Sequence[int], link_lengths: Sequence[float],

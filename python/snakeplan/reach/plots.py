@@ -5,9 +5,7 @@ unreachable (never planned), hatched over obstacles; obstacles' footprints (real
 the entrance drawn on every surface. Drawn from the coverage.json document alone."""
 from __future__ import annotations
 
-import io
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 import matplotlib
@@ -18,9 +16,8 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Circle, Polygon
 from scipy.spatial import ConvexHull, QhullError
 
-from snakeplan.atomic_files import write_bytes_atomic
-from snakeplan.figure_output import new_figure
-from snakeplan.figure_style import DPI, ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
+from snakeplan.figure_output import new_figure, png_bytes
+from snakeplan.figure_style import ENVELOPE_COLOR, HOLE_COLOR, JOINT_CMAP, OBSTACLE_COLOR, TANK_COLOR
 
 UNREACHED_COLOR = "0.82"  # not found within the budget
 CERTIFIED_COLOR = "#4a5a6a"  # certified unreachable (reach/certificates.py)
@@ -105,17 +102,9 @@ def _hull(points: np.ndarray) -> np.ndarray:
         return points
 
 
-def draw_coverage_map(document: Mapping[str, Any], path: Path) -> Path:
-    """Writes the coverage map PNG of a coverage.json document."""
-    return write_bytes_atomic(path, coverage_map_png(document))
-
-
 def coverage_map_png(document: Mapping[str, Any]) -> bytes:
     """The coverage map of a coverage.json document, as PNG bytes."""
-    figure = coverage_map_figure(document)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
-    return buffer.getvalue()
+    return png_bytes(coverage_map_figure(document), bbox_inches="tight")
 
 
 def coverage_map_figure(document: Mapping[str, Any]):

@@ -112,9 +112,14 @@ class CoverageResult:
 
     def to_pandas(self):
         """The table as a pandas DataFrame (needs pandas)."""
-        import pandas
+        return data_frame(self.table)
 
-        return pandas.DataFrame(self.table)
+
+def data_frame(table: np.ndarray):
+    """A structured table as a pandas DataFrame (pandas is imported only here, when asked for)."""
+    import pandas
+
+    return pandas.DataFrame(table)
 
 
 def table_records(table: np.ndarray) -> list[dict[str, Any]]:

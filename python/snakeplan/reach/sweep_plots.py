@@ -3,7 +3,6 @@ coloured and labelled by the share of targets it reaches; the smallest full-reac
 from __future__ import annotations
 
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 import matplotlib
@@ -11,12 +10,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 
-from snakeplan.atomic_files import write_bytes_atomic
 from snakeplan.figure_output import new_figure, png_bytes
-
-
-def draw_sweep_map(document: Mapping[str, Any], path: Path) -> Path:
-    return write_bytes_atomic(path, sweep_map_png(document))
 
 
 def sweep_map_png(document: Mapping[str, Any]) -> bytes:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from snakeplan.manipulator import Manipulator
-from snakeplan.reach.design import Design, design_fields  # noqa: F401 - Design: imported from here too
+from snakeplan.reach.design import design_fields
 from snakeplan.reach.scenario_dict import plan_metrics
 from snakeplan.sizes import MAX_TASKS, check_count
 

@@ -134,21 +134,3 @@ def format_for(path: Union[str, Path], fmt: Optional[str] = None) -> str:
 
 def write_trajectory(traj: Trajectory, path: Union[str, Path], fmt: Optional[str] = None) -> Path:
     return write_text_atomic(path, trajectory_text(traj, format_for(path, fmt)))
-
-
-def read_trajectory(path: Union[str, Path]) -> Trajectory:
-    """Reads a trajectory written by ``write_trajectory`` (csv or json by suffix)."""
-    text = Path(path).read_text(encoding="utf-8")
-    if Path(path).suffix.lower() == ".json":
-        data = json.loads(text)
-        header, values, period = data["columns"], np.asarray(data["rows"], dtype=float), float(data["period_s"])
-    else:
-        rows = list(csv.reader(io.StringIO(text)))
-        header, values = rows[0], np.asarray(rows[1:], dtype=float)
-        period = float(values[1, 0] - values[0, 0]) if len(values) > 1 else 0.0
-    n = (len(header) - 6) // 2
-    module = "roll-bend" if header[3].startswith("theta_") else "pitch-yaw"
-    unit = header[1][2:]
-    a, b = values[:, 3:3 + n], values[:, 3 + n:3 + 2 * n]
-    theta, phi = (a, b) if module == "roll-bend" else (b, a)
-    return Trajectory(period, values[:, 0], values[:, 1], values[:, 2], theta, phi, values[:, -3:], module, unit)

@@ -203,9 +203,3 @@ def generate_scene(seed: int, settings: GeneratorSettings = GeneratorSettings(),
                         targets=Targets(tuple(tuple(float(v) for v in t) for t in targets)),
                         planner=replace(planner, bezier_order=settings.bezier_order), source="<scene_generator>")
     return GeneratedScene(scenario, witness, math.degrees(final.max_theta), float(final.min_clearance), tuple(kinds), seed)
-
-
-def generate_scenes(count: int, first_seed: int = 1, settings: GeneratorSettings = GeneratorSettings(),
-                    planner: PlannerSettings = PlannerSettings(threads=1)) -> list[GeneratedScene]:
-    """Scenes first_seed .. first_seed + count - 1."""
-    return [generate_scene(seed, settings, planner) for seed in range(first_seed, first_seed + count)]

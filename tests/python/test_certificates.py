@@ -7,8 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from snakeplan.reach.certificates import (CURVATURE, FEED, HEADROOM, OBSTACLE, WORKSPACE, certificate_kind,
-                                          certify_unreachable)
+from snakeplan.reach.certificates import CURVATURE, FEED, HEADROOM, OBSTACLE, WORKSPACE, certify_unreachable
+
+
+def certificate_kind(reason: str) -> str:
+    """The certificate's name (``feed``, ``curvature``, ...) or "" (not certified) from a reason of
+    ``certify_unreachable``."""
+    return reason.split(":", 1)[0] if reason else ""
 
 
 def small_arm(n: int = 4, l: float = 9.0, theta: float = 30.0, feed: float = 0.0) -> dict:

@@ -12,10 +12,10 @@ from scipy.spatial import cKDTree
 from snakeplan.reach.api import coverage, prepare_scenario, task_scenario
 from snakeplan.reach.grid import SURFACES, resolve_surfaces, target_grid
 from snakeplan.reach.runner import read_checkpoint, run_tasks
-from snakeplan.reach.scenario_dict import scenario_from_dict, scenario_to_dict, single_target_scenario
+from snakeplan.reach.scenario_dict import single_target_scenario
 from snakeplan.reach.design import Design
 from snakeplan.reach.tasks import TIMING_FIELDS, build_tasks, run_task, target_seed
-from snakeplan.scenario import load_scenario
+from snakeplan.scenario import Scenario, load_scenario
 
 # small budgets: the tests check the machinery, not the optimiser's reach
 FAST = {"swarm_size": 16, "iterations": 25, "stop": "first-feasible"}
@@ -139,7 +139,7 @@ def solid_samples(obstacle: dict, step: float) -> np.ndarray:
 def test_points_inside_obstacle_envelopes_are_excluded_as_brute_force_finds(tmp_path):
     (tmp_path / "cube.obj").write_text(CUBE_OBJ)
     (tmp_path / "shapes.toml").write_text(SHAPES_TOML)
-    plain = scenario_to_dict(load_scenario(tmp_path / "shapes.toml"))
+    plain = load_scenario(tmp_path / "shapes.toml").to_dict()
     grid = target_grid(plain, 1.0, "all")
     step = 0.25
     samples = np.concatenate([solid_samples(o, step) for o in plain["obstacles"]])
@@ -181,11 +181,11 @@ def test_scenario_dict_round_trips(tmp_path):
     (tmp_path / "shapes.toml").write_text(SHAPES_TOML)
     for source in ("paper-5.2", tmp_path / "shapes.toml"):
         scenario = load_scenario(source)
-        plain = scenario_to_dict(scenario)
+        plain = scenario.to_dict()
         assert json.loads(json.dumps(plain)) == plain
-        back = scenario_from_dict(json.loads(json.dumps(plain)))
+        back = Scenario.from_dict(json.loads(json.dumps(plain)))
         assert back == scenario  # vertices and triangles are not compared by the dataclass
-        assert scenario_to_dict(back) == plain
+        assert back.to_dict() == plain
 
 
 def test_single_target_scenario_has_the_design_seed_and_one_thread():

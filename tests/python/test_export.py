@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from frontend_helpers import hand_plan
+from frontend_helpers import hand_plan, read_trajectory
 from snakeplan import command_checks, export, timing
 from snakeplan.plan_io import dumps_plan
 
@@ -46,7 +46,7 @@ def test_finer_sampling_only_shrinks_the_steps(plan):
 @pytest.mark.parametrize("fmt", ["csv", "json"])
 def test_files_round_trip_at_the_written_precision(plan, tmp_path, fmt):
     traj = export.trajectory(plan, 0.05)
-    back = export.read_trajectory(export.write_trajectory(traj, tmp_path / f"trajectory.{fmt}"))
+    back = read_trajectory(export.write_trajectory(traj, tmp_path / f"trajectory.{fmt}"))
     assert back.columns() == traj.columns()
     np.testing.assert_allclose(back.table(), traj.table(), rtol=0, atol=1e-6)
     np.testing.assert_allclose(back.phi_deg, traj.phi_deg, rtol=0, atol=1e-10)

@@ -140,7 +140,7 @@ def test_entries_are_validated_naming_the_field():
 
 
 def test_outputs_one_directory_per_insertion_with_retraction(paper, tmp_path):
-    from snakeplan.export import read_trajectory
+    from frontend_helpers import read_trajectory
     from snakeplan.inspection_output import write_inspection
 
     targets = [target((40, 30, 0), (0, 0, -1), 5.0), target((-40, 30, 0), (0, 0, -1), 5.0)]

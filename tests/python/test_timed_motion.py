@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from paper_paths import PAPER_SEGMENTS
+from frontend_helpers import read_trajectory
 from snakeplan import command_checks, export, planning, timing
 from snakeplan.plan_io import dumps_plan
 
@@ -32,7 +33,7 @@ def _base_rest(plan) -> np.ndarray:
 
 def test_export_at_10_ms_respects_every_rate_limit_and_never_wraps(paper_plan, tmp_path):
     limits = timing.MotionLimits()
-    traj = export.read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.01), tmp_path / "t.csv"))
+    traj = read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.01), tmp_path / "t.csv"))
     assert np.allclose(np.diff(traj.time)[:-1], 0.01)
     span = np.diff(traj.time)
     for values, limit in ((traj.s, limits.feed_speed), (traj.theta_deg, limits.bend_rate_deg),
@@ -58,7 +59,7 @@ def test_export_at_1_ms_holds_every_rate_and_acceleration_limit_between_the_grid
     # differences. Timing held the accelerations at the grid points only (before issue 11's
     # follow-up), which broke this by up to a few %.
     limits = timing.MotionLimits()
-    traj = export.read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.001), tmp_path / "t.csv"))
+    traj = read_trajectory(export.write_trajectory(export.trajectory(paper_plan, 0.001), tmp_path / "t.csv"))
     time = traj.time
     assert np.allclose(np.diff(time)[:-1], 0.001, atol=1e-9)
     span = np.diff(time)

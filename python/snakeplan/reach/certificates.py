@@ -196,10 +196,3 @@ def certify_unreachable(scenario: Mapping[str, Any], tips: np.ndarray) -> list[s
         else:
             reasons.append("")
     return reasons
-
-
-def certificate_kind(reason: str) -> str:
-    """The certificate's name (``feed``, ``curvature``, ...) or "" (not certified) from a reason of
-    ``certify_unreachable``."""
-    return reason.split(":", 1)[0] if reason else ""
-

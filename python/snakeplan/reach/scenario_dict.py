@@ -1,5 +1,5 @@
-"""A Scenario as a plain JSON-able dict (what a task carries to a worker), back again, and the
-single-target plan a task runs through ``snakeplan.plan``."""
+"""The single-target scenario a task (carrying its scenario as ``Scenario.to_dict()``, JSON-able)
+runs through ``snakeplan.plan`` on a worker."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -10,27 +10,18 @@ if TYPE_CHECKING:
     from snakeplan.scenario import Scenario
 
 
-def scenario_to_dict(scenario: "Scenario") -> dict[str, Any]:
-    """The scenario's fields as lists, numbers and strings (obstacles in the plan.json form)."""
-    return scenario.to_dict()
-
-
-def scenario_from_dict(data: Mapping[str, Any]) -> "Scenario":
-    from snakeplan.scenario import Scenario
-
-    return Scenario.from_dict(data)
-
-
 def single_target_scenario(data: Mapping[str, Any], target: Sequence[float], design: "Manipulator | None",
                            seed: int, approach: Sequence[float] | None = None) -> "Scenario":
     """The scenario with ``target`` as its only target (arriving along ``approach`` within the
     default 5 deg, if given), the design's arm, ``seed`` and one thread."""
+    from snakeplan.scenario import Scenario  # not at import: a worker loads the scenario package only to plan
+
     overrides: dict[str, Any] = {"seed": int(seed), "threads": 1}
     if design is not None:
         from snakeplan.reach.design import design_fields
 
         overrides.update(design_fields(design))
-    scenario = scenario_from_dict(data).with_overrides(**overrides)
+    scenario = Scenario.from_dict(data).with_overrides(**overrides)
     if approach is None:
         return scenario.with_targets(target)
     from dataclasses import replace

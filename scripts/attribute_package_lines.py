@@ -85,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
         source = git("show", f"HEAD:{path}")
         wanted = code_line_numbers(source)
         line_commit: dict[int, str] = {}
-        for header in re.finditer(r"^([0-9a-f]{40}) \d+ (\d+)", git("blame", "--porcelain", "HEAD", "--", path), re.M):
+        for header in re.finditer(r"^([0-9a-f]{40}) \d+ (\d+)", git("blame", "--porcelain", "-w", "-M", "-C", "-C", "HEAD", "--", path), re.M):
             line_commit[int(header.group(2))] = header.group(1)
         for line in wanted:
             table[group_of(path, args.modules)][labels.get(line_commit.get(line, ""), "?")] += 1

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "snakeplan/tank.hpp"
 #include "validation.hpp"
@@ -83,6 +84,21 @@ ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, 
   const double t = (floor - below.z()) / (above.z() - below.z());
   Vec3 crossing = below + t * (above - below);
   crossing.z() = floor;
+  // The usual case, without square roots: above and the crossing in the box, and the three
+  // radial distances within `allowed`. Then both excesses are exactly 0 as below: outside_box is
+  // +0 for a point in the box, and sqrt is monotone with sqrt(fl(r * r)) == r (r > 0, no
+  // overflow), so |v|^2 <= fl(allowed^2) gives |v| <= allowed and max(0, |v| - allowed) == 0.
+  const double allowed2 = allowed * allowed;
+  if (allowed > 0.0 && allowed2 >= std::numeric_limits<double>::min() && allowed2 <= std::numeric_limits<double>::max()) {
+    const Vec3 from_entrance = crossing - tank.entrance;
+    const Vec3 v_below = below - tank.entrance, v_crossing = from_entrance;
+    const bool in_box = (above.array() >= lo.array()).all() && (above.array() <= hi.array()).all() &&
+                        (crossing.array() >= lo.array()).all() && (crossing.array() <= hi.array()).all();
+    if (in_box && from_entrance.squaredNorm() <= allowed2 &&
+        (v_below - v_below.dot(rail_direction) * rail_direction).squaredNorm() <= allowed2 &&
+        (v_crossing - v_crossing.dot(rail_direction) * rail_direction).squaredNorm() <= allowed2)
+      return out;
+  }
   out.workspace = std::max(outside_box(above, lo, hi), outside_box(crossing, lo, hi));
   const double radial = std::max({(crossing - tank.entrance).norm(), off_axis(below, tank.entrance, rail_direction),
                                   off_axis(crossing, tank.entrance, rail_direction)});

@@ -3,7 +3,9 @@
 
 #include "expect_outcome.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -143,6 +145,74 @@ TEST(Containment, BelowTheFloorStaysNearTheRailAxis) {
   EXPECT_EQ(link_containment_excess(tank, 2.0, rail, on_rail, tank.entrance + 0.5 * rail).entrance, 0.0);
   const Vec3 off = on_rail + Vec3(0, 4, 0);
   EXPECT_NEAR(link_containment_excess(tank, 2.0, rail, off, on_rail).entrance, 1.0, 1e-12);
+}
+
+// The floor-crossing case before its square-root-free early exit (issue 14), verbatim: the
+// early exit must give the same bits on every link, crossing or not, near the hole's rim.
+ContainmentExcess containment_reference(const Tank& tank, double link_radius, const Vec3& rail, const Vec3& a,
+                                        const Vec3& b) {
+  const auto outside_box = [](const Vec3& p, const Vec3& lo, const Vec3& hi) {
+    return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+  };
+  const auto off_axis = [](const Vec3& p, const Vec3& origin, const Vec3& axis) {
+    const Vec3 v = p - origin;
+    return (v - v.dot(axis) * axis).norm();
+  };
+  const double floor = tank.min_corner.z();
+  const AxisBox interior = tank.interior();
+  const Vec3& lo = interior.min_corner;
+  const Vec3& hi = interior.max_corner;
+  const double allowed = tank.entrance_radius() - link_radius;
+  ContainmentExcess out;
+  const bool a_below = a.z() < floor, b_below = b.z() < floor;
+  if (!a_below && !b_below) {
+    out.workspace = std::max(outside_box(a, lo, hi), outside_box(b, lo, hi));
+    return out;
+  }
+  if (a_below && b_below) {
+    out.entrance = std::max(0.0, std::max(off_axis(a, tank.entrance, rail), off_axis(b, tank.entrance, rail)) - allowed);
+    return out;
+  }
+  const Vec3& below = a_below ? a : b;
+  const Vec3& above = a_below ? b : a;
+  const double t = (floor - below.z()) / (above.z() - below.z());
+  Vec3 crossing = below + t * (above - below);
+  crossing.z() = floor;
+  out.workspace = std::max(outside_box(above, lo, hi), outside_box(crossing, lo, hi));
+  const double radial = std::max({(crossing - tank.entrance).norm(), off_axis(below, tank.entrance, rail),
+                                  off_axis(crossing, tank.entrance, rail)});
+  out.entrance = std::max(0.0, radial - allowed);
+  return out;
+}
+
+TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  long crossing = 0, zero = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Tank tank;
+    if (trial % 3 == 1) tank.entrance = Vec3(10, 5, 0);
+    if (trial % 5 == 2) tank.wall_clearance = 1.0;
+    const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;  // allowed = 3 or 2.5
+    const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
+    // Ends near the rim of the hole (radius ~ allowed) on either side of the floor, some exactly
+    // on it, some at the tank's walls.
+    const double scale = trial % 11 == 0 ? 70.0 : 3.5;
+    Vec3 a = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
+    Vec3 b = a + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
+    if (trial % 13 == 0) b.z() = 0.0;
+    if (trial % 2) std::swap(a, b);
+    const ContainmentExcess got = link_containment_excess(tank, link_radius, rail, a, b);
+    const ContainmentExcess want = containment_reference(tank, link_radius, rail, a, b);
+    ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got)) << "trial " << trial;
+    if ((a.z() < 0.0) != (b.z() < 0.0)) {
+      ++crossing;
+      zero += got.workspace == 0.0 && got.entrance == 0.0;
+    }
+  }
+  // Both branches of the crossing case ran many times.
+  EXPECT_GT(zero, 5000);
+  EXPECT_GT(crossing - zero, 5000);
 }
 
 // --- broadphase ------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "evaluation_scan.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define SNAKEPLAN_AVX2_SCAN 1
@@ -70,6 +71,13 @@ SNAKEPLAN_AVX2 inline __m256d dot3(__m256d ax, __m256d ay, __m256d az, __m256d b
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)), _mm256_mul_pd(az, bz));
 }
 
+static_assert(kInside == 0 && kOnRail == 1 && kElsewhere == 2, "place4 computes the places as 2 - 1 - 2");
+
+// kLaneBytes[m]: byte k is 1 where bit k of the 4-bit mask m is set.
+constexpr uint32_t kLaneBytes[16] = {0x00000000, 0x00000001, 0x00000100, 0x00000101, 0x00010000, 0x00010001,
+                                     0x00010100, 0x00010101, 0x01000000, 0x01000001, 0x01000100, 0x01000101,
+                                     0x01010000, 0x01010001, 0x01010100, 0x01010101};
+
 struct PlaceTest4 {
   __m256d lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, floor, origin_x, origin_y, origin_z, axis_x, axis_y, axis_z, radius2;
 };
@@ -87,8 +95,10 @@ SNAKEPLAN_AVX2 inline void place4(const Joint4& q, const PlaceTest4& t, unsigned
                                      t.radius2, _CMP_LE_OQ);
   const int in = _mm256_movemask_pd(inside);
   const int rail = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(q.z, t.floor, _CMP_LT_OQ), near));
-  for (int k = 0; k < 4; ++k)
-    places[at[k]] = (in >> k & 1) ? kInside : (rail >> k & 1) ? kOnRail : kElsewhere;
+  // The four places as the bytes of one word, without branches: kElsewhere (2) in every byte,
+  // minus 1 where on the rail and not inside, minus 2 where inside (inside wins, as in place_of).
+  const uint32_t word = 0x02020202u - kLaneBytes[rail & ~in] - 2u * kLaneBytes[in];
+  for (int k = 0; k < 4; ++k) places[at[k]] = static_cast<unsigned char>(word >> (8 * k));
 }
 
 // Poses [0, 4 * (poses / 4)) four at a time; returns the poses scanned.

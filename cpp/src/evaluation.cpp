@@ -210,6 +210,7 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
   out->max_theta_step = scan.pose;
   out->max_theta_joint = scan.joint;
+  const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
   for (int p = 0; p < poses; ++p) {
@@ -219,7 +220,7 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
     for (int base = 0; base < n; base += 64) {
       for (uint64_t todo = links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
         const int i = base + __builtin_ctzll(todo);
-        const ContainmentExcess excess = world_->containment_excess(joint[i], joint[i + 1], rail);
+        const ContainmentExcess excess = link_containment_excess(limits, joint[i], joint[i + 1]);
         if (excess.workspace > out->workspace_violation) {
           out->workspace_violation = excess.workspace;
           out->workspace_step = p;

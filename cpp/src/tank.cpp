@@ -60,13 +60,26 @@ Outcome validate(const Tank& tank) {
   return Outcome::success();
 }
 
+ContainmentLimits::ContainmentLimits(const Tank& tank, double link_radius, const Vec3& rail_direction)
+    : lo(tank.interior().min_corner),
+      hi(tank.interior().max_corner),
+      floor(tank.min_corner.z()),
+      entrance(tank.entrance),
+      rail(rail_direction),
+      allowed(tank.entrance_radius() - link_radius) {}
+
 ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, const Vec3& rail_direction,
                                           const Vec3& a, const Vec3& b) noexcept {
-  const double floor = tank.min_corner.z();
-  const AxisBox interior = tank.interior();
-  const Vec3& lo = interior.min_corner;
-  const Vec3& hi = interior.max_corner;
-  const double allowed = tank.entrance_radius() - link_radius;
+  return link_containment_excess(ContainmentLimits(tank, link_radius, rail_direction), a, b);
+}
+
+ContainmentExcess link_containment_excess(const ContainmentLimits& limits, const Vec3& a, const Vec3& b) noexcept {
+  const double floor = limits.floor;
+  const Vec3& lo = limits.lo;
+  const Vec3& hi = limits.hi;
+  const Vec3& entrance = limits.entrance;
+  const Vec3& rail_direction = limits.rail;
+  const double allowed = limits.allowed;
   ContainmentExcess out;
   const bool a_below = a.z() < floor, b_below = b.z() < floor;
   if (!a_below && !b_below) {
@@ -74,8 +87,8 @@ ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, 
     return out;
   }
   if (a_below && b_below) {
-    out.entrance = std::max(0.0, std::max(off_axis(a, tank.entrance, rail_direction),
-                                          off_axis(b, tank.entrance, rail_direction)) - allowed);
+    out.entrance = std::max(0.0, std::max(off_axis(a, entrance, rail_direction), off_axis(b, entrance, rail_direction)) -
+                                     allowed);
     return out;
   }
   // The link crosses the floor plane: split it at the crossing point.
@@ -90,8 +103,8 @@ ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, 
   // overflow), so |v|^2 <= fl(allowed^2) gives |v| <= allowed and max(0, |v| - allowed) == 0.
   const double allowed2 = allowed * allowed;
   if (allowed > 0.0 && allowed2 >= std::numeric_limits<double>::min() && allowed2 <= std::numeric_limits<double>::max()) {
-    const Vec3 from_entrance = crossing - tank.entrance;
-    const Vec3 v_below = below - tank.entrance, v_crossing = from_entrance;
+    const Vec3 from_entrance = crossing - entrance;
+    const Vec3 v_below = below - entrance, v_crossing = from_entrance;
     const bool in_box = (above.array() >= lo.array()).all() && (above.array() <= hi.array()).all() &&
                         (crossing.array() >= lo.array()).all() && (crossing.array() <= hi.array()).all();
     if (in_box && from_entrance.squaredNorm() <= allowed2 &&
@@ -100,8 +113,8 @@ ContainmentExcess link_containment_excess(const Tank& tank, double link_radius, 
       return out;
   }
   out.workspace = std::max(outside_box(above, lo, hi), outside_box(crossing, lo, hi));
-  const double radial = std::max({(crossing - tank.entrance).norm(), off_axis(below, tank.entrance, rail_direction),
-                                  off_axis(crossing, tank.entrance, rail_direction)});
+  const double radial = std::max({(crossing - entrance).norm(), off_axis(below, entrance, rail_direction),
+                                  off_axis(crossing, entrance, rail_direction)});
   out.entrance = std::max(0.0, radial - allowed);
   return out;
 }

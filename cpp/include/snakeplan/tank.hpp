@@ -52,4 +52,18 @@ ContainmentExcess link_containment_excess(const Tank& tank, double link_radius,
                                           const Vec3& rail_direction, const Vec3& a,
                                           const Vec3& b) noexcept;
 
+/// What link_containment_excess tests, derived from the tank once for many links.
+struct ContainmentLimits {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< the interior box (Tank::interior)
+  double floor = 0.0;
+  Vec3 entrance = Vec3::Zero();
+  Vec3 rail = Vec3::UnitZ();  ///< the rail direction (unit)
+  double allowed = 0.0;       ///< entrance radius - link radius
+  ContainmentLimits() = default;
+  ContainmentLimits(const Tank& tank, double link_radius, const Vec3& rail_direction);
+};
+
+/// link_containment_excess with its limits computed once (the same values, bit for bit).
+ContainmentExcess link_containment_excess(const ContainmentLimits& limits, const Vec3& a, const Vec3& b) noexcept;
+
 }  // namespace snakeplan

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 
 #include "snakeplan/joint_commands.hpp"
 #include "evaluation_scan.hpp"
@@ -23,25 +21,6 @@ Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const E
     return Outcome::error(Status::ErrorInvalidParameter, "the world's link_radius " + str(world.link_radius()) +
                                                              " is not half the manipulator diameter " + str(arm.diameter));
   return Outcome::success();
-}
-
-// Bit i set for each link i < n (n <= 64) not settled by its joints' places (place[i] !=
-// place[i + 1], or kElsewhere), in link order. Eight links per word; reads up to 7 bytes past
-// place[n].
-uint64_t links_to_measure(const unsigned char* place, int n) {
-  static_assert(detail::kElsewhere == 2 && detail::kInside < 2 && detail::kOnRail < 2, "the masks below");
-  uint64_t out = 0;
-  for (int i = 0; i < n; i += 8) {
-    uint64_t here, next;
-    std::memcpy(&here, place + i, 8);
-    std::memcpy(&next, place + i + 1, 8);
-    // Bytes 0..3: nonzero where the two places differ or the first is kElsewhere (bit 1 set).
-    const uint64_t differ = (here ^ next) | (here & 0x0202020202020202ull);
-    uint64_t bytes = (differ | (differ >> 1)) & 0x0101010101010101ull;  // bit 8j: link i + j
-    bytes = (bytes * 0x0102040810204080ull) >> 56;  // gather the eight bits into one byte
-    out |= bytes << i;
-  }
-  return n >= 64 ? out : out & ((uint64_t{1} << n) - 1);
 }
 
 PathEvaluation failed(const Outcome& why) {
@@ -204,7 +183,7 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   // near the rail axis): a link with both ends inside, or both on the rail, is contained
   // (convexity). The others are measured after the bends.
   const detail::JointPlaceTest test{lo, hi, floor, tank.entrance, rail, allowed2};
-  places_.resize(poses * stride + 16);  // + the word reads past the last pose (links_to_measure)
+  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
   const detail::BendScan scan = detail::scan_joints(detail::ScanKernel::Automatic, joints_.data(), arcs_.data(), poses,
                                                     n, l, rail, test, places_.data());
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
@@ -218,7 +197,7 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
     const double* arc = &arcs_[p * stride];
     const unsigned char* place = &places_[p * stride];
     for (int base = 0; base < n; base += 64) {
-      for (uint64_t todo = links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
+      for (uint64_t todo = detail::links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
         const int i = base + __builtin_ctzll(todo);
         const ContainmentExcess excess = link_containment_excess(limits, joint[i], joint[i + 1]);
         if (excess.workspace > out->workspace_violation) {

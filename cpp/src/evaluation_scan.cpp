@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define SNAKEPLAN_AVX2_SCAN 1
@@ -168,6 +169,22 @@ bool avx2_scan_available() noexcept {
 #else
 bool avx2_scan_available() noexcept { return false; }
 #endif
+
+uint64_t links_to_measure(const unsigned char* place, int n) noexcept {
+  static_assert(kElsewhere == 2 && kInside < 2 && kOnRail < 2, "the masks below");
+  uint64_t out = 0;
+  for (int i = 0; i < n; i += 8) {
+    uint64_t here, next;
+    std::memcpy(&here, place + i, 8);
+    std::memcpy(&next, place + i + 1, 8);
+    // Each byte j: nonzero where places i + j and i + j + 1 differ or the first is kElsewhere (bit 1).
+    const uint64_t differ = (here ^ next) | (here & 0x0202020202020202ull);
+    uint64_t bytes = (differ | (differ >> 1)) & 0x0101010101010101ull;  // bit 8j: link i + j
+    bytes = (bytes * 0x0102040810204080ull) >> 56;  // gather the eight bits into one byte
+    out |= bytes << i;
+  }
+  return n >= 64 ? out : out & ((uint64_t{1} << n) - 1);
+}
 
 BendScan scan_joints(ScanKernel kernel, const Vec3* joints, const double* arcs, int poses, int n, double link_length,
                      const Vec3& rail, const JointPlaceTest& test, unsigned char* places) noexcept {

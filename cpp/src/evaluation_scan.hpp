@@ -4,6 +4,8 @@
 // deviation of each link and where each joint lies for the containment fast path. A portable
 // scalar kernel and an AVX2 one (four poses per register, chosen at run time), computing the
 // same expressions in the same order (no FMA), so the results are bit for bit the same.
+#include <cstdint>
+
 #include "snakeplan/types.hpp"
 
 namespace snakeplan::detail {
@@ -32,6 +34,11 @@ enum class ScanKernel { Automatic, Scalar, Avx2 };
 /// joints, arcs: poses x (n + 1), pose-major; places receives poses x (n + 1) JointPlace values.
 BendScan scan_joints(ScanKernel kernel, const Vec3* joints, const double* arcs, int poses, int n, double link_length,
                      const Vec3& rail, const JointPlaceTest& test, unsigned char* places) noexcept;
+
+/// Bit i set for each link i < n (1 <= n <= 64) that its joints' places do not settle as
+/// contained (place[i] != place[i + 1], or kElsewhere), lowest bit first. Reads place[0, n + 8):
+/// pad the places by 8 bytes past the last pose.
+uint64_t links_to_measure(const unsigned char* place, int n) noexcept;
 
 /// True if this build has the AVX2 kernel and the CPU can run it.
 bool avx2_scan_available() noexcept;

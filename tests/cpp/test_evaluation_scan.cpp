@@ -126,3 +126,23 @@ TEST(EvaluationScan, TiesGoToTheFirstPoseAndJoint) {
     EXPECT_EQ(got.deviation, 0.0);
   }
 }
+
+TEST(LinksToMeasure, FlagsExactlyTheLinksThePlainTestMeasures) {
+  // Random places (runs of one place with a few changes, as along an arm, and fully random),
+  // every arm length up to past one word of links, read in the middle of a padded buffer.
+  std::mt19937_64 rng(14);
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 1 + trial % 64;
+    std::vector<unsigned char> places(n + 1 + 8);
+    std::uniform_int_distribution<int> place(0, 2), coin(0, 9);
+    unsigned char current = static_cast<unsigned char>(place(rng));
+    for (unsigned char& p : places) {
+      if (trial % 2 || coin(rng) == 0) current = static_cast<unsigned char>(place(rng));
+      p = current;
+    }
+    uint64_t want = 0;
+    for (int i = 0; i < n; ++i)
+      if (!(places[i] == places[i + 1] && places[i] != detail::kElsewhere)) want |= uint64_t{1} << i;
+    ASSERT_EQ(detail::links_to_measure(places.data(), n), want) << "trial " << trial << " n " << n;
+  }
+}

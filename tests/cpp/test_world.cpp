@@ -147,42 +147,37 @@ TEST(Containment, BelowTheFloorStaysNearTheRailAxis) {
   EXPECT_NEAR(link_containment_excess(tank, 2.0, rail, off, on_rail).entrance, 1.0, 1e-12);
 }
 
-// The floor-crossing case before its square-root-free early exit (issue 14), verbatim: the
-// early exit must give the same bits on every link, crossing or not, near the hole's rim.
+// The containment of a link, written out in scalars from its definition (as the engine was
+// before its square-root-free early exit, issue 14): sums in Eigen's order ((x + y) + z), so the
+// bits must match on every link, crossing or not, near the hole's rim.
 ContainmentExcess containment_reference(const Tank& tank, double link_radius, const Vec3& rail, const Vec3& a,
                                         const Vec3& b) {
-  const auto outside_box = [](const Vec3& p, const Vec3& lo, const Vec3& hi) {
-    return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+  const Vec3 lo = tank.interior().min_corner, hi = tank.interior().max_corner;
+  const auto length = [](double x, double y, double z) { return std::sqrt((x * x + y * y) + z * z); };
+  const auto beyond = [](double lo, double v, double hi) { return std::max(std::max(lo - v, v - hi), 0.0); };
+  const auto out_of_box = [&](const Vec3& p) {
+    return length(beyond(lo.x(), p.x(), hi.x()), beyond(lo.y(), p.y(), hi.y()), beyond(lo.z(), p.z(), hi.z()));
   };
-  const auto off_axis = [](const Vec3& p, const Vec3& origin, const Vec3& axis) {
-    const Vec3 v = p - origin;
-    return (v - v.dot(axis) * axis).norm();
+  const auto from_axis = [&](const Vec3& p) {
+    const double vx = p.x() - tank.entrance.x(), vy = p.y() - tank.entrance.y(), vz = p.z() - tank.entrance.z();
+    const double along = (vx * rail.x() + vy * rail.y()) + vz * rail.z();
+    return length(vx - along * rail.x(), vy - along * rail.y(), vz - along * rail.z());
   };
-  const double floor = tank.min_corner.z();
-  const AxisBox interior = tank.interior();
-  const Vec3& lo = interior.min_corner;
-  const Vec3& hi = interior.max_corner;
-  const double allowed = tank.entrance_radius() - link_radius;
-  ContainmentExcess out;
-  const bool a_below = a.z() < floor, b_below = b.z() < floor;
-  if (!a_below && !b_below) {
-    out.workspace = std::max(outside_box(a, lo, hi), outside_box(b, lo, hi));
-    return out;
+  const double z0 = tank.min_corner.z(), allowed = tank.entrance_radius() - link_radius;
+  ContainmentExcess want;
+  if (a.z() >= z0 && b.z() >= z0) {
+    want.workspace = std::max(out_of_box(a), out_of_box(b));
+  } else if (a.z() < z0 && b.z() < z0) {
+    want.entrance = std::max(0.0, std::max(from_axis(a), from_axis(b)) - allowed);
+  } else {
+    const Vec3 under = a.z() < z0 ? a : b, over = a.z() < z0 ? b : a;
+    const double f = (z0 - under.z()) / (over.z() - under.z());
+    const Vec3 cross(under.x() + f * (over.x() - under.x()), under.y() + f * (over.y() - under.y()), z0);
+    want.workspace = std::max(out_of_box(over), out_of_box(cross));
+    const double hole = length(cross.x() - tank.entrance.x(), cross.y() - tank.entrance.y(), cross.z() - tank.entrance.z());
+    want.entrance = std::max(0.0, std::max(std::max(hole, from_axis(under)), from_axis(cross)) - allowed);
   }
-  if (a_below && b_below) {
-    out.entrance = std::max(0.0, std::max(off_axis(a, tank.entrance, rail), off_axis(b, tank.entrance, rail)) - allowed);
-    return out;
-  }
-  const Vec3& below = a_below ? a : b;
-  const Vec3& above = a_below ? b : a;
-  const double t = (floor - below.z()) / (above.z() - below.z());
-  Vec3 crossing = below + t * (above - below);
-  crossing.z() = floor;
-  out.workspace = std::max(outside_box(above, lo, hi), outside_box(crossing, lo, hi));
-  const double radial = std::max({(crossing - tank.entrance).norm(), off_axis(below, tank.entrance, rail),
-                                  off_axis(crossing, tank.entrance, rail)});
-  out.entrance = std::max(0.0, radial - allowed);
-  return out;
+  return want;
 }
 
 TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {

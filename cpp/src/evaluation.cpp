@@ -183,30 +183,33 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
   // near the rail axis): a link with both ends inside, or both on the rail, is contained
   // (convexity). The others are measured after the bends.
   const detail::JointPlaceTest test{lo, hi, floor, tank.entrance, rail, allowed2};
-  places_.resize(poses * stride);
+  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
   const detail::BendScan scan = detail::scan_joints(detail::ScanKernel::Automatic, joints_.data(), arcs_.data(), poses,
                                                     n, l, rail, test, places_.data());
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
   out->max_theta_step = scan.pose;
   out->max_theta_joint = scan.joint;
+  const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
   for (int p = 0; p < poses; ++p) {
     const Vec3* joint = &joints_[p * stride];
     const double* arc = &arcs_[p * stride];
     const unsigned char* place = &places_[p * stride];
-    for (int i = 0; i < n; ++i) {
-      if (place[i] == place[i + 1] && place[i] != detail::kElsewhere) continue;
-      const ContainmentExcess excess = world_->containment_excess(joint[i], joint[i + 1], rail);
-      if (excess.workspace > out->workspace_violation) {
-        out->workspace_violation = excess.workspace;
-        out->workspace_step = p;
-        out->workspace_link = i;
-      }
-      if (excess.entrance > out->entrance_violation) {
-        out->entrance_violation = excess.entrance;
-        out->entrance_step = p;
-        out->entrance_link = i;
+    for (int base = 0; base < n; base += 64) {
+      for (uint64_t todo = detail::links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
+        const int i = base + __builtin_ctzll(todo);
+        const ContainmentExcess excess = link_containment_excess(limits, joint[i], joint[i + 1]);
+        if (excess.workspace > out->workspace_violation) {
+          out->workspace_violation = excess.workspace;
+          out->workspace_step = p;
+          out->workspace_link = i;
+        }
+        if (excess.entrance > out->entrance_violation) {
+          out->entrance_violation = excess.entrance;
+          out->entrance_step = p;
+          out->entrance_link = i;
+        }
       }
     }
     out->max_base_s = std::max(out->max_base_s, arc[0] - path.rest_base_arc);

@@ -3,7 +3,9 @@
 
 #include "expect_outcome.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -143,6 +145,69 @@ TEST(Containment, BelowTheFloorStaysNearTheRailAxis) {
   EXPECT_EQ(link_containment_excess(tank, 2.0, rail, on_rail, tank.entrance + 0.5 * rail).entrance, 0.0);
   const Vec3 off = on_rail + Vec3(0, 4, 0);
   EXPECT_NEAR(link_containment_excess(tank, 2.0, rail, off, on_rail).entrance, 1.0, 1e-12);
+}
+
+// The containment of a link, written out in scalars from its definition (as the engine was
+// before its square-root-free early exit, issue 14): sums in Eigen's order ((x + y) + z), so the
+// bits must match on every link, crossing or not, near the hole's rim.
+ContainmentExcess containment_reference(const Tank& tank, double link_radius, const Vec3& rail, const Vec3& a,
+                                        const Vec3& b) {
+  const Vec3 lo = tank.interior().min_corner, hi = tank.interior().max_corner;
+  const auto length = [](double x, double y, double z) { return std::sqrt((x * x + y * y) + z * z); };
+  const auto beyond = [](double lo, double v, double hi) { return std::max(std::max(lo - v, v - hi), 0.0); };
+  const auto out_of_box = [&](const Vec3& p) {
+    return length(beyond(lo.x(), p.x(), hi.x()), beyond(lo.y(), p.y(), hi.y()), beyond(lo.z(), p.z(), hi.z()));
+  };
+  const auto from_axis = [&](const Vec3& p) {
+    const double vx = p.x() - tank.entrance.x(), vy = p.y() - tank.entrance.y(), vz = p.z() - tank.entrance.z();
+    const double along = (vx * rail.x() + vy * rail.y()) + vz * rail.z();
+    return length(vx - along * rail.x(), vy - along * rail.y(), vz - along * rail.z());
+  };
+  const double z0 = tank.min_corner.z(), allowed = tank.entrance_radius() - link_radius;
+  ContainmentExcess want;
+  if (a.z() >= z0 && b.z() >= z0) {
+    want.workspace = std::max(out_of_box(a), out_of_box(b));
+  } else if (a.z() < z0 && b.z() < z0) {
+    want.entrance = std::max(0.0, std::max(from_axis(a), from_axis(b)) - allowed);
+  } else {
+    const Vec3 under = a.z() < z0 ? a : b, over = a.z() < z0 ? b : a;
+    const double f = (z0 - under.z()) / (over.z() - under.z());
+    const Vec3 cross(under.x() + f * (over.x() - under.x()), under.y() + f * (over.y() - under.y()), z0);
+    want.workspace = std::max(out_of_box(over), out_of_box(cross));
+    const double hole = length(cross.x() - tank.entrance.x(), cross.y() - tank.entrance.y(), cross.z() - tank.entrance.z());
+    want.entrance = std::max(0.0, std::max(std::max(hole, from_axis(under)), from_axis(cross)) - allowed);
+  }
+  return want;
+}
+
+TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  long crossing = 0, zero = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Tank tank;
+    if (trial % 3 == 1) tank.entrance = Vec3(10, 5, 0);
+    if (trial % 5 == 2) tank.wall_clearance = 1.0;
+    const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;  // allowed = 3 or 2.5
+    const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
+    // Ends near the rim of the hole (radius ~ allowed) on either side of the floor, some exactly
+    // on it, some at the tank's walls.
+    const double scale = trial % 11 == 0 ? 70.0 : 3.5;
+    Vec3 a = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
+    Vec3 b = a + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
+    if (trial % 13 == 0) b.z() = 0.0;
+    if (trial % 2) std::swap(a, b);
+    const ContainmentExcess got = link_containment_excess(tank, link_radius, rail, a, b);
+    const ContainmentExcess want = containment_reference(tank, link_radius, rail, a, b);
+    ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got)) << "trial " << trial;
+    if ((a.z() < 0.0) != (b.z() < 0.0)) {
+      ++crossing;
+      zero += got.workspace == 0.0 && got.entrance == 0.0;
+    }
+  }
+  // Both branches of the crossing case ran many times.
+  EXPECT_GT(zero, 5000);
+  EXPECT_GT(crossing - zero, 5000);
 }
 
 // --- broadphase ------------------------------------------------------------------------------

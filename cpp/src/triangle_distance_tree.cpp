@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "segment_box_gap.hpp"
 #include "snakeplan/distance.hpp"
 
 namespace snakeplan::detail {
@@ -11,10 +12,11 @@ namespace {
 
 // A lower bound of the distance from the segment a-b to anything in the box [lo, hi] (boxes are
 // grown far beyond rounding): the gap between the box and the segment's own box, which is enough
-// when it is not below `best` (the node is skipped), else the exact segment-box distance.
-double node_gap(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi, double best) {
+// when it is not below `best` (the node is skipped), else the exact segment-box distance (the
+// sort-free closed form of segment_box_gap.hpp, equal to segment_aabb_distance to rounding).
+double node_gap(const Vec3& a, const Vec3& b, const SegmentBoxGap& exact, const Vec3& lo, const Vec3& hi, double best) {
   const double gap = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).norm();
-  return gap < best ? segment_aabb_distance(a, b, lo, hi) : gap;
+  return gap < best ? std::sqrt(exact.squared(lo, hi)) : gap;
 }
 
 }  // namespace
@@ -46,6 +48,7 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
                                       double cutoff) const {
   if (tree_.nodes.empty()) return std::numeric_limits<double>::infinity();
   double best = cutoff;
+  const SegmentBoxGap exact(pa, pb);
   // Nearest child first, the farther one kept with its gap so it is skipped once best drops.
   struct Entry {
     int node;
@@ -53,7 +56,7 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = {0, node_gap(pa, pb, tree_.nodes[0].lo, tree_.nodes[0].hi, best)};
+  stack[top++] = {0, node_gap(pa, pb, exact, tree_.nodes[0].lo, tree_.nodes[0].hi, best)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (!(entry.gap < best)) continue;
@@ -69,8 +72,8 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap(pa, pb, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best);
-    const double gr = node_gap(pa, pb, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best);
+    const double gl = node_gap(pa, pb, exact, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best);
+    const double gr = node_gap(pa, pb, exact, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best);
     if (gl <= gr) {
       stack[top++] = {node.right, gr};
       stack[top++] = {node.left, gl};

@@ -1,10 +1,12 @@
 // segment_box_signed_distance: the closed form outside the box and the convex search inside
-// agree with brute force (dense sampling of the point distance along the segment).
+// agree with brute force (dense sampling of the point distance along the segment). The triangle
+// tree's sort-free segment-box gap (detail::SegmentBoxGap) agrees with segment_aabb_distance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
+#include "../../cpp/src/segment_box_gap.hpp"
 #include "snakeplan/distance.hpp"
 
 namespace snakeplan {
@@ -39,6 +41,47 @@ TEST(SegmentBoxDistance, ClosedFormCases) {
   EXPECT_NEAR(segment_box_signed_distance(Vec3(4, 6, 3), Vec3(4, 6, 3), half), 5.0, 1e-15);
   // Through the centre: the depth of the centre (the smallest half extent).
   EXPECT_NEAR(segment_box_signed_distance(Vec3(-5, 0, 0), Vec3(5, 0, 0), half), -1.0, 1e-12);
+}
+
+// Random segments and boxes, with coordinates snapped to a coarse grid half the time so that
+// segments parallel to faces, starting on a face plane, touching an edge or of zero length occur:
+// the two closed forms agree to rounding.
+TEST(SegmentBoxGap, AgreesWithTheSortedClosedForm) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), h(0.0, 3.0);
+  std::uniform_int_distribution<int> grid(-4, 4), coin(0, 1);
+  int apart = 0, meeting = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const bool snapped = coin(rng) == 1;
+    const auto coordinate = [&] { return snapped ? 1.5 * grid(rng) : u(rng); };
+    Vec3 a(coordinate(), coordinate(), coordinate()), b(coordinate(), coordinate(), coordinate());
+    if (trial % 17 == 0) b = a;
+    if (trial % 13 == 0) b[trial % 3] = a[trial % 3];
+    const Vec3 centre(coordinate(), coordinate(), coordinate());
+    // Snapped boxes may be flat (0 thick along an axis), like the tree's boxes of planar patches.
+    const auto extent = [&] { return snapped ? 1.5 * ((grid(rng) + 4) % 3) : h(rng); };
+    const Vec3 half(extent(), extent(), extent());
+    const Vec3 lo = centre - half, hi = centre + half;
+    const double reference = segment_aabb_distance(a, b, lo, hi);
+    const double gap = std::sqrt(detail::SegmentBoxGap(a, b).squared(lo, hi));
+    (reference > 0.0 ? apart : meeting) += 1;
+    ASSERT_NEAR(gap, reference, 1e-12 * (1.0 + reference)) << "trial " << trial << " a " << a.transpose() << " b "
+                                                           << b.transpose() << " lo " << lo.transpose() << " hi "
+                                                           << hi.transpose();
+  }
+  EXPECT_GT(apart, 10000);
+  EXPECT_GT(meeting, 500);
+}
+
+TEST(SegmentBoxGap, ClosedFormCases) {
+  const Vec3 lo(-1, -2, -3), hi(1, 2, 3);
+  const auto gap = [&](const Vec3& a, const Vec3& b) { return std::sqrt(detail::SegmentBoxGap(a, b).squared(lo, hi)); };
+  EXPECT_NEAR(gap(Vec3(2.5, -5, 0), Vec3(2.5, 5, 0)), 1.5, 1e-15);       // parallel to a face
+  EXPECT_NEAR(gap(Vec3(2, 3, -10), Vec3(2, 3, 10)), std::sqrt(2.0), 1e-15);  // past an edge
+  EXPECT_NEAR(gap(Vec3(4, 6, 3), Vec3(4, 6, 3)), 5.0, 1e-15);             // a point
+  EXPECT_EQ(gap(Vec3(-5, 0, 0), Vec3(5, 0, 0)), 0.0);                     // through the box
+  // Diagonal past a corner: the nearest point is inside the segment, off both ends.
+  EXPECT_NEAR(gap(Vec3(3, 0, 3), Vec3(1, 4, 3)), std::sqrt(0.8), 1e-12);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/collision_world.hpp"
 #include "mesh_distance_field.hpp"
+#include "segment_box_gap.hpp"
 #include "triangle_distance_tree.hpp"
 #include "triangle_ray_tree.hpp"
 #include "validation.hpp"
@@ -121,6 +122,13 @@ bool collect(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*
   auto* query = static_cast<QueryData*>(data);
   query->indices->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(tree_object->getUserData())));
   return false;  // keep going
+}
+
+// segment_box_signed_distance for a segment and a mesh's box (centred at 0): the common case,
+// apart, by the triangle tree's sort-free closed form (segment_box_gap.hpp; equal to rounding).
+double mesh_box_distance(const Vec3& a, const Vec3& b, const Vec3& half) {
+  const double outside = detail::SegmentBoxGap(a, b).squared(-half, half);
+  return outside > 0.0 ? std::sqrt(outside) : segment_box_signed_distance(a, b, half);
 }
 
 }  // namespace
@@ -270,7 +278,7 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
     // The mesh lies in its box: a link farther than t from the box needs no lookup (the links
     // asked are mostly near their threshold, where tracing through the field rarely succeeds).
     const auto& [centre, half] = impl_->mesh_boxes[index];
-    if (segment_box_signed_distance(la - centre, lb - centre, half) >= t + 1e-6 * (1.0 + half.norm()))
+    if (mesh_box_distance(la - centre, lb - centre, half) >= t + 1e-6 * (1.0 + half.norm()))
       return std::max(threshold, 0.0);
     if (field.clears(la, lb, t, &s0, &s1)) return std::max(threshold, 0.0);
     const double length = (lb - la).norm();
@@ -321,8 +329,8 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
   // the inflation (to its tolerance); the link's start is outside the box, so not inside the mesh.
   const auto& [centre, half] = impl_->mesh_boxes[index];
   const Mat3 to_local = o.rotation.transpose();
-  const double apart = segment_box_signed_distance(to_local * (a - o.center - o.rotation * centre),
-                                                   to_local * (b - o.center - o.rotation * centre), half);
+  const double apart = mesh_box_distance(to_local * (a - o.center - o.rotation * centre),
+                                          to_local * (b - o.center - o.rotation * centre), half);
   const double tolerance = 1e-6 * (1.0 + half.norm());
   double bound = apart;
   const detail::MeshDistanceField& field = impl_->fields[index];
@@ -353,6 +361,15 @@ double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, in
     if (in_box && inside_closed_mesh(o, impl_->ray_trees[index], a)) return none;
   }
   return apart - tolerance;
+}
+
+double CollisionWorld::mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const {
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  if (field.empty()) return std::numeric_limits<double>::infinity();
+  const Obstacle& o = impl_->obstacles[index];
+  const Mat3 to_local = o.rotation.transpose();
+  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  return std::min({field.upper_estimate(la), field.upper_estimate(0.5 * (la + lb)), field.upper_estimate(lb)});
 }
 
 long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }

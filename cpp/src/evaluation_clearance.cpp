@@ -43,6 +43,10 @@ namespace {
 // either touch an envelope or pass within this of one, so one pass usually suffices.
 constexpr double kInitialSlackInLinkRadii = 0.25;
 
+// Links per mesh measured first (those of smallest cheap bound, see (6)): the nearest of them
+// usually gives a best-so-far close to the minimum, which then settles most other links by bound.
+constexpr int kSeedsPerMesh = 4;
+
 // Calls f(pose, link, that pose's joints) for every link whose arc span [arc[i], arc[i + 1]] meets
 // [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major).
 template <class F>
@@ -63,7 +67,7 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
   if (world_->num_obstacles() == 0) return;
   if (num_meshes_ > 0) {
     const int segments = static_cast<int>(path.points.size()) - 1;
-    segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0});
+    segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0.0, 0});
     measured_.assign(static_cast<size_t>(num_meshes_) * out->num_poses * arm_.num_links, 0);
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
@@ -107,12 +111,15 @@ double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int p
     SegmentBound& bound = bounds[j];
     if (bound.level == 0) {
       bound.value = world_->mesh_clearance_lower_bound(path.points[j], path.points[j + 1], obstacle) + inflation;
+      bound.estimate = world_->mesh_segment_distance_estimate(path.points[j], path.points[j + 1], obstacle);
       bound.level = 1;
     }
     // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped
     // at a cutoff below this target). The cutoff covers the targets of the later links (the best
     // so far only decreases; delta is at most about the largest over the motion).
-    if (bound.value < target && (bound.level == 1 || bound.value >= bound.cutoff)) {
+    // Not when the field's estimate of the exact value is already below the target (the search
+    // could not settle the link: it is measured instead).
+    if (bound.value < target && bound.estimate >= target && (bound.level == 1 || bound.value >= bound.cutoff)) {
       bound.cutoff = target + std::max(0.0, max_chord_deviation_ - delta) + arc_tolerance_;
       bound.value = std::max(bound.value, world_->mesh_segment_lower_bound(path.points[j], path.points[j + 1], obstacle, bound.cutoff));
       bound.level = 2;
@@ -184,15 +191,25 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   // clears its mesh below the best clearance so far (mostly answered by the distance field). Only
   // the order changes: the minimum is the same value (ties may name another link of equal
   // clearance). A later pass starts from the best so far.
-  const auto record = [&](double clearance, int pose, int link, int obstacle_id) {
+  // Equal clearances name the first link in (obstacle, pose, link) order, as the brute force does
+  // (a mesh link is measured exactly at the best so far too: its threshold is above it by far more
+  // than the rounding of the proofs that answer "not below the threshold", so a value returned for
+  // such a link is never taken for a tie).
+  const auto record = [&](double clearance, int pose, int link, int obstacle) {
     if (clearance < found) found = clearance;
-    if (clearance < out->min_clearance) {
+    const auto first = [&] {
+      const int best = world_->index_of_id(out->clearance_obstacle_id);
+      return obstacle != best ? obstacle < best
+                              : (pose != out->clearance_step ? pose < out->clearance_step : link < out->clearance_link);
+    };
+    if (clearance < out->min_clearance || (clearance == out->min_clearance && std::isfinite(clearance) && first())) {
       out->min_clearance = clearance;
       out->clearance_step = pose;
       out->clearance_link = link;
-      out->clearance_obstacle_id = obstacle_id;
+      out->clearance_obstacle_id = obstacles[obstacle].id;
     }
   };
+  const auto above = [&] { return found + 1e-9 * (1.0 + std::abs(found) + inflation); };
   // Whether mesh pair (obstacle, pose, link) was measured in this evaluation (and mark it so):
   // once measured its clearance is >= the best so far, so it is never measured again.
   const auto measured = [&](int obstacle, int pose, int link) {
@@ -201,35 +218,40 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
     m = 1;
     return was;
   };
-  seeds_.clear();
+  // Per mesh the kSeedsPerMesh links of smallest cheap bound not yet measured and below the best
+  // so far (each mesh's list sorted by bound).
+  seeds_.assign(static_cast<size_t>(num_meshes_) * kSeedsPerMesh, Seed{-1, -1, -1, found});
   for (const Interval& interval : intervals_) {
-    if (std::isfinite(found)) break;
     if (obstacles[interval.obstacle].type != ObstacleType::Mesh) continue;
-    Seed* seed = nullptr;
-    for (Seed& s : seeds_)
-      if (s.obstacle == interval.obstacle) seed = &s;
-    if (seed == nullptr) {
-      seeds_.push_back({interval.obstacle, -1, -1, std::numeric_limits<double>::infinity()});
-      seed = &seeds_.back();
-    }
+    const int slot = mesh_slot_[interval.obstacle];
+    Seed* seed = &seeds_[static_cast<size_t>(slot) * kSeedsPerMesh];
+    const unsigned char* done = &measured_[static_cast<size_t>(slot) * poses * n];
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
                           [&](int p, int i, const Vec3*) {
+                            if (done[p * n + i] != 0) return;
                             const double bound = mesh_link_bound(path, interval.obstacle, p, i,
                                                                  -std::numeric_limits<double>::infinity());
-                            if (bound < seed->bound) seed->bound = bound, seed->pose = p, seed->link = i;
+                            if (!(bound < seed[kSeedsPerMesh - 1].bound)) return;
+                            int k = kSeedsPerMesh - 1;
+                            for (; k > 0 && bound < seed[k - 1].bound; --k) seed[k] = seed[k - 1];
+                            seed[k] = Seed{interval.obstacle, p, i, bound};
                           });
   }
+  // Smallest bound first over all meshes (ties by mesh and rank, so the order is fixed).
+  std::sort(seeds_.begin(), seeds_.end(), [](const Seed& a, const Seed& b) { return a.bound < b.bound; });
   for (const Seed& seed : seeds_) {
-    if (seed.pose < 0 || measured(seed.obstacle, seed.pose, seed.link)) continue;
+    // (A bound at or above the best so far settles it, see (7).)
+    if (seed.pose < 0 || seed.bound > std::max(found, 0.0) || measured(seed.obstacle, seed.pose, seed.link)) continue;
     const Vec3* joint = &joints_[seed.pose * stride];
     // Asked first below a guess a little above its bound (the field and the tree's cutoff then
-    // apply), exactly when it is not below the guess; either way the value recorded is exact.
+    // apply), exactly when it is not below the guess; either way the value recorded is exact
+    // (or, once a seed was measured, at least the best so far: it cannot lower the minimum).
     const double guess = std::max(seed.bound, 0.0) + inflation + 2.0 * max_chord_deviation_;
-    double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, std::min(guess, found));
-    if (!(clearance < std::min(guess, found)))
-      clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, found);
+    double clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, std::min(guess, above()));
+    if (!(clearance < std::min(guess, above())) && guess < above())
+      clearance = world_->link_clearance_below(joint[seed.link], joint[seed.link + 1], seed.obstacle, above());
     ++out->clearance_checks;
-    record(clearance, seed.pose, seed.link, obstacles[seed.obstacle].id);
+    record(clearance, seed.pose, seed.link, seed.obstacle);
   }
 
   // Exact clearance of every link whose arc span meets an interval of the obstacle.
@@ -242,22 +264,22 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       double clearance;
       if (mesh) {
         // (7): settled by the bound of its polyline piece, else measured only as far as it
-        // matters: below the best clearance so far it is exact; at or above it (which cannot
-        // change the minimum; ties keep the earlier link) the distance field or the triangle tree
-        // stops early. (Capping this at the pass's slack as well reported a wrong minimum:
+        // matters: at or below the best clearance so far it is exact (ties name the first link,
+        // see record); above it (which cannot change the minimum) the distance field or the
+        // triangle tree stops early. (Capping this at the pass's slack as well reported a wrong minimum:
         // random_invariants --seed 1 --only 2063.)
         if (std::isfinite(found)) {
           const double need = std::max(found, 0.0);
-          if (mesh_link_bound(path, interval.obstacle, p, i, need) >= need) return;
+          if (mesh_link_bound(path, interval.obstacle, p, i, need) > need) return;
         }
         if (measured(interval.obstacle, p, i)) return;
-        clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, found);
+        clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, above());
       } else {
         clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
                            : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
       }
       ++out->clearance_checks;
-      record(clearance, p, i, obstacle.id);
+      record(clearance, p, i, interval.obstacle);
                           });
   }
   return found;

@@ -42,6 +42,7 @@ MeshDistanceField::MeshDistanceField(const Points& vertices, const std::vector<s
     h_ *= 1.25;
   }
   inv_h_ = 1.0 / h_;
+  reach_ = reach;
   origin_ = box_lo_.array() - reach - 0.37 * h_;
   values_.resize(static_cast<size_t>(nx_) * ny_ * nz_);
   const double inf = std::numeric_limits<double>::infinity();
@@ -77,6 +78,29 @@ double MeshDistanceField::quick_bound(const Vec3& p) const {
   const int k = static_cast<int>(std::clamp(q.z(), 0.0, nz_ - 1.0) + 0.5);
   const Vec3 node = origin_ + h_ * Vec3(i, j, k);
   return static_cast<double>(values_[(static_cast<size_t>(k) * ny_ + j) * nx_ + i]) - (p - node).norm() - tolerance_;
+}
+
+double MeshDistanceField::upper_estimate(const Vec3& p) const {
+  const double none = std::numeric_limits<double>::infinity();
+  if (values_.empty()) return none;
+  // Trilinear in the cell of p clamped into the grid, plus the distance from p to that point.
+  const Vec3 q = (p - origin_) * inv_h_;
+  const Vec3 c(std::clamp(q.x(), 0.0, nx_ - 1.0), std::clamp(q.y(), 0.0, ny_ - 1.0), std::clamp(q.z(), 0.0, nz_ - 1.0));
+  const int i = std::min(static_cast<int>(c.x()), nx_ - 2), j = std::min(static_cast<int>(c.y()), ny_ - 2),
+            k = std::min(static_cast<int>(c.z()), nz_ - 2);
+  const Vec3 f = c - Vec3(i, j, k);
+  const float* base = &values_[(static_cast<size_t>(k) * ny_ + j) * nx_ + i];
+  const size_t row = static_cast<size_t>(nx_), slice = static_cast<size_t>(nx_) * ny_;
+  const double cap = (1.0 - 1e-6) * reach_;
+  double estimate = 0.0;
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const double v = std::abs(static_cast<double>(base[dz * slice + dy * row + dx]));
+        if (!(v < cap)) return none;  // capped, or inside and not searched: no estimate
+        estimate += (dx ? f.x() : 1.0 - f.x()) * (dy ? f.y() : 1.0 - f.y()) * (dz ? f.z() : 1.0 - f.z()) * v;
+      }
+  return estimate + h_ * (q - c).norm();
 }
 
 double MeshDistanceField::lower_bound(const Vec3& p) const {

@@ -33,6 +33,11 @@ class MeshDistanceField {
   double lower_bound(const Vec3& p) const;
   /// A cheaper, looser one: from the node nearest p only (p clamped into the grid).
   double quick_bound(const Vec3& p) const;
+  /// An estimate of the UNSIGNED distance from p to the surface, not a bound (it only decides
+  /// whether an exact search is worth running): the trilinear interpolation of |v| in p's cell,
+  /// where |v(n)| below the reach is the distance at n to float rounding (every node search below
+  /// the reach is exact, see the constructor); +inf next to a capped node. Exact for a plane.
+  double upper_estimate(const Vec3& p) const;
 
   /// Sphere tracing from both ends of the segment a-b with the bound above: true when every point
   /// of it is proven outside the mesh and farther than t > 0 from the surface. Otherwise false, and
@@ -44,7 +49,7 @@ class MeshDistanceField {
  private:
   Vec3 origin_ = Vec3::Zero();          // node (0, 0, 0)
   Vec3 box_lo_ = Vec3::Zero(), box_hi_ = Vec3::Zero();  // the mesh's bounding box
-  double h_ = 0.0, inv_h_ = 0.0, tolerance_ = 0.0;
+  double h_ = 0.0, inv_h_ = 0.0, tolerance_ = 0.0, reach_ = 0.0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<float> values_;  // x fastest
 };

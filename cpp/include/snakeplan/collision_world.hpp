@@ -86,6 +86,11 @@ class CollisionWorld {
   /// near the surface or starts inside a closed mesh (-inf for other types). When positive, every
   /// point of the segment is outside the mesh (apart from an open one).
   double mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const;
+  /// For a mesh with a distance field: an estimate of the segment a-b's distance to the surface
+  /// (the least of the field's interpolated distances at its ends and midpoint), +inf otherwise.
+  /// Only to skip a mesh_segment_lower_bound search that is not expected to reach a target: it
+  /// never changes a result (a skipped search leaves the links to be measured exactly).
+  double mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.

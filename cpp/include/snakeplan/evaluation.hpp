@@ -166,6 +166,7 @@ class PathEvaluator {
   // pair was measured in this evaluation.
   struct SegmentBound {
     double value, cutoff;  // exact (level 2) when below the cutoff of its search
+    double estimate;       // level >= 1: the field's estimate of the exact value (+inf: none)
     unsigned char level;
   };
   std::vector<int> mesh_slot_;

@@ -69,6 +69,7 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
     const int segments = static_cast<int>(path.points.size()) - 1;
     segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0.0, 0});
     measured_.assign(static_cast<size_t>(num_meshes_) * out->num_poses * arm_.num_links, 0);
+    link_bounds_.resize(measured_.size());
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
   }
@@ -231,6 +232,7 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
                             if (done[p * n + i] != 0) return;
                             const double bound = mesh_link_bound(path, interval.obstacle, p, i,
                                                                  -std::numeric_limits<double>::infinity());
+                            link_bounds_[(static_cast<size_t>(slot) * poses + p) * n + i] = bound;
                             if (!(bound < seed[kSeedsPerMesh - 1].bound)) return;
                             int k = kSeedsPerMesh - 1;
                             for (; k > 0 && bound < seed[k - 1].bound; --k) seed[k] = seed[k - 1];
@@ -268,11 +270,14 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
         // see record); above it (which cannot change the minimum) the distance field or the
         // triangle tree stops early. (Capping this at the pass's slack as well reported a wrong minimum:
         // random_invariants --seed 1 --only 2063.)
+        const size_t at = (static_cast<size_t>(mesh_slot_[interval.obstacle]) * poses + p) * n + i;
+        if (measured_[at] != 0) return;
+        // The cheap bound from the seeds' scan first (segment bounds only ever rise since).
         if (std::isfinite(found)) {
           const double need = std::max(found, 0.0);
-          if (mesh_link_bound(path, interval.obstacle, p, i, need) > need) return;
+          if (link_bounds_[at] > need || mesh_link_bound(path, interval.obstacle, p, i, need) > need) return;
         }
-        if (measured(interval.obstacle, p, i)) return;
+        measured_[at] = 1;
         clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, above());
       } else {
         clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation

@@ -173,6 +173,7 @@ class PathEvaluator {
   int num_meshes_ = 0;
   std::vector<SegmentBound> segment_bounds_;
   std::vector<unsigned char> measured_;
+  std::vector<double> link_bounds_;  // per slot, pose and link: its cheap bound in this pass's seed scan
   double arc_tolerance_ = 0.0;
 };
 

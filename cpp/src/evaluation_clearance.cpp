@@ -29,6 +29,15 @@
 //     axis distance minus the inflation, so a link whose bound is >= max(best so far, 0) cannot
 //     lower the minimum and is not measured. (Not below 0: an overlapping capsule's EPA depth is
 //     no such bound.)
+// (8) What only changes the cost, never a value: which links are measured first (per mesh the
+//     kSeedsPerMesh links of smallest cheap bound, in every pass); whether a segment's exact
+//     search runs (skipped when the field's interpolated estimate of its distance is already
+//     below the target: the links it would settle are measured instead); the cheap bound of a link
+//     kept from the seeds' scan (segment bounds only rise, so it stays a lower bound). Ties: a mesh
+//     link is asked below the best so far plus 1e-9 (1 + |best| + inflation), far above the rounding
+//     of the proofs that answer "not below" (those answers are then above the best), so every link
+//     at the best is measured exactly, and equal clearances name the first link in (obstacle,
+//     pose, link) order, as the brute force does.
 #include <algorithm>
 #include <cmath>
 

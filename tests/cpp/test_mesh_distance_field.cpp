@@ -82,6 +82,34 @@ TEST(MeshDistanceField, PointBoundsAgainstBruteForce) {
   }
 }
 
+// The interpolated estimate (only used to skip exact searches that cannot settle a link) is within
+// h * sqrt(3) of the unsigned distance wherever it is finite (the node values are exact distances,
+// the distance is 1-Lipschitz), and finite over most of the grid's reach.
+TEST(MeshDistanceField, UpperEstimateAgainstBruteForce) {
+  std::mt19937_64 rng(4545);
+  std::uniform_real_distribution<double> x(-12, 12), y(-10, 10), z(-4, 11);
+  for (const FieldCase& c : field_cases()) {
+    const detail::TriangleDistanceTree tree(c.mesh.vertices, c.mesh.triangles);
+    const detail::TriangleRayTree rays(c.mesh.vertices, c.mesh.triangles);
+    const double h = 0.5;
+    const detail::MeshDistanceField field = field_of(c, tree, rays, h);
+    int finite = 0;
+    for (int k = 0; k < 400; ++k) {
+      const Vec3 p(x(rng), y(rng), z(rng));
+      const double d = brute_distance(c.mesh, p, p), estimate = field.upper_estimate(p);
+      const std::string what = std::string(c.closed ? "closed" : "open") + " mesh, point " + show(p) + ": estimate " +
+                               std::to_string(estimate) + " distance " + std::to_string(d);
+      if (!std::isfinite(estimate)) {
+        ASSERT_GT(d, 4.0 - h * std::sqrt(3.0) - 1e-9) << what;  // only next to a capped node
+        continue;
+      }
+      ++finite;
+      ASSERT_LE(std::abs(estimate - d), h * std::sqrt(3.0) + 1e-5) << what;
+    }
+    EXPECT_GT(finite, 100);
+  }
+}
+
 // A segment the field clears is at least t from the mesh and outside it; when it does not, the
 // pieces it reports proven are so.
 TEST(MeshDistanceField, SphereTracingAgainstBruteForce) {

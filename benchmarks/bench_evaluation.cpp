@@ -173,6 +173,7 @@ int main(int argc, char** argv) {
   dense.substeps = 10;
   std::printf("\n%-10s %-22s %10s %12s %9s %10s %9s %12s %10s\n", "triangles", "the rib (4 closed meshes)", "us/eval",
               "vs 42 sph.", "checks", "clearance", "build s", "field nodes", "dense us");
+  double target_ratio[2] = {0.0, 0.0};  // the field rows at 4,800 and 101,568 triangles
   for (int k : {1, 10, 46}) {
     for (bool field : {true, false}) {
       if (!field && k == 1) continue;  // 48 triangles: no field either way
@@ -192,11 +193,16 @@ int main(int argc, char** argv) {
       const double t = median_us([&] { sink += e.evaluate(chain).max_theta; }, reps, slow ? 1 : batches);
       const double td = median_us([&] { sink += d.evaluate(chain).max_theta; }, slow ? 1 : std::max(2, reps / 10), slow ? 1 : batches);
       const PathEvaluation r = e.evaluate(chain);
+      if (field && k > 1) target_ratio[k == 46] = t / base_obstacles;
       std::printf("%-10zu %-22s %10.1f %11.1fx %9lld %10.4f %9.3f %12ld %10.0f\n", bench::triangle_count(rib),
                   field ? (k == 1 ? "tree only (small)" : "field + tree") : "no field (tree only)", t, t / base_obstacles,
                   r.clearance_checks, r.min_clearance, build_s, nodes, td);
     }
   }
+
+  // Issue 14 item 6: one evaluation of the rib (field + tree) at most 5x the 42-sphere case.
+  std::printf("rib vs 42 spheres (target <= 5x): 4,800 triangles %.1fx, 101,568 triangles %.1fx: %s\n",
+              target_ratio[0], target_ratio[1], target_ratio[0] <= 5.0 && target_ratio[1] <= 5.0 ? "met" : "NOT met");
 
   PathEvaluator dense_evaluator(arm, paper, GuideOptions{}, dense);
   const double t_dense = median_us([&] { sink += dense_evaluator.evaluate(chain).max_theta; }, per_batch / 4, batches);

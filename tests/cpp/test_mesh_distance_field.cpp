@@ -54,7 +54,10 @@ detail::MeshDistanceField field_of(const FieldCase& c, const detail::TriangleDis
 }
 
 // Every bound is at most the signed distance (unsigned for the open mesh), and within the
-// proven error h * sqrt(3) (plus 2 h next to the surface) of it inside the grid's reach.
+// proven error h * sqrt(3) (plus 2 h next to the surface) of it inside the grid's reach. The
+// interpolated estimate (only used to skip exact searches that cannot settle a link) is within
+// h * sqrt(3) of the unsigned distance wherever it is finite (the node values are exact distances,
+// the distance is 1-Lipschitz), and finite over most of the reach.
 TEST(MeshDistanceField, PointBoundsAgainstBruteForce) {
   std::mt19937_64 rng(4141);
   std::uniform_real_distribution<double> x(-12, 12), y(-10, 10), z(-4, 11);
@@ -64,10 +67,17 @@ TEST(MeshDistanceField, PointBoundsAgainstBruteForce) {
     const double h = 0.5;
     const detail::MeshDistanceField field = field_of(c, tree, rays, h);
     ASSERT_FALSE(field.empty());
-    int tight = 0;
+    int tight = 0, estimated = 0;
     for (int k = 0; k < 400; ++k) {
       const Vec3 p(x(rng), y(rng), z(rng));
       const double unsigned_distance = brute_distance(c.mesh, p, p);
+      const double estimate = field.upper_estimate(p);
+      if (std::isfinite(estimate)) {
+        ++estimated;
+        ASSERT_LE(std::abs(estimate - unsigned_distance), h * std::sqrt(3.0) + 1e-5) << show(p) << " " << estimate;
+      } else {
+        ASSERT_GT(unsigned_distance, 4.0 - h * std::sqrt(3.0) - 1e-9) << show(p);  // only next to a capped node
+      }
       const double sd = c.closed && inside_box(p, c.lo, c.hi) ? -unsigned_distance : unsigned_distance;
       const double bound = field.lower_bound(p);
       const std::string what = std::string(c.closed ? "closed" : "open") + " mesh, point " + show(p) + ": bound " +
@@ -79,34 +89,7 @@ TEST(MeshDistanceField, PointBoundsAgainstBruteForce) {
       }
     }
     EXPECT_GT(tight, 30);
-  }
-}
-
-// The interpolated estimate (only used to skip exact searches that cannot settle a link) is within
-// h * sqrt(3) of the unsigned distance wherever it is finite (the node values are exact distances,
-// the distance is 1-Lipschitz), and finite over most of the grid's reach.
-TEST(MeshDistanceField, UpperEstimateAgainstBruteForce) {
-  std::mt19937_64 rng(4545);
-  std::uniform_real_distribution<double> x(-12, 12), y(-10, 10), z(-4, 11);
-  for (const FieldCase& c : field_cases()) {
-    const detail::TriangleDistanceTree tree(c.mesh.vertices, c.mesh.triangles);
-    const detail::TriangleRayTree rays(c.mesh.vertices, c.mesh.triangles);
-    const double h = 0.5;
-    const detail::MeshDistanceField field = field_of(c, tree, rays, h);
-    int finite = 0;
-    for (int k = 0; k < 400; ++k) {
-      const Vec3 p(x(rng), y(rng), z(rng));
-      const double d = brute_distance(c.mesh, p, p), estimate = field.upper_estimate(p);
-      const std::string what = std::string(c.closed ? "closed" : "open") + " mesh, point " + show(p) + ": estimate " +
-                               std::to_string(estimate) + " distance " + std::to_string(d);
-      if (!std::isfinite(estimate)) {
-        ASSERT_GT(d, 4.0 - h * std::sqrt(3.0) - 1e-9) << what;  // only next to a capped node
-        continue;
-      }
-      ++finite;
-      ASSERT_LE(std::abs(estimate - d), h * std::sqrt(3.0) + 1e-5) << what;
-    }
-    EXPECT_GT(finite, 100);
+    EXPECT_GT(estimated, 100);
   }
 }
 

@@ -166,12 +166,14 @@ class PathEvaluator {
   // pair was measured in this evaluation.
   struct SegmentBound {
     double value, cutoff;  // exact (level 2) when below the cutoff of its search
+    double estimate;       // level >= 1: the field's estimate of the exact value (+inf: none)
     unsigned char level;
   };
   std::vector<int> mesh_slot_;
   int num_meshes_ = 0;
   std::vector<SegmentBound> segment_bounds_;
   std::vector<unsigned char> measured_;
+  std::vector<double> link_bounds_;  // per slot, pose and link: its cheap bound in this pass's seed scan
   double arc_tolerance_ = 0.0;
 };
 

@@ -97,6 +97,20 @@ def joint_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> tuple[np
     return theta, roll, azimuth
 
 
+def bend_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """theta (P, n) in radians for joints (P, n + 1, 3) as ``joint_angles`` gives it, without
+    the roll frames: joint i bends link i + 1 away from link i's direction (the rail's for i =
+    0), and the angle between two unit vectors u, v is atan2(|u x v|, u . v)."""
+    joints = np.asarray(joints, dtype=float)
+    directions = np.diff(joints, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length link has no direction: NaN
+        directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    rail = np.asarray(rail_direction, dtype=float)
+    before = np.concatenate([np.broadcast_to(rail / np.linalg.norm(rail), (len(joints), 1, 3)), directions[:, :-1]], axis=1)
+    cross = np.cross(before, directions)
+    return np.arctan2(np.sqrt(np.einsum("pni,pni->pn", cross, cross)), np.einsum("pni,pni->pn", before, directions))
+
+
 def axis_rotation(axis: int, angle: np.ndarray) -> np.ndarray:
     """(..., 3, 3) rotations about the x (0), y (1) or z (2) axis."""
     c, s = np.cos(angle), np.sin(angle)

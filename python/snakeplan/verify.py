@@ -18,7 +18,7 @@ from typing import Any, Mapping, Sequence, Union
 
 import numpy as np
 
-from snakeplan import command_checks, mesh_distance, replay, shapes
+from snakeplan import command_checks, mesh_distance, replay, shapes, sphere_distance
 from snakeplan.obstacle import Obstacle, ObstacleLike, as_obstacle
 from snakeplan.plan_values import check_plan_values
 from snakeplan.plan_view import Plan, view_plan
@@ -88,8 +88,23 @@ def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = Non
                         f"largest distance of a joint from the guide polyline = {off_path[worst]:.3g} "
                         f"(step {worst // (n + 1)}, joint {worst % (n + 1)})"))
 
+    # The dense replay (below) holds every stop's pose: tip_arcs puts the stops at every
+    # substeps-th position, and replay places each pose on its own.
+    substeps = int(substeps) if substeps else max(10, int(plan.metrics.get("dense_substeps") or 10))
+    check_count("substeps", ((len(stops) - 1) * substeps + 1) * (n + 1), MAX_JOINT_POSITIONS,
+                "joint positions in the dense replay")
+    tips = replay.tip_arcs(arc, stops, substeps)
     try:
-        placed, bases = replay.replay(points, arc[stops], n, l)
+        dense, dense_bases = replay.replay(points, tips, n, l)
+        dense_problem = None
+    except ValueError as problem:
+        dense, dense_bases, dense_problem = None, None, problem
+    try:
+        if dense is not None:
+            every = substeps if len(stops) > 1 and substeps > 1 else 1
+            placed, bases = dense[::every], dense_bases[::every]
+        else:
+            placed, bases = replay.replay(points, arc[stops], n, l)
         placement_error = float(np.linalg.norm(placed - joints, axis=-1).max())
         checks.append(Check("follow-the-leader placement", placement_error <= tol,
                             f"largest distance from the independent placement = {placement_error:.3g}"))
@@ -112,17 +127,11 @@ def verify_plan(plan: Union[Plan, Mapping[str, Any]], substeps: int | None = Non
         checks.extend(Check(*check) for check in approach_checks(plan, joints, tol))
 
     # --- the dense replay ----------------------------------------------------------------
-    substeps = int(substeps) if substeps else max(10, int(plan.metrics.get("dense_substeps") or 10))
-    check_count("substeps", ((len(stops) - 1) * substeps + 1) * (n + 1), MAX_JOINT_POSITIONS,
-                "joint positions in the dense replay")
-    tips = replay.tip_arcs(arc, stops, substeps)
-    try:
-        dense, dense_bases = replay.replay(points, tips, n, l)
-    except ValueError as problem:
-        checks.append(Check("dense replay", False, str(problem)))
+    if dense is None:
+        checks.append(Check("dense replay", False, str(dense_problem)))
         return VerifyReport(tuple(checks), substeps, 0, float("nan"), float("nan"))
 
-    dense_theta = np.degrees(replay.joint_angles(dense, RAIL)[0])
+    dense_theta = np.degrees(replay.bend_angles(dense, RAIL))
     worst = np.unravel_index(int(np.argmax(dense_theta)), dense_theta.shape)
     max_theta = float(dense_theta[worst])
     checks.append(Check("theta <= theta_max", max_theta <= theta_max,
@@ -186,31 +195,42 @@ def link_clearances(joints: np.ndarray, obstacles: Sequence[ObstacleLike], envel
                     pruned: bool = False):
     """Per pose and link (P, n): the smallest (distance from the link axis to an obstacle) -
     envelope over the obstacles, and the id of that obstacle (-1 without obstacles). Far from
-    a non-spherical obstacle the distance is the (smaller) bounding-sphere one. With ``pruned``
-    only the links that may hold each obstacle's minimum are measured (the rest read +inf, or for
-    a mesh some value above its minimum: ``mesh_distance``), so the overall minimum and where it
-    is stay exact at a fraction of the cost."""
+    a non-spherical obstacle the distance is the (smaller) bounding-sphere one. The spheres are
+    measured all at once (``sphere_distance``). With ``pruned`` only the links that may hold the
+    spheres' overall minimum, or each other obstacle's minimum, are measured (the rest read +inf,
+    or for a mesh some value above its minimum: ``mesh_distance``), so the overall minimum and
+    where it is stay exact at a fraction of the cost."""
     a, b = joints[:, :-1], joints[:, 1:]
     best = np.full(a.shape[:2], np.inf)
     ids = np.full(a.shape[:2], -1)
-    links = _LinkIndex.of(a, b) if (pruned and len(obstacles)) else None
+    obstacles = [as_obstacle(obstacle) for obstacle in obstacles]
+    # (the midpoints' k-d tree, for the capsules; the spheres need none when they are few)
+    links = _LinkIndex.of(a, b) if pruned and any(obstacle.type == "capsule" for obstacle in obstacles) else None
 
     def measured(center, reach, inner, exact):
         return exact(a, b) if links is None else _pruned(a, b, links, center, reach, inner, exact)
 
-    for obstacle in map(as_obstacle, obstacles):
+    spheres = [obstacle for obstacle in obstacles if obstacle.type == "sphere"]
+    if spheres:
+        centers = np.array([obstacle.center for obstacle in spheres], dtype=float).reshape(-1, 3)
+        radii = np.array([obstacle.radius for obstacle in spheres], dtype=float)
+        if not pruned:
+            distance, which = sphere_distance.sphere_distances(a, b, centers, radii)
+        else:
+            distance, which = sphere_distance.nearest_sphere_pairs(a, b, centers, radii, links.tree if links else None)
+        sphere_ids = np.array([obstacle.id for obstacle in spheres])
+        best = distance - envelope
+        ids = np.where(which >= 0, sphere_ids[np.maximum(which, 0)], -1)
+    for obstacle in (obstacle for obstacle in obstacles if obstacle.type != "sphere"):
         kind = obstacle.type
         center = np.asarray(obstacle.center, dtype=float)
-        if kind == "sphere":
-            distance = measured(center, obstacle.radius, obstacle.radius,
-                                lambda pa, pb: shapes.point_segment_distance(center, pa, pb) - obstacle.radius)
-        elif kind == "capsule":
+        if kind == "capsule":
             rotation = shapes.rotation_of(obstacle)
             axis = rotation[:, 2] * 0.5 * obstacle.length
             distance = measured(center, obstacle.radius + 0.5 * obstacle.length, obstacle.radius,
                                 lambda pa, pb: shapes.segment_segment_distance(pa, pb, center - axis, center + axis)
                                 - obstacle.radius)
-        elif kind == "mesh" and links is not None:
+        elif kind == "mesh" and pruned:
             distance = mesh_distance.pruned_mesh_distance(a, b, obstacle)
         elif kind in ("box", "mesh"):
             distance = _near_only(a, b, obstacle, envelope, link_length,

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-_PAIRS = 1 << 18  # link-sphere pairs per chunk (each pair holds a few 3-vectors)
+_PAIRS = 1 << 14  # link-sphere pairs per chunk (each pair holds a few 3-vectors)
 
 
 def _pair_distance(a: np.ndarray, b: np.ndarray, centers: np.ndarray, radii: np.ndarray) -> np.ndarray:
@@ -66,7 +66,10 @@ def nearest_sphere_pairs(a: np.ndarray, b: np.ndarray, centers: np.ndarray, radi
         apart = cdist(0.5 * (a + b), centers)
         nearest = apart.min(axis=0)
         bound = float((nearest - radii).min())  # some link's midpoint is this close: an upper bound
-        links, spheres = np.nonzero(apart <= (bound + radii + longest_half)[None, :] * (1 + 1e-12) + 1e-12)
+        reach = (bound + radii + longest_half) * (1 + 1e-12) + 1e-12
+        near = np.flatnonzero(nearest <= reach)  # the spheres with a link near enough
+        links, column = np.nonzero(apart[:, near] <= reach[near][None, :])
+        spheres = near[column]
     else:
         tree = tree if tree is not None else cKDTree(0.5 * (a + b))
         nearest, _ = tree.query(centers)

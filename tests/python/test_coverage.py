@@ -360,3 +360,14 @@ def test_the_map_draws_certified_cells_apart_from_not_found_and_reached():
     legend = [text.get_text() for text in axes.get_legend().get_texts()]
     assert {"certified unreachable", "not found within the budget"} <= set(legend)
     assert any(label.startswith("reached") for label in legend)
+
+
+@pytest.mark.parametrize("count,slots", [(0, 2), (1, 1), (7, 2), (100, 2), (1000, 2), (5000, 3)])
+def test_batches_keep_task_order_and_shrink_to_single_tasks_at_the_end(count, slots):
+    from snakeplan.reach.runner import MAX_BATCH, _batches
+
+    batches = list(_batches(list(range(count)), slots))
+    assert [task for batch in batches for task in batch] == list(range(count))
+    sizes = [len(batch) for batch in batches]
+    assert all(1 <= size <= MAX_BATCH for size in sizes) and sizes == sorted(sizes, reverse=True)
+    assert not sizes or sizes[-1] == 1

@@ -85,9 +85,15 @@ def batch_size(pending: int, slots: int) -> int:
     return max(1, min(MAX_BATCH, pending // max(16 * slots, 1)))
 
 
-def _batches(tasks: Sequence[PlanTask], size: int) -> Iterator[list[PlanTask]]:
-    for start in range(0, len(tasks), size):
+def _batches(tasks: Sequence[PlanTask], slots: int) -> Iterator[list[PlanTask]]:
+    """Batches in task order, each sized by batch_size of the tasks still to come (guided
+    self-scheduling): they shrink to single tasks near the end, so no worker slot sits idle
+    while another finishes a long last batch of the wave."""
+    start = 0
+    while start < len(tasks):
+        size = batch_size(len(tasks) - start, slots)
         yield list(tasks[start:start + size])
+        start += size
 
 
 def _leave_interrupts_to_the_parent() -> None:
@@ -118,7 +124,7 @@ def _run_local(tasks: Sequence[PlanTask], workers: int, function: TaskFunction,
     pool = shared if shared is not None else process_pool(workers)
     running: set = set()
     try:
-        queue = _batches(tasks, batch_size(len(tasks), workers))
+        queue = _batches(tasks, workers)
         running = {pool.submit(run_batch, batch, function) for batch in itertools.islice(queue, workers * IN_FLIGHT_PER_SLOT)}
         while running:
             finished, running = cf.wait(running, return_when=cf.FIRST_COMPLETED)
@@ -153,7 +159,7 @@ def _run_dask(tasks: Sequence[PlanTask], address: str, function: TaskFunction) -
         raise ValueError(f"scheduler: cannot connect to the Dask scheduler at {address!r}: {error}") from None
     with client:
         slots = max(sum(client.nthreads().values()), 1)
-        queue = _batches(tasks, batch_size(len(tasks), slots))
+        queue = _batches(tasks, slots)
         keys = itertools.count()
         prefix = f"snakeplan-batch-{uuid.uuid4().hex[:12]}"
 

@@ -149,6 +149,8 @@ def replay(points: np.ndarray, tips: np.ndarray, num_links: int, link_length: fl
     bases = np.zeros(poses)
     square = float(link_length) ** 2
     current_arc = tips.copy()
+    pieces = points[1:] - points[:-1]  # piece k runs from points[k] along pieces[k]
+    piece_squares = np.einsum("ki,ki->k", pieces, pieces)
     for i in range(num_links - 1, -1, -1):
         # The joint is at chord distance l behind `current`, so at arc distance >= l: pieces
         # wholly within arc l of it hold no root and are skipped (one piece of slack for rounding).
@@ -160,9 +162,8 @@ def replay(points: np.ndarray, tips: np.ndarray, num_links: int, link_length: fl
             if (j[open_] < 0).any():
                 raise ValueError("the polyline behind the tip is shorter than the arm")
             js = j[open_]
-            a, w = points[js], points[js + 1] - points[js]
+            a, w, ww = points[js], pieces[js], piece_squares[js]
             d = a - current[open_]
-            ww = np.einsum("pi,pi->p", w, w)
             half_b = np.einsum("pi,pi->p", w, d)
             disc = half_b * half_b - ww * (np.einsum("pi,pi->p", d, d) - square)
             usable = (ww > 0) & (disc >= 0)

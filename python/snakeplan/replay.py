@@ -97,6 +97,20 @@ def joint_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> tuple[np
     return theta, roll, azimuth
 
 
+def bend_angles(joints: np.ndarray, rail_direction=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """theta (P, n) in radians for joints (P, n + 1, 3) as ``joint_angles`` gives it, without
+    the roll frames: joint i bends link i + 1 away from link i's direction (the rail's for i =
+    0), and the angle between two unit vectors u, v is atan2(|u x v|, u . v)."""
+    joints = np.asarray(joints, dtype=float)
+    directions = np.diff(joints, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length link has no direction: NaN
+        directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    rail = np.asarray(rail_direction, dtype=float)
+    before = np.concatenate([np.broadcast_to(rail / np.linalg.norm(rail), (len(joints), 1, 3)), directions[:, :-1]], axis=1)
+    cross = np.cross(before, directions)
+    return np.arctan2(np.sqrt(np.einsum("pni,pni->pn", cross, cross)), np.einsum("pni,pni->pn", before, directions))
+
+
 def axis_rotation(axis: int, angle: np.ndarray) -> np.ndarray:
     """(..., 3, 3) rotations about the x (0), y (1) or z (2) axis."""
     c, s = np.cos(angle), np.sin(angle)
@@ -135,6 +149,8 @@ def replay(points: np.ndarray, tips: np.ndarray, num_links: int, link_length: fl
     bases = np.zeros(poses)
     square = float(link_length) ** 2
     current_arc = tips.copy()
+    pieces = points[1:] - points[:-1]  # piece k runs from points[k] along pieces[k]
+    piece_squares = np.einsum("ki,ki->k", pieces, pieces)
     for i in range(num_links - 1, -1, -1):
         # The joint is at chord distance l behind `current`, so at arc distance >= l: pieces
         # wholly within arc l of it hold no root and are skipped (one piece of slack for rounding).
@@ -146,9 +162,8 @@ def replay(points: np.ndarray, tips: np.ndarray, num_links: int, link_length: fl
             if (j[open_] < 0).any():
                 raise ValueError("the polyline behind the tip is shorter than the arm")
             js = j[open_]
-            a, w = points[js], points[js + 1] - points[js]
+            a, w, ww = points[js], pieces[js], piece_squares[js]
             d = a - current[open_]
-            ww = np.einsum("pi,pi->p", w, w)
             half_b = np.einsum("pi,pi->p", w, d)
             disc = half_b * half_b - ww * (np.einsum("pi,pi->p", d, d) - square)
             usable = (ww > 0) & (disc >= 0)

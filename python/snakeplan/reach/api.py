@@ -90,7 +90,7 @@ def coverage(scenario: Scenario | str | Path, *, spacing: float = 5.0, surface: 
 
     Each plan uses one thread and a seed derived from ``seed`` (default: the scenario's) and the
     target's coordinates. With ``verify`` (the default), a feasible plan counts as reached only if
-    ``snakeplan.verify`` also passes its path (about 0.03 s more per reached target). ``workers`` local processes (default: all cores), or the Dask cluster at
+    ``snakeplan.verify`` also passes its path (about 0.012 s more per reached target). ``workers`` local processes (default: all cores), or the Dask cluster at
     ``scheduler``. ``approach="normal"``: each target is approached along its surface normal
     (the tip travels into the surface, within 5 deg). With ``out``, results are checkpointed there as they complete (a rerun resumes)
     and coverage.json, coverage.csv and coverage_map.png are written.

@@ -253,7 +253,10 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
     return Outcome::success();
   };
   Outcome searched = run_attempts();
-  if (last_rung_changes_seeds()) start_over = true;  // a search that ended before the last rung did
+  // A search that ended before the last rung did starts over, unless the caller stopped it or
+  // time ran out: then the best path so far is the answer, as with one thread.
+  const bool cut_short = time_limited || (found.stop_reason == PsoStopReason::Requested && !start_over);
+  if (last_rung_changes_seeds() && !cut_short) start_over = true;
   if (start_over) searched = run_attempts();
   if (!searched.ok()) return searched;
   found.history = std::move(history);

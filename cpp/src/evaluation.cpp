@@ -5,6 +5,7 @@
 
 #include "snakeplan/joint_commands.hpp"
 #include "evaluation_scan.hpp"
+#include "placement_motion_kernels.hpp"
 #include "snakeplan/placement.hpp"
 #include "validation.hpp"
 
@@ -21,6 +22,16 @@ Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const E
     return Outcome::error(Status::ErrorInvalidParameter, "the world's link_radius " + str(world.link_radius()) +
                                                              " is not half the manipulator diameter " + str(arm.diameter));
   return Outcome::success();
+}
+
+// Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
+// near the rail axis): a link with both ends inside, or both on the rail, is contained
+// (convexity). The others are measured after the bends.
+detail::JointPlaceTest joint_place_test(const CollisionWorld& world, const Vec3& rail) {
+  const Tank& tank = world.tank();
+  const AxisBox interior = tank.interior();
+  const double allowed = tank.entrance_radius() - world.link_radius();
+  return {interior.min_corner, interior.max_corner, tank.min_corner.z(), tank.entrance, rail, allowed * allowed};
 }
 
 PathEvaluation failed(const Outcome& why) {
@@ -107,8 +118,9 @@ int PathEvaluator::total_poses(const GuidePath& path) const { return (path.num_s
 
 PathEvaluation PathEvaluator::run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force) {
   PathEvaluation out;
-  if (!place_poses(path, first_pose, end_pose, &out)) return out;
-  measure_angles_and_containment(path, &out);
+  detail::BendScan scan;
+  if (!place_poses(path, first_pose, end_pose, &scan, &out)) return out;
+  measure_angles_and_containment(path, scan, &out);
   if (brute_force)
     measure_clearance_brute_force(&out);
   else
@@ -136,7 +148,8 @@ PathEvaluation PathEvaluator::evaluate_poses(const GuidePath& path, int first_po
   return run_range(path, first_pose, end_pose, false);
 }
 
-bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out) {
+bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan,
+                                PathEvaluation* out) {
   const int n = arm_.num_links, sub = options_.substeps;
   const int poses = end_pose - first_pose;
   const size_t stride = static_cast<size_t>(n) + 1;
@@ -156,8 +169,10 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
     }
   }
   int failed_pose = -1;
-  const Status placed = place_motion(path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
-                                     segments_.data(), &failed_pose);
+  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
+  const Status placed = detail::place_and_scan_motion(
+      detail::PlacementKernel::Automatic, path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
+      segments_.data(), joint_place_test(*world_, path.rail_direction), places_.data(), scan, &failed_pose);
   if (placed != Status::Ok) {
     *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;
@@ -165,27 +180,14 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   return true;
 }
 
-void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEvaluation* out) {
+void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan,
+                                                   PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
-  const double l = arm_.link_length;
   const Vec3 rail = path.rail_direction;
-  // |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and free of cancellation
-  // near 0; the exact angle is taken once, for the worst joint.
+  // The bends were scanned as |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and
+  // free of cancellation near 0; the exact angle is taken once, for the worst joint.
   const Tank& tank = world_->tank();
-  const AxisBox interior = tank.interior();
-  const Vec3& lo = interior.min_corner;
-  const Vec3& hi = interior.max_corner;
-  const double floor = tank.min_corner.z();
-  const double allowed = tank.entrance_radius() - world_->link_radius();
-  const double allowed2 = allowed * allowed;
-  // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
-  // near the rail axis): a link with both ends inside, or both on the rail, is contained
-  // (convexity). The others are measured after the bends.
-  const detail::JointPlaceTest test{lo, hi, floor, tank.entrance, rail, allowed2};
-  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
-  const detail::BendScan scan = detail::scan_joints(detail::ScanKernel::Automatic, joints_.data(), arcs_.data(), poses,
-                                                    n, l, rail, test, places_.data());
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
   out->max_theta_step = scan.pose;
   out->max_theta_joint = scan.joint;

@@ -6,12 +6,9 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define SNAKEPLAN_AVX2_SCAN 1
-#include <immintrin.h>
-#else
-#define SNAKEPLAN_AVX2_SCAN 0
-#endif
+#include "joint_scan_avx2.hpp"
+
+#define SNAKEPLAN_AVX2_SCAN SNAKEPLAN_HAS_AVX2_PIECES
 
 namespace snakeplan::detail {
 namespace {
@@ -51,7 +48,8 @@ void scan_scalar(const Vec3* joints, const double* arcs, int first, int poses, i
 
 #if SNAKEPLAN_AVX2_SCAN
 
-#define SNAKEPLAN_AVX2 __attribute__((target("avx2")))
+using avx2::dot3;
+using avx2::PlaceTest4;
 
 // Joint i of poses p..p+3 as x, y, z registers.
 struct Joint4 {
@@ -67,38 +65,9 @@ SNAKEPLAN_AVX2 inline Joint4 load_joint(const Vec3* joints, size_t stride, int p
           _mm256_set_pd(d[2], c[2], b[2], a[2])};
 }
 
-// (x x' + y y') + z z': Eigen's order for Vector3d::dot and squaredNorm.
-SNAKEPLAN_AVX2 inline __m256d dot3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, __m256d bz) {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)), _mm256_mul_pd(az, bz));
-}
-
-static_assert(kInside == 0 && kOnRail == 1 && kElsewhere == 2, "place4 computes the places as 2 - 1 - 2");
-
-// kLaneBytes[m]: byte k is 1 where bit k of the 4-bit mask m is set.
-constexpr uint32_t kLaneBytes[16] = {0x00000000, 0x00000001, 0x00000100, 0x00000101, 0x00010000, 0x00010001,
-                                     0x00010100, 0x00010101, 0x01000000, 0x01000001, 0x01000100, 0x01000101,
-                                     0x01010000, 0x01010001, 0x01010100, 0x01010101};
-
-struct PlaceTest4 {
-  __m256d lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, floor, origin_x, origin_y, origin_z, axis_x, axis_y, axis_z, radius2;
-};
-
 // place_of for four joints, written to places[at[k]].
 SNAKEPLAN_AVX2 inline void place4(const Joint4& q, const PlaceTest4& t, unsigned char* places, const size_t* at) {
-  const __m256d inside = _mm256_and_pd(
-      _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(q.x, t.lo_x, _CMP_GE_OQ), _mm256_cmp_pd(q.y, t.lo_y, _CMP_GE_OQ)),
-                    _mm256_and_pd(_mm256_cmp_pd(q.z, t.lo_z, _CMP_GE_OQ), _mm256_cmp_pd(q.x, t.hi_x, _CMP_LE_OQ))),
-      _mm256_and_pd(_mm256_cmp_pd(q.y, t.hi_y, _CMP_LE_OQ), _mm256_cmp_pd(q.z, t.hi_z, _CMP_LE_OQ)));
-  const __m256d vx = _mm256_sub_pd(q.x, t.origin_x), vy = _mm256_sub_pd(q.y, t.origin_y),
-                vz = _mm256_sub_pd(q.z, t.origin_z);
-  const __m256d along = dot3(vx, vy, vz, t.axis_x, t.axis_y, t.axis_z);
-  const __m256d near = _mm256_cmp_pd(_mm256_sub_pd(dot3(vx, vy, vz, vx, vy, vz), _mm256_mul_pd(along, along)),
-                                     t.radius2, _CMP_LE_OQ);
-  const int in = _mm256_movemask_pd(inside);
-  const int rail = _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(q.z, t.floor, _CMP_LT_OQ), near));
-  // The four places as the bytes of one word, without branches: kElsewhere (2) in every byte,
-  // minus 1 where on the rail and not inside, minus 2 where inside (inside wins, as in place_of).
-  const uint32_t word = 0x02020202u - kLaneBytes[rail & ~in] - 2u * kLaneBytes[in];
+  const uint32_t word = avx2::place_word(q.x, q.y, q.z, t);
   for (int k = 0; k < 4; ++k) places[at[k]] = static_cast<unsigned char>(word >> (8 * k));
 }
 
@@ -108,11 +77,7 @@ SNAKEPLAN_AVX2 int scan_avx2(const Vec3* joints, const double* arcs, int poses, 
   const size_t stride = static_cast<size_t>(n) + 1;
   const double inv_l = 1.0 / link_length, l2 = link_length * link_length;
   const __m256d vinv_l = _mm256_set1_pd(inv_l), vl2 = _mm256_set1_pd(l2);
-  const PlaceTest4 t{_mm256_set1_pd(test.lo.x()),     _mm256_set1_pd(test.lo.y()),     _mm256_set1_pd(test.lo.z()),
-                     _mm256_set1_pd(test.hi.x()),     _mm256_set1_pd(test.hi.y()),     _mm256_set1_pd(test.hi.z()),
-                     _mm256_set1_pd(test.floor),      _mm256_set1_pd(test.origin.x()), _mm256_set1_pd(test.origin.y()),
-                     _mm256_set1_pd(test.origin.z()), _mm256_set1_pd(test.axis.x()),   _mm256_set1_pd(test.axis.y()),
-                     _mm256_set1_pd(test.axis.z()),   _mm256_set1_pd(test.radius2)};
+  const PlaceTest4 t = avx2::broadcast(test);
   __m256d deviation = _mm256_set1_pd(out->deviation);
   const int groups = poses / 4;
   for (int g = 0; g < groups; ++g) {

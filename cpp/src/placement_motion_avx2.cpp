@@ -13,14 +13,10 @@
 
 #include <algorithm>
 
+#include "joint_scan_avx2.hpp"
 #include "placement_step.hpp"
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define SNAKEPLAN_AVX2_KERNEL 1
-#include <immintrin.h>
-#else
-#define SNAKEPLAN_AVX2_KERNEL 0
-#endif
+#define SNAKEPLAN_AVX2_KERNEL SNAKEPLAN_HAS_AVX2_PIECES
 
 namespace snakeplan::detail {
 
@@ -31,17 +27,13 @@ bool avx2_placement_available() noexcept {
   return available;
 }
 
-#define SNAKEPLAN_AVX2 __attribute__((target("avx2")))
-
 namespace {
+
+using avx2::dot3;
+using avx2::PlaceTest4;
 
 SNAKEPLAN_AVX2 inline __m256d select(__m256d if_false, __m256d if_true, __m256d mask) {
   return _mm256_blendv_pd(if_false, if_true, mask);
-}
-
-// (x x' + y y') + z z': Eigen's order for Vector3d::dot and squaredNorm.
-SNAKEPLAN_AVX2 inline __m256d dot3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, __m256d bz) {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)), _mm256_mul_pd(az, bz));
 }
 
 // Poses placed together (16 groups of four); the state lives on the stack.
@@ -53,12 +45,123 @@ struct alignas(32) ChunkState {
   double x[kChunk], y[kChunk], z[kChunk], arc[kChunk], limit[kChunk];
 };
 
+// The joint scan (evaluation_scan.hpp) done as the joints are placed, on the values stored: the
+// bend at joint i + 1 is |u_i - u_{i+1}|^2 with u_i = (joint i+1 - joint i) / l, the expressions of
+// scan_joints in its order; the joints come tip first, so each lane keeps the first joint of
+// its largest bend by taking equal bends too (>=), which scan_joints' strict > base-first gives.
+struct MotionScan {
+  PlaceTest4 test;
+  __m256d inv_l, l2, rail_x, rail_y, rail_z;
+  __m256d deviation;  // per lane: the largest span^2 - l^2 so far
+  unsigned char* places;
+  BendScan* out;
+  // The motion's arrays, for the stores of whole groups of four.
+  Vec3* joints;
+  double* joint_arcs;
+  int* joint_segments;
+};
+
+// Per pose of a chunk: the link in front's unit direction, the largest bend and its joint.
+struct alignas(32) ChunkScan {
+  double ux[kChunk], uy[kChunk], uz[kChunk], best[kChunk], best_joint[kChunk];
+};
+
+// Bytes of `word` to places[(p0 + k) * stride + i] for the chunk's lanes k < count - k0.
+inline void store_places(uint32_t word, unsigned char* places, size_t at, size_t stride, int lanes) {
+  if (lanes == 4) {
+    places[at] = static_cast<unsigned char>(word);
+    places[at + stride] = static_cast<unsigned char>(word >> 8);
+    places[at + 2 * stride] = static_cast<unsigned char>(word >> 16);
+    places[at + 3 * stride] = static_cast<unsigned char>(word >> 24);
+    return;
+  }
+  for (int k = 0; k < lanes; ++k, at += stride) places[at] = static_cast<unsigned char>(word >> (8 * k));
+}
+
+// The places of the tip joints of lanes [k, k + 4), before any link.
+SNAKEPLAN_AVX2 inline void scan_tips(MotionScan* scan, ChunkScan* chunk, const ChunkState* tips, int k, size_t at,
+                                     size_t stride, int lanes) {
+  store_places(avx2::place_word(_mm256_load_pd(tips->x + k), _mm256_load_pd(tips->y + k), _mm256_load_pd(tips->z + k),
+                                scan->test),
+               scan->places, at, stride, lanes);
+  _mm256_store_pd(chunk->best + k, _mm256_set1_pd(-1.0));
+  _mm256_store_pd(chunk->best_joint + k, _mm256_setzero_pd());
+}
+
+// Best bend of lanes [k, k + 4) given the bend at `joint`.
+SNAKEPLAN_AVX2 inline void take_bend(ChunkScan* chunk, int k, __m256d dx, __m256d dy, __m256d dz, int joint) {
+  const __m256d bend = dot3(dx, dy, dz, dx, dy, dz);
+  const __m256d best = _mm256_load_pd(chunk->best + k);
+  const __m256d better = _mm256_cmp_pd(bend, best, _CMP_GE_OQ);
+  _mm256_store_pd(chunk->best + k, _mm256_blendv_pd(best, bend, better));
+  _mm256_store_pd(chunk->best_joint + k,
+                  _mm256_blendv_pd(_mm256_load_pd(chunk->best_joint + k), _mm256_set1_pd(joint), better));
+}
+
+// Joint i of lanes [k, k + 4) to the motion's arrays (pose p0 + k at `at`): what the store loop of
+// place_chunk writes, from the registers the scan already holds.
+SNAKEPLAN_AVX2 inline void store_joints4(__m256d x, __m256d y, __m256d z, __m256d arc, const int* segment, Vec3* joints,
+                                         double* joint_arcs, int* joint_segments, size_t at, size_t stride) {
+  const __m256d xy02 = _mm256_unpacklo_pd(x, y), xy13 = _mm256_unpackhi_pd(x, y);
+  const __m128d z01 = _mm256_castpd256_pd128(z), z23 = _mm256_extractf128_pd(z, 1);
+  const __m128d a01 = _mm256_castpd256_pd128(arc), a23 = _mm256_extractf128_pd(arc, 1);
+  double* d = joints[at].data();
+  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy02)), _mm_storel_pd(d + 2, z01);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy13)), _mm_storeh_pd(d + 2, z01);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_extractf128_pd(xy02, 1)), _mm_storel_pd(d + 2, z23);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_extractf128_pd(xy13, 1)), _mm_storeh_pd(d + 2, z23);
+  _mm_storel_pd(joint_arcs + at, a01), _mm_storeh_pd(joint_arcs + at + stride, a01);
+  _mm_storel_pd(joint_arcs + at + 2 * stride, a23), _mm_storeh_pd(joint_arcs + at + 3 * stride, a23);
+  for (int k = 0; k < 4; ++k) joint_segments[at + k * stride] = segment[k];
+}
+
+// Link i of lanes [k, k + 4): front = joint i + 1, back = joint i (just placed).
+SNAKEPLAN_AVX2 inline void scan_link(MotionScan* scan, ChunkScan* chunk, const ChunkState* front,
+                                     const ChunkState* back, const int* segment, int k, int i, int n, size_t at,
+                                     size_t stride, int lanes) {
+  const __m256d bx = _mm256_load_pd(back->x + k), by = _mm256_load_pd(back->y + k), bz = _mm256_load_pd(back->z + k);
+  if (lanes == 4)
+    store_joints4(bx, by, bz, _mm256_load_pd(back->arc + k), segment + k, scan->joints, scan->joint_arcs,
+                  scan->joint_segments, at, stride);
+  const __m256d ux = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(front->x + k), bx), scan->inv_l),
+                uy = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(front->y + k), by), scan->inv_l),
+                uz = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(front->z + k), bz), scan->inv_l);
+  if (i + 1 < n)
+    take_bend(chunk, k, _mm256_sub_pd(ux, _mm256_load_pd(chunk->ux + k)), _mm256_sub_pd(uy, _mm256_load_pd(chunk->uy + k)),
+              _mm256_sub_pd(uz, _mm256_load_pd(chunk->uz + k)), i + 1);
+  _mm256_store_pd(chunk->ux + k, ux);
+  _mm256_store_pd(chunk->uy + k, uy);
+  _mm256_store_pd(chunk->uz + k, uz);
+  const __m256d span = _mm256_sub_pd(_mm256_load_pd(front->arc + k), _mm256_load_pd(back->arc + k));
+  const __m256d excess = _mm256_sub_pd(_mm256_mul_pd(span, span), scan->l2);
+  // std::max(deviation, excess): excess where deviation < excess.
+  scan->deviation = _mm256_blendv_pd(scan->deviation, excess, _mm256_cmp_pd(scan->deviation, excess, _CMP_LT_OQ));
+  store_places(avx2::place_word(bx, by, bz, scan->test), scan->places, at, stride, lanes);
+}
+
+// The bend at joint 0 (rail to the first link), then the chunk's poses in order into out.
+SNAKEPLAN_AVX2 inline void scan_end(MotionScan* scan, ChunkScan* chunk, int p0, int count, int lanes) {
+  for (int k = 0; k < lanes; k += 4)
+    take_bend(chunk, k, _mm256_sub_pd(scan->rail_x, _mm256_load_pd(chunk->ux + k)),
+              _mm256_sub_pd(scan->rail_y, _mm256_load_pd(chunk->uy + k)),
+              _mm256_sub_pd(scan->rail_z, _mm256_load_pd(chunk->uz + k)), 0);
+  BendScan* out = scan->out;
+  for (int k = 0; k < count; ++k)
+    if (chunk->best[k] > out->worst_bend) *out = {chunk->best[k], p0 + k, static_cast<int>(chunk->best_joint[k]), out->deviation};
+}
+
 // Poses [p0, p0 + count), count <= kChunk, joint by joint from the tip back. Each joint in three
 // sweeps over the chunk: the window search (scalar), the quadratic of four poses at a time (short
 // independent iterations, so the core overlaps the divisions and square roots of several), then
 // the few poses whose root lies on an earlier segment, and the stores.
+// With a scan (kScan), each joint is scanned once placed.
+template <bool kScan>
 SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips, int p0, int count, int n,
-                                double link_length, Vec3* joints, double* joint_arcs, int* joint_segments) {
+                                double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
+                                MotionScan* scan) {
   constexpr int K = 4;
   const int lanes = (count + K - 1) / K * K;
   const size_t stride = static_cast<size_t>(n) + 1;
@@ -85,6 +188,10 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
       joint_segments[at] = tip.segment;
     }
   }
+  [[maybe_unused]] ChunkScan chunk;
+  if constexpr (kScan)
+    for (int k = 0; k < lanes; k += K)
+      scan_tips(scan, &chunk, now, k, (p0 + k) * stride + n, stride, std::min(K, count - k));
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
   const __m256d vl2 = _mm256_set1_pd(l2), tolerance = _mm256_set1_pd(kNodeTolerance),
                 minus_tolerance = _mm256_set1_pd(-kNodeTolerance);
@@ -97,11 +204,16 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
       const int s = segment[k];
       const double window = now->arc[k] - reach;
       if (s > 0 && arc[s] > window) {
-        int h = previous >= 0 ? std::clamp(previous, 0, s - 1) : s - 1;
-        if (arc[h] <= window) {
-          while (h + 1 < s && arc[h + 1] <= window) ++h;
-        } else {
-          while (h > 0 && arc[h] > window) --h;
+        // The answer is where the previous pose's joint i was, or (most often: the tip moved one
+        // point) the segment after it; that guess is checked first, in one predictable branch.
+        int h = previous >= 0 ? std::clamp(previous + 1, 0, s - 1) : s - 1;
+        if (!(arc[h] <= window && (h + 1 >= s || !(arc[h + 1] <= window)))) {
+          h = previous >= 0 ? std::clamp(previous, 0, s - 1) : s - 1;
+          if (arc[h] <= window) {
+            while (h + 1 < s && arc[h + 1] <= window) ++h;
+          } else {
+            while (h > 0 && arc[h] > window) --h;
+          }
         }
         segment[k] = h;
         now->limit[k] = 1.0;
@@ -171,14 +283,19 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
         next->arc[k] = c.next_arc, next->limit[k] = c.limit;
       }
     }
+    if constexpr (kScan)
+      for (int k = 0; k < lanes; k += K)
+        scan_link(scan, &chunk, now, next, segment, k, i, n, (p0 + k) * stride + i, stride, std::min(K, count - k));
     std::swap(now, next);
-    for (int k = 0; k < count; ++k) {
+    // (With a scan, whole groups of four were stored by it.)
+    for (int k = kScan ? count / K * K : 0; k < count; ++k) {
       const size_t at = (p0 + k) * stride + i;
       joints[at] = Vec3(now->x[k], now->y[k], now->z[k]);
       joint_arcs[at] = now->arc[k];
       joint_segments[at] = segment[k];
     }
   }
+  if constexpr (kScan) scan_end(scan, &chunk, p0, count, lanes);
   return true;
 }
 
@@ -187,9 +304,36 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
 bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links, double link_length,
                        Vec3* joints, double* joint_arcs, int* joint_segments) noexcept {
   for (int p0 = 0; p0 < poses; p0 += kChunk)
-    if (!place_chunk(path, tips, p0, std::min(kChunk, poses - p0), num_links, link_length, joints, joint_arcs,
-                     joint_segments))
+    if (!place_chunk<false>(path, tips, p0, std::min(kChunk, poses - p0), num_links, link_length, joints, joint_arcs,
+                            joint_segments, nullptr))
       return false;
+  return true;
+}
+
+SNAKEPLAN_AVX2 bool place_and_scan_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links,
+                                               double link_length, Vec3* joints, double* joint_arcs,
+                                               int* joint_segments, const JointPlaceTest& test,
+                                               unsigned char* places, BendScan* out) noexcept {
+  const Vec3& rail = path.rail_direction;
+  MotionScan scan{avx2::broadcast(test),
+                  _mm256_set1_pd(1.0 / link_length),
+                  _mm256_set1_pd(link_length * link_length),
+                  _mm256_set1_pd(rail.x()),
+                  _mm256_set1_pd(rail.y()),
+                  _mm256_set1_pd(rail.z()),
+                  _mm256_set1_pd(out->deviation),
+                  places,
+                  out,
+                  joints,
+                  joint_arcs,
+                  joint_segments};
+  for (int p0 = 0; p0 < poses; p0 += kChunk)
+    if (!place_chunk<true>(path, tips, p0, std::min(kChunk, poses - p0), num_links, link_length, joints, joint_arcs,
+                           joint_segments, &scan))
+      return false;
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, scan.deviation);
+  for (const double d : lanes) out->deviation = std::max(out->deviation, d);
   return true;
 }
 
@@ -198,6 +342,11 @@ bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int pose
 bool avx2_placement_available() noexcept { return false; }
 
 bool place_motion_avx2(const GuidePath&, const PathLocation*, int, int, double, Vec3*, double*, int*) noexcept {
+  return false;
+}
+
+bool place_and_scan_motion_avx2(const GuidePath&, const PathLocation*, int, int, double, Vec3*, double*, int*,
+                                const JointPlaceTest&, unsigned char*, BendScan*) noexcept {
   return false;
 }
 

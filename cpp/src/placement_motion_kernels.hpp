@@ -4,6 +4,7 @@
 // at run time when the CPU has it). Both compute place_arm's expressions operation for operation
 // (no FMA contraction), so every kernel gives the same bits; test_placement pins each against
 // place_arm.
+#include "evaluation_scan.hpp"
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/placement.hpp"
 
@@ -22,11 +23,26 @@ Status place_motion_with(PlacementKernel kernel, const GuidePath& path, const Pa
                          double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
                          int* failed_pose) noexcept;
 
+/// place_motion_with, then scan_joints of what it placed (the evaluator's first two passes), the
+/// same results in one pass where the AVX2 kernel runs (Automatic or Avx2 when available): it
+/// scans each joint as it places it. Writes *out (the scan; undefined on failure) and places as
+/// scan_joints does.
+Status place_and_scan_motion(PlacementKernel kernel, const GuidePath& path, const PathLocation* tips, int poses,
+                             int num_links, double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
+                             const JointPlaceTest& test, unsigned char* places, BendScan* out,
+                             int* failed_pose) noexcept;
+
 /// The whole motion with the AVX2 kernel: writes every pose's joints, arcs and segments and
 /// returns true, or returns false (outputs partly written) if some pose ran out of polyline, for
 /// the scalar kernel to redo the motion and name the pose. Only call when
 /// avx2_placement_available().
 bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links, double link_length,
                        Vec3* joints, double* joint_arcs, int* joint_segments) noexcept;
+
+/// place_motion_avx2 that also scans each joint once placed (place_and_scan_motion's kernel); on
+/// false `out` and the places are partly written.
+bool place_and_scan_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links,
+                                double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
+                                const JointPlaceTest& test, unsigned char* places, BendScan* out) noexcept;
 
 }  // namespace snakeplan::detail

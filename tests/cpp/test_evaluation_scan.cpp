@@ -6,6 +6,7 @@
 #include <random>
 
 #include "../../cpp/src/evaluation_scan.hpp"
+#include "../../cpp/src/placement_motion_kernels.hpp"
 #include "random_paths.hpp"
 #include "snakeplan/guide_path.hpp"
 #include "snakeplan/manipulator.hpp"
@@ -144,5 +145,92 @@ TEST(LinksToMeasure, FlagsExactlyTheLinksThePlainTestMeasures) {
     for (int i = 0; i < n; ++i)
       if (!(places[i] == places[i + 1] && places[i] != detail::kElsewhere)) want |= uint64_t{1} << i;
     ASSERT_EQ(detail::links_to_measure(places.data(), n), want) << "trial " << trial << " n " << n;
+  }
+}
+
+TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) {
+  // The evaluator's fused pass (the AVX2 placement kernel scans each joint as it places it) and
+  // its scalar fallback, against place_motion then the plain loop: joints, arcs, segments,
+  // places and the scan bit for bit, on pose counts across the 64-pose chunks and 4-pose lanes.
+  std::mt19937_64 rng(31415);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int fused_runs = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    Manipulator arm;
+    arm.num_links = std::uniform_int_distribution<int>(1, 20)(rng);
+    arm.link_length = 0.5 + 11.0 * unit(rng);
+    const BezierCurve curve = test_support::random_tank_curve(rng);
+    GuideOptions guide;
+    guide.portions_per_segment = std::uniform_int_distribution<int>(5, 200)(rng);
+    GuidePath path;
+    ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, arm, guide, &path).ok());
+    const int n = arm.num_links;
+    const size_t stride = static_cast<size_t>(n) + 1;
+    std::vector<PathLocation> tips;
+    for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
+    const int poses = std::uniform_int_distribution<int>(1, static_cast<int>(tips.size()))(rng);
+    Points joints(poses * stride);
+    std::vector<double> arcs(joints.size());
+    std::vector<int> segments(joints.size());
+    ASSERT_EQ(place_motion(path, tips.data(), poses, n, arm.link_length, joints.data(), arcs.data(), segments.data()),
+              Status::Ok);
+    JointPlaceTest test{Vec3(-60 + 50 * unit(rng), -40 + 30 * unit(rng), 0.0), Vec3(10 + 50 * unit(rng), 5 + 35 * unit(rng), 10 + 20 * unit(rng)),
+                        0.0, Vec3::Zero(), path.rail_direction, std::pow(0.5 + 3.0 * unit(rng), 2)};
+    if (trial % 2 == 1) test.hi.x() = joints[std::uniform_int_distribution<size_t>(0, joints.size() - 1)(rng)].x();
+    std::vector<unsigned char> expected_places;
+    const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
+    for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
+      fused_runs += kernel == detail::PlacementKernel::Automatic && detail::avx2_placement_available();
+      Points got_joints(joints.size(), Vec3::Constant(7.0));
+      std::vector<double> got_arcs(joints.size(), 7.0);
+      std::vector<int> got_segments(joints.size(), 7);
+      std::vector<unsigned char> places(joints.size(), 255);
+      BendScan got;
+      got.worst_bend = 99.0;  // written, not continued
+      ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, got_joints.data(),
+                                              got_arcs.data(), got_segments.data(), test, places.data(), &got, nullptr),
+                Status::Ok);
+      const std::string what = test_support::describe(curve) + " n " + std::to_string(n) + " poses " +
+                               std::to_string(poses) + (kernel == detail::PlacementKernel::Scalar ? " [scalar]" : "");
+      EXPECT_EQ(std::memcmp(got_joints.data(), joints.data(), joints.size() * sizeof(Vec3)), 0) << what;
+      EXPECT_EQ(std::memcmp(got_arcs.data(), arcs.data(), arcs.size() * sizeof(double)), 0) << what;
+      EXPECT_EQ(got_segments, segments) << what;
+      EXPECT_EQ(std::memcmp(&got.worst_bend, &expected.worst_bend, sizeof(double)), 0) << what;
+      EXPECT_EQ(std::memcmp(&got.deviation, &expected.deviation, sizeof(double)), 0) << what;
+      EXPECT_EQ(got.pose, expected.pose) << what;
+      EXPECT_EQ(got.joint, expected.joint) << what;
+      EXPECT_EQ(places, expected_places) << what;
+    }
+  }
+  if (detail::avx2_placement_available()) EXPECT_EQ(fused_runs, 80);
+}
+
+TEST(EvaluationScan, OnePassTiesGoToTheFirstPoseAndJoint) {
+  // A straight path up the rail: every bend of every pose is 0, so the fused pass (joints placed
+  // tip first) must still name joint 0 of pose 0.
+  Manipulator arm;
+  arm.num_links = 7;
+  arm.link_length = 3.0;
+  GuidePath path;
+  Points line;
+  for (int k = 0; k <= 140; ++k) line.push_back(Vec3(0, 0, 0.5 * k));
+  ASSERT_TRUE(guide_path_from_polyline(line, &path).ok());
+  std::vector<PathLocation> tips;
+  for (int k = 60; k <= 140; ++k) tips.push_back(locate_point(path, k));
+  const int poses = static_cast<int>(tips.size()), n = arm.num_links;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  Points joints(poses * stride);
+  std::vector<double> arcs(joints.size());
+  std::vector<int> segments(joints.size());
+  std::vector<unsigned char> places(joints.size() + 16);
+  const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
+  for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
+    BendScan got;
+    ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, joints.data(),
+                                            arcs.data(), segments.data(), test, places.data(), &got, nullptr),
+              Status::Ok);
+    EXPECT_EQ(got.worst_bend, 0.0);
+    EXPECT_EQ(got.pose, 0);
+    EXPECT_EQ(got.joint, 0);
   }
 }

@@ -14,6 +14,10 @@
 
 namespace snakeplan {
 
+namespace detail {
+struct BendScan;  // the joint scan of an evaluation (src/evaluation_scan.hpp)
+}  // namespace detail
+
 struct EvaluationOptions {
   /// Poses per portion: 1 = only the stops; k > 1 also places the tip at k - 1 evenly spaced arc
   /// positions between consecutive stops on the SAME guide polyline (the dense re-check).
@@ -131,8 +135,9 @@ class PathEvaluator {
   PathEvaluation run(const GuidePath& path, bool brute_force);
   PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
   int total_poses(const GuidePath& path) const;
-  bool place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out);
-  void measure_angles_and_containment(const GuidePath& path, PathEvaluation* out);
+  // Places the poses and scans their joints (bends, chord deviations, places_).
+  bool place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan, PathEvaluation* out);
+  void measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out);

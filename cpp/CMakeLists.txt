@@ -2,6 +2,8 @@ add_library(snakeplan
   src/status.cpp
   src/manipulator.cpp
   src/bezier.cpp
+  src/bezier_batch.cpp
+  src/containment_avx2.cpp
   src/guide_path.cpp
   src/placement.cpp
   src/placement_motion.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "snakeplan/joint_commands.hpp"
+#include "containment_avx2.hpp"
 #include "evaluation_scan.hpp"
 #include "placement_motion_kernels.hpp"
 #include "snakeplan/placement.hpp"
@@ -194,6 +195,30 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const 
   const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
+  // The links the places do not settle, in (pose, link) order, four at a time: the plainly
+  // contained floor crossings (one per pose, mostly) settled together, the others measured.
+  const auto record = [&](int p, int i) {
+    const ContainmentExcess excess = link_containment_excess(limits, joints_[p * stride + i], joints_[p * stride + i + 1]);
+    if (excess.workspace > out->workspace_violation) {
+      out->workspace_violation = excess.workspace;
+      out->workspace_step = p;
+      out->workspace_link = i;
+    }
+    if (excess.entrance > out->entrance_violation) {
+      out->entrance_violation = excess.entrance;
+      out->entrance_step = p;
+      out->entrance_link = i;
+    }
+  };
+  int pending = 0, pending_pose[4], pending_link[4];
+  const Vec3* from[4];
+  const Vec3* to[4];
+  const auto flush = [&] {
+    const int settled = pending == 4 ? detail::plainly_contained_crossings4(limits, from, to) : 0;
+    for (int k = 0; k < pending; ++k)
+      if (!(settled >> k & 1)) record(pending_pose[k], pending_link[k]);
+    pending = 0;
+  };
   for (int p = 0; p < poses; ++p) {
     const Vec3* joint = &joints_[p * stride];
     const double* arc = &arcs_[p * stride];
@@ -201,23 +226,16 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const 
     for (int base = 0; base < n; base += 64) {
       for (uint64_t todo = detail::links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
         const int i = base + __builtin_ctzll(todo);
-        const ContainmentExcess excess = link_containment_excess(limits, joint[i], joint[i + 1]);
-        if (excess.workspace > out->workspace_violation) {
-          out->workspace_violation = excess.workspace;
-          out->workspace_step = p;
-          out->workspace_link = i;
-        }
-        if (excess.entrance > out->entrance_violation) {
-          out->entrance_violation = excess.entrance;
-          out->entrance_step = p;
-          out->entrance_link = i;
-        }
+        pending_pose[pending] = p, pending_link[pending] = i;
+        from[pending] = &joint[i], to[pending] = &joint[i + 1];
+        if (++pending == 4) flush();
       }
     }
     out->max_base_s = std::max(out->max_base_s, arc[0] - path.rest_base_arc);
     min_base_arc_ = std::min(min_base_arc_, arc[0]);
     max_tip_arc_ = std::max(max_tip_arc_, arc[n]);
   }
+  flush();
   // Every chord of length l spanning arc length L lies within sqrt(L^2 - l^2) / 2 of the
   // polyline between its ends (see measure_clearance).
   max_chord_deviation_ = 0.5 * std::sqrt(std::max(0.0, deviation));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bezier_batch.hpp"
 #include "validation.hpp"
 
 namespace snakeplan {
@@ -75,6 +76,22 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
   for (const BezierCurve& segment : chain.segments) {
     if (!uniform) arc_parameters = sample_parameters(segment, portions, options.sampling);
     const auto t = [&](int k) { return uniform ? static_cast<double>(k) / portions : arc_parameters[k]; };
+    if (uniform && !(options.max_spacing > 0.0)) {
+      // The common case, the same points as the loop below: the samples four at a time.
+      constexpr int kBatch = 16;
+      double ts[kBatch];
+      Vec3 samples[kBatch];
+      for (int k0 = 0; k0 < portions; k0 += kBatch) {
+        const int count = std::min(kBatch, portions - k0);
+        for (int q = 0; q < count; ++q) ts[q] = t(k0 + q + 1);
+        detail::bezier_points(segment, ts, count, samples);
+        for (int q = 0; q < count; ++q) {
+          append(path, k0 + q + 1 == portions ? segment.control_points.back() : samples[q]);
+          path.stops.push_back(static_cast<int>(path.points.size()) - 1);
+        }
+      }
+      continue;
+    }
     for (int k = 0; k < portions; ++k) {
       const int sub = options.max_spacing > 0.0 ? refinement_count(segment, t(k), t(k + 1), options.max_spacing) : 1;
       for (int q = 1; q < sub; ++q) append(path, bezier_point(segment, t(k) + (t(k + 1) - t(k)) * q / sub));

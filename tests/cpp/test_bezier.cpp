@@ -4,6 +4,7 @@
 #include <cstring>
 #include <random>
 
+#include "../../cpp/src/bezier_batch.hpp"
 #include "snakeplan/bezier.hpp"
 
 using namespace snakeplan;
@@ -134,6 +135,31 @@ TEST(Bezier, UnrolledOrdersGiveTheSameBitsAsThePlainDeCasteljauLoop) {
         for (int i = 0; i < level; ++i) work[i] = (1.0 - t) * work[i] + t * work[i + 1];
       const Vec3 got = bezier_point(curve, t);
       ASSERT_EQ(std::memcmp(got.data(), work[0].data(), sizeof(Vec3)), 0) << points << " points, t = " << t;
+    }
+  }
+}
+
+TEST(BezierPoints, EveryBatchPointIsBezierPointBitForBit) {
+  // Every order (1 to 25 control points), parameter counts around the four lanes, parameters in
+  // [0, 1] and a few at its ends and beyond: the batch (AVX2 where available) against
+  // bezier_point one at a time.
+  std::mt19937_64 rng(90210);
+  std::uniform_real_distribution<double> coordinate(-80.0, 80.0), unit(0.0, 1.0);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = 1 + trial % (kMaxBezierOrder + 1);
+    Points points;
+    for (int i = 0; i < m; ++i) points.push_back(Vec3(coordinate(rng), coordinate(rng), coordinate(rng)));
+    const BezierCurve curve{points};
+    const int count = trial % 23;
+    std::vector<double> ts(count);
+    for (int q = 0; q < count; ++q) ts[q] = q % 7 == 0 ? static_cast<double>(q % 3) * 0.5 : q % 11 == 5 ? 1.25 : unit(rng);
+    std::vector<Vec3> got(count, Vec3::Constant(7.0)), scalar(count, Vec3::Constant(9.0));
+    detail::bezier_points(curve, ts.data(), count, got.data());
+    detail::bezier_points_scalar(curve, ts.data(), count, scalar.data());
+    for (int q = 0; q < count; ++q) {
+      const Vec3 expected = bezier_point(curve, ts[q]);
+      EXPECT_EQ(std::memcmp(got[q].data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " t " << ts[q];
+      EXPECT_EQ(std::memcmp(scalar[q].data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " t " << ts[q];
     }
   }
 }

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <random>
+
 #include "random_paths.hpp"
 #include "snakeplan/guide_path.hpp"
 
@@ -66,4 +69,41 @@ TEST(GuidePath, BadInputIsAnErrorNamingTheProblem) {
   bad.link_length = -1;
   EXPECT_EQ(build_guide_path(BezierChain{{kArch}}, bad, GuideOptions{}, &path).status, Status::ErrorInvalidLinkLength);
   EXPECT_EQ(guide_path_from_polyline({Vec3(0, 0, 0)}, &path).status, Status::ErrorTooFewControlPoints);
+}
+
+TEST(GuidePath, SamplesAreBezierPointsOneByOneBitForBit) {
+  // build_guide_path samples each curve in batches (bezier_points): the same points, arcs and
+  // stops as sampling with bezier_point one at a time, on chains of random curves and portions.
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> coordinate(-40.0, 40.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    Manipulator arm;
+    BezierChain chain;
+    Vec3 start(0, 0, 0);
+    for (int s = 0; s <= trial % 3; ++s) {
+      Points points{start};
+      for (int i = 0; i < 2 + trial % 4; ++i) points.push_back(Vec3(coordinate(rng), coordinate(rng), 5.0 + std::abs(coordinate(rng))));
+      chain.segments.push_back(BezierCurve{points});
+      start = points.back();
+    }
+    GuideOptions options;
+    options.portions_per_segment = 1 + trial * 7 % 90;
+    GuidePath path;
+    ASSERT_TRUE(build_guide_path(chain, arm, options, &path).ok());
+    Points expected{path.points[0], path.points[1]};
+    for (const BezierCurve& curve : chain.segments)
+      for (int k = 0; k < options.portions_per_segment; ++k)
+        expected.push_back(k + 1 == options.portions_per_segment
+                               ? curve.control_points.back()
+                               : bezier_point(curve, static_cast<double>(k + 1) / options.portions_per_segment));
+    ASSERT_EQ(path.points.size(), expected.size());
+    double arc = 0.0;
+    for (size_t i = 0; i < expected.size(); ++i) {
+      if (i > 0) arc += (expected[i] - expected[i - 1]).norm();
+      EXPECT_EQ(std::memcmp(path.points[i].data(), expected[i].data(), sizeof(Vec3)), 0) << "trial " << trial << " point " << i;
+      EXPECT_EQ(path.arc[i], arc) << "trial " << trial << " point " << i;
+    }
+    ASSERT_EQ(path.stops.size(), expected.size() - 1);
+    for (size_t k = 0; k < path.stops.size(); ++k) EXPECT_EQ(path.stops[k], static_cast<int>(k + 1));
+  }
 }

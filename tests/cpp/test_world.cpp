@@ -1,6 +1,8 @@
 // Tank, obstacles, validation messages, containment (workspace + entrance) and the broadphase.
 #include <gtest/gtest.h>
 
+#include "../../cpp/src/containment_avx2.hpp"
+
 #include "expect_outcome.hpp"
 
 #include <algorithm>
@@ -208,6 +210,47 @@ TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
   // Both branches of the crossing case ran many times.
   EXPECT_GT(zero, 5000);
   EXPECT_GT(crossing - zero, 5000);
+}
+
+TEST(Containment, FourCrossingsSettledAtOnceAreContainedLinks) {
+  // plainly_contained_crossings4 (the evaluator's batch of four): every lane it settles is a
+  // link that link_containment_excess finds contained (both excesses +0), and it settles most
+  // of the crossing links that are contained, near the hole's rim, with tilted rails too.
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  long settled = 0, contained_crossings = 0;
+  for (int trial = 0; trial < 50000; ++trial) {
+    Tank tank;
+    if (trial % 3 == 1) tank.entrance = Vec3(10, 5, 0);
+    if (trial % 5 == 2) tank.wall_clearance = 1.0;
+    const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;
+    const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
+    const ContainmentLimits limits(tank, link_radius, rail);
+    Vec3 a[4], b[4];
+    const Vec3* from[4];
+    const Vec3* to[4];
+    for (int k = 0; k < 4; ++k) {
+      const double scale = (trial + k) % 11 == 0 ? 70.0 : 3.5;
+      a[k] = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
+      b[k] = a[k] + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
+      if ((trial + k) % 13 == 0) b[k].z() = 0.0;
+      if ((trial + k) % 2) std::swap(a[k], b[k]);
+      from[k] = &a[k], to[k] = &b[k];
+    }
+    const int mask = detail::plainly_contained_crossings4(limits, from, to);
+    for (int k = 0; k < 4; ++k) {
+      const ContainmentExcess got = link_containment_excess(limits, a[k], b[k]);
+      const bool contained = std::signbit(got.workspace) == 0 && got.workspace == 0.0 && std::signbit(got.entrance) == 0 &&
+                             got.entrance == 0.0;
+      if (mask >> k & 1) {
+        ++settled;
+        ASSERT_TRUE(contained) << "trial " << trial << " lane " << k << ": " << a[k].transpose() << " -> " << b[k].transpose();
+      }
+      contained_crossings += contained && (a[k].z() < 0.0) != (b[k].z() < 0.0);
+    }
+  }
+  EXPECT_GT(contained_crossings, 5000);
+  if (__builtin_cpu_supports("avx2")) EXPECT_GT(settled, contained_crossings * 9 / 10);
 }
 
 // --- broadphase ------------------------------------------------------------------------------

@@ -16,15 +16,18 @@ bool avx2_available() noexcept {
   return available;
 }
 
-// Parameters [0, 4 * (count / 4)); returns how many were done. Per lane the scalar expressions:
-// u = 1 - t, then work[i] = u * work[i] + t * work[i + 1] per coordinate, level by level.
+// Parameters [0, 4 * (count / 4)) of a curve of M points (M > 0: unrolled for that count, 0: any
+// count); returns how many were done. Per lane the scalar expressions: u = 1 - t, then
+// work[i] = u * work[i] + t * work[i + 1] per coordinate, level by level.
+template <int M>
 SNAKEPLAN_AVX2 int bezier_points_avx2(const BezierCurve& curve, const double* ts, int count, Vec3* out) {
-  const int m = static_cast<int>(curve.control_points.size());
+  const int m = M > 0 ? M : static_cast<int>(curve.control_points.size());
+  constexpr int kCapacity = M > 0 ? M : kMaxBezierOrder + 1;
   const int groups = count / 4;
   for (int g = 0; g < groups; ++g) {
     const __m256d t = _mm256_loadu_pd(ts + 4 * g);
     const __m256d u = _mm256_sub_pd(_mm256_set1_pd(1.0), t);
-    __m256d x[kMaxBezierOrder + 1], y[kMaxBezierOrder + 1], z[kMaxBezierOrder + 1];
+    __m256d x[kCapacity], y[kCapacity], z[kCapacity];
     for (int i = 0; i < m; ++i) {
       const Vec3& p = curve.control_points[i];
       x[i] = _mm256_set1_pd(p.x()), y[i] = _mm256_set1_pd(p.y()), z[i] = _mm256_set1_pd(p.z());
@@ -40,6 +43,14 @@ SNAKEPLAN_AVX2 int bezier_points_avx2(const BezierCurve& curve, const double* ts
     for (int k = 0; k < 4; ++k) out[4 * g + k] = Vec3(px[k], py[k], pz[k]);
   }
   return 4 * groups;
+}
+
+int bezier_points_avx2(const BezierCurve& curve, const double* ts, int count, Vec3* out) {
+  switch (curve.control_points.size()) {  // the common orders (cubic, quartic) unrolled
+    case 4: return bezier_points_avx2<4>(curve, ts, count, out);
+    case 5: return bezier_points_avx2<5>(curve, ts, count, out);
+    default: return bezier_points_avx2<0>(curve, ts, count, out);
+  }
 }
 
 #else

@@ -3,6 +3,7 @@
 // placement kernel that scans each joint as it places it (placement_motion_avx2.cpp): where four
 // joints lie, and Eigen's order of a 3-vector dot product. Include only from a file whose
 // callers check the CPU for AVX2 at run time; the functions are marked target("avx2").
+#include <cstddef>
 #include <cstdint>
 
 #include "evaluation_scan.hpp"
@@ -60,6 +61,26 @@ SNAKEPLAN_AVX2 inline uint32_t place_word(__m256d x, __m256d y, __m256d z, const
   // Without branches: kElsewhere (2) in every byte, minus 1 where on the rail and not inside,
   // minus 2 where inside (inside wins, as in place_of).
   return 0x02020202u - kLaneBytes[rail & ~in] - 2u * kLaneBytes[in];
+}
+
+// Joint i of four consecutive poses (the first at `at`, then every `stride`) to a motion's arrays
+// (joints, arcs, segments), from registers: what the placement kernels' store loop writes.
+SNAKEPLAN_AVX2 inline void store_joints4(__m256d x, __m256d y, __m256d z, __m256d arc, const int* segment, Vec3* joints,
+                                         double* joint_arcs, int* joint_segments, size_t at, size_t stride) {
+  const __m256d xy02 = _mm256_unpacklo_pd(x, y), xy13 = _mm256_unpackhi_pd(x, y);
+  const __m128d z01 = _mm256_castpd256_pd128(z), z23 = _mm256_extractf128_pd(z, 1);
+  const __m128d a01 = _mm256_castpd256_pd128(arc), a23 = _mm256_extractf128_pd(arc, 1);
+  double* d = joints[at].data();
+  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy02)), _mm_storel_pd(d + 2, z01);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy13)), _mm_storeh_pd(d + 2, z01);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_extractf128_pd(xy02, 1)), _mm_storel_pd(d + 2, z23);
+  d += 3 * stride;
+  _mm_storeu_pd(d, _mm256_extractf128_pd(xy13, 1)), _mm_storeh_pd(d + 2, z23);
+  _mm_storel_pd(joint_arcs + at, a01), _mm_storeh_pd(joint_arcs + at + stride, a01);
+  _mm_storel_pd(joint_arcs + at + 2 * stride, a23), _mm_storeh_pd(joint_arcs + at + 3 * stride, a23);
+  for (int k = 0; k < 4; ++k) joint_segments[at + k * stride] = segment[k];
 }
 
 }  // namespace snakeplan::detail::avx2

@@ -14,7 +14,7 @@
 #include <algorithm>
 
 #include "joint_scan_avx2.hpp"
-#include "placement_step.hpp"
+#include "placement_chunk.hpp"
 
 #define SNAKEPLAN_AVX2_KERNEL SNAKEPLAN_HAS_AVX2_PIECES
 
@@ -36,14 +36,9 @@ SNAKEPLAN_AVX2 inline __m256d select(__m256d if_false, __m256d if_true, __m256d 
   return _mm256_blendv_pd(if_false, if_true, mask);
 }
 
-// Poses placed together (16 groups of four); the state lives on the stack.
-constexpr int kChunk = 64;
-
-// The state of a chunk's poses, structure of arrays: per pose the next joint, its arc and the
-// fraction `limit` on its segment.
-struct alignas(32) ChunkState {
-  double x[kChunk], y[kChunk], z[kChunk], arc[kChunk], limit[kChunk];
-};
+using chunk::kChunk;
+using ChunkState = chunk::State;
+using ChunkScan = chunk::Scan;
 
 // The joint scan (evaluation_scan.hpp) done as the joints are placed, on the values stored: the
 // bend at joint i + 1 is |u_i - u_{i+1}|^2 with u_i = (joint i+1 - joint i) / l, the expressions of
@@ -59,11 +54,6 @@ struct MotionScan {
   Vec3* joints;
   double* joint_arcs;
   int* joint_segments;
-};
-
-// Per pose of a chunk: the link in front's unit direction, the largest bend and its joint.
-struct alignas(32) ChunkScan {
-  double ux[kChunk], uy[kChunk], uz[kChunk], best[kChunk], best_joint[kChunk];
 };
 
 // Bytes of `word` to places[(p0 + k) * stride + i] for the chunk's lanes k < count - k0.
@@ -98,33 +88,13 @@ SNAKEPLAN_AVX2 inline void take_bend(ChunkScan* chunk, int k, __m256d dx, __m256
                   _mm256_blendv_pd(_mm256_load_pd(chunk->best_joint + k), _mm256_set1_pd(joint), better));
 }
 
-// Joint i of lanes [k, k + 4) to the motion's arrays (pose p0 + k at `at`): what the store loop of
-// place_chunk writes, from the registers the scan already holds.
-SNAKEPLAN_AVX2 inline void store_joints4(__m256d x, __m256d y, __m256d z, __m256d arc, const int* segment, Vec3* joints,
-                                         double* joint_arcs, int* joint_segments, size_t at, size_t stride) {
-  const __m256d xy02 = _mm256_unpacklo_pd(x, y), xy13 = _mm256_unpackhi_pd(x, y);
-  const __m128d z01 = _mm256_castpd256_pd128(z), z23 = _mm256_extractf128_pd(z, 1);
-  const __m128d a01 = _mm256_castpd256_pd128(arc), a23 = _mm256_extractf128_pd(arc, 1);
-  double* d = joints[at].data();
-  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy02)), _mm_storel_pd(d + 2, z01);
-  d += 3 * stride;
-  _mm_storeu_pd(d, _mm256_castpd256_pd128(xy13)), _mm_storeh_pd(d + 2, z01);
-  d += 3 * stride;
-  _mm_storeu_pd(d, _mm256_extractf128_pd(xy02, 1)), _mm_storel_pd(d + 2, z23);
-  d += 3 * stride;
-  _mm_storeu_pd(d, _mm256_extractf128_pd(xy13, 1)), _mm_storeh_pd(d + 2, z23);
-  _mm_storel_pd(joint_arcs + at, a01), _mm_storeh_pd(joint_arcs + at + stride, a01);
-  _mm_storel_pd(joint_arcs + at + 2 * stride, a23), _mm_storeh_pd(joint_arcs + at + 3 * stride, a23);
-  for (int k = 0; k < 4; ++k) joint_segments[at + k * stride] = segment[k];
-}
-
 // Link i of lanes [k, k + 4): front = joint i + 1, back = joint i (just placed).
 SNAKEPLAN_AVX2 inline void scan_link(MotionScan* scan, ChunkScan* chunk, const ChunkState* front,
                                      const ChunkState* back, const int* segment, int k, int i, int n, size_t at,
                                      size_t stride, int lanes) {
   const __m256d bx = _mm256_load_pd(back->x + k), by = _mm256_load_pd(back->y + k), bz = _mm256_load_pd(back->z + k);
   if (lanes == 4)
-    store_joints4(bx, by, bz, _mm256_load_pd(back->arc + k), segment + k, scan->joints, scan->joint_arcs,
+    avx2::store_joints4(bx, by, bz, _mm256_load_pd(back->arc + k), segment + k, scan->joints, scan->joint_arcs,
                   scan->joint_segments, at, stride);
   const __m256d ux = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(front->x + k), bx), scan->inv_l),
                 uy = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(front->y + k), by), scan->inv_l),
@@ -148,9 +118,7 @@ SNAKEPLAN_AVX2 inline void scan_end(MotionScan* scan, ChunkScan* chunk, int p0, 
     take_bend(chunk, k, _mm256_sub_pd(scan->rail_x, _mm256_load_pd(chunk->ux + k)),
               _mm256_sub_pd(scan->rail_y, _mm256_load_pd(chunk->uy + k)),
               _mm256_sub_pd(scan->rail_z, _mm256_load_pd(chunk->uz + k)), 0);
-  BendScan* out = scan->out;
-  for (int k = 0; k < count; ++k)
-    if (chunk->best[k] > out->worst_bend) *out = {chunk->best[k], p0 + k, static_cast<int>(chunk->best_joint[k]), out->deviation};
+  chunk::finish_scan(*chunk, p0, count, scan->out);
 }
 
 // Poses [p0, p0 + count), count <= kChunk, joint by joint from the tip back. Each joint in three
@@ -171,23 +139,8 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
   ChunkState buffers[2];
   ChunkState* now = &buffers[0];   // joint i + 1
   ChunkState* next = &buffers[1];  // joint i
-  alignas(16) int segment[kChunk];
-  int unsolved[kChunk / K];
-  for (int k = 0; k < lanes; ++k) {
-    // Lanes past the chunk's poses repeat its last pose and are not stored.
-    const PathLocation& tip = tips[p0 + std::min(k, count - 1)];
-    const Vec3 q = point_of(path, tip);
-    now->x[k] = q.x(), now->y[k] = q.y(), now->z[k] = q.z();
-    now->arc[k] = arc_of(path, tip);
-    now->limit[k] = tip.fraction;
-    segment[k] = tip.segment;
-    if (k < count) {
-      const size_t at = (p0 + k) * stride + n;
-      joints[at] = q;
-      joint_arcs[at] = now->arc[k];
-      joint_segments[at] = tip.segment;
-    }
-  }
+  alignas(32) int segment[kChunk];
+  chunk::load_tips(path, tips, p0, count, lanes, n, now, segment, joints, joint_arcs, joint_segments);
   [[maybe_unused]] ChunkScan chunk;
   if constexpr (kScan)
     for (int k = 0; k < lanes; k += K)
@@ -199,28 +152,9 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
   const double reach = link_length * (1.0 - 1e-9);
   for (int i = n - 1; i >= 0; --i) {
     // (1) skip_to_window_from, pose by pose, from where the previous pose's joint i is.
-    int previous = p0 > 0 ? joint_segments[(p0 - 1) * stride + i] : -1;
-    for (int k = 0; k < lanes; ++k) {
-      const int s = segment[k];
-      const double window = now->arc[k] - reach;
-      if (s > 0 && arc[s] > window) {
-        // The answer is where the previous pose's joint i was, or (most often: the tip moved one
-        // point) the segment after it; that guess is checked first, in one predictable branch.
-        int h = previous >= 0 ? std::clamp(previous + 1, 0, s - 1) : s - 1;
-        if (!(arc[h] <= window && (h + 1 >= s || !(arc[h + 1] <= window)))) {
-          h = previous >= 0 ? std::clamp(previous, 0, s - 1) : s - 1;
-          if (arc[h] <= window) {
-            while (h + 1 < s && arc[h + 1] <= window) ++h;
-          } else {
-            while (h > 0 && arc[h] > window) --h;
-          }
-        }
-        segment[k] = h;
-        now->limit[k] = 1.0;
-      }
-      previous = segment[k];
-    }
+    chunk::skip_to_windows(arc, lanes, reach, p0 > 0 ? joint_segments[(p0 - 1) * stride + i] : -1, now, segment);
     // (2) solve_on_segment, four poses at a time.
+    uint64_t unsolved = 0;  // bit k: lane k's root is not on its segment
     for (int k = 0; k < lanes; k += K) {
       const int* j = segment + k;
       const __m256d vlimit = _mm256_load_pd(now->limit + k);
@@ -268,32 +202,16 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
       _mm256_store_pd(next->z + k, _mm256_add_pd(az, _mm256_mul_pd(f, wz)));
       _mm256_store_pd(next->arc + k, _mm256_add_pd(arc0, _mm256_mul_pd(f, arc_span)));
       _mm256_store_pd(next->limit + k, f);
-      unsolved[k / K] = _mm256_movemask_pd(solved) ^ ((1 << K) - 1);
+      unsolved |= static_cast<uint64_t>(_mm256_movemask_pd(solved) ^ ((1 << K) - 1)) << k;
     }
-    // (3) solve_behind where the root is on an earlier segment: solve_joint from the segment
-    // before, from the joint in front.
-    for (int g = 0; g < lanes / K; ++g) {
-      for (int m = unsolved[g], k = g * K; m != 0; m >>= 1, ++k) {
-        if (!(m & 1)) continue;
-        if (segment[k] == 0) return false;
-        PlacementCursor c{segment[k] - 1, 1.0, Vec3(now->x[k], now->y[k], now->z[k]), now->arc[k]};
-        if (!solve_joint(path, l2, &c)) return false;
-        segment[k] = c.segment;
-        next->x[k] = c.next.x(), next->y[k] = c.next.y(), next->z[k] = c.next.z();
-        next->arc[k] = c.next_arc, next->limit[k] = c.limit;
-      }
-    }
+    // (3) solve_behind where the root is on an earlier segment.
+    if (unsolved != 0 && !chunk::solve_behind(path, l2, unsolved, now, next, segment)) return false;
     if constexpr (kScan)
       for (int k = 0; k < lanes; k += K)
         scan_link(scan, &chunk, now, next, segment, k, i, n, (p0 + k) * stride + i, stride, std::min(K, count - k));
     std::swap(now, next);
     // (With a scan, whole groups of four were stored by it.)
-    for (int k = kScan ? count / K * K : 0; k < count; ++k) {
-      const size_t at = (p0 + k) * stride + i;
-      joints[at] = Vec3(now->x[k], now->y[k], now->z[k]);
-      joint_arcs[at] = now->arc[k];
-      joint_segments[at] = segment[k];
-    }
+    chunk::store_joints(p0, kScan ? count / K * K : 0, count, i, n, now, segment, joints, joint_arcs, joint_segments);
   }
   if constexpr (kScan) scan_end(scan, &chunk, p0, count, lanes);
   return true;

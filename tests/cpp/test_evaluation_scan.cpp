@@ -57,35 +57,61 @@ BendScan plain_scan(const Points& joints, const std::vector<double>& arcs, int p
   return out;
 }
 
+// A random motion to scan: an arm, a tank curve's guide path (portions random when asked), the
+// placed poses (1 .. all: counts that are and are not multiples of the lanes) and a box that
+// some joints leave and a rail cylinder some leave too (every place occurs); on odd trials a box
+// face through a joint, so the comparisons meet equality.
+struct ScanCase {
+  Manipulator arm;
+  BezierCurve curve;
+  GuidePath path;
+  std::vector<PathLocation> tips;
+  int poses = 0;
+  Points joints;
+  std::vector<double> arcs;
+  std::vector<int> segments;
+  JointPlaceTest test;
+};
+
+ScanCase random_scan_case(std::mt19937_64& rng, int trial, bool random_portions) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  ScanCase c;
+  c.arm.num_links = std::uniform_int_distribution<int>(1, 20)(rng);
+  c.arm.link_length = 0.5 + 11.0 * unit(rng);
+  c.curve = test_support::random_tank_curve(rng);
+  GuideOptions guide;
+  if (random_portions) guide.portions_per_segment = std::uniform_int_distribution<int>(5, 200)(rng);
+  EXPECT_TRUE(build_guide_path(BezierChain{{c.curve}}, c.arm, guide, &c.path).ok());
+  const size_t stride = static_cast<size_t>(c.arm.num_links) + 1;
+  for (int k = 0; k < c.path.num_steps(); ++k) c.tips.push_back(locate_point(c.path, c.path.stops[k]));
+  c.poses = std::uniform_int_distribution<int>(1, static_cast<int>(c.tips.size()))(rng);
+  c.joints.resize(c.poses * stride);
+  c.arcs.resize(c.joints.size());
+  c.segments.resize(c.joints.size());
+  EXPECT_EQ(place_motion(c.path, c.tips.data(), c.poses, c.arm.num_links, c.arm.link_length, c.joints.data(),
+                         c.arcs.data(), c.segments.data()),
+            Status::Ok);
+  c.test = JointPlaceTest{Vec3(-60 + 50 * unit(rng), -40 + 30 * unit(rng), 0.0),
+                          Vec3(10 + 50 * unit(rng), 5 + 35 * unit(rng), 10 + 20 * unit(rng)), 0.0, Vec3::Zero(),
+                          c.path.rail_direction, std::pow(0.5 + 3.0 * unit(rng), 2)};
+  if (trial % 2 == 1) c.test.hi.x() = c.joints[std::uniform_int_distribution<size_t>(0, c.joints.size() - 1)(rng)].x();
+  return c;
+}
+
 }  // namespace
 
 TEST(EvaluationScan, EveryKernelMatchesThePlainLoopBitForBit) {
   std::mt19937_64 rng(2718);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   int kernels_run = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    Manipulator arm;
-    arm.num_links = std::uniform_int_distribution<int>(1, 20)(rng);
-    arm.link_length = 0.5 + 11.0 * unit(rng);
-    const BezierCurve curve = test_support::random_tank_curve(rng);
-    GuidePath path;
-    ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, arm, GuideOptions{}, &path).ok());
-    const int n = arm.num_links;
-    const size_t stride = static_cast<size_t>(n) + 1;
-    std::vector<PathLocation> tips;
-    for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
-    // 1 .. all poses: counts that are and are not multiples of the four lanes.
-    const int poses = std::uniform_int_distribution<int>(1, static_cast<int>(tips.size()))(rng);
-    Points joints(poses * stride);
-    std::vector<double> arcs(joints.size());
-    std::vector<int> segments(joints.size());
-    ASSERT_EQ(place_motion(path, tips.data(), poses, n, arm.link_length, joints.data(), arcs.data(), segments.data()),
-              Status::Ok);
-    // A box that some joints leave and a rail cylinder some leave too (every place occurs); on
-    // odd trials a box face through a joint, so the comparisons meet equality.
-    JointPlaceTest test{Vec3(-60 + 50 * unit(rng), -40 + 30 * unit(rng), 0.0), Vec3(10 + 50 * unit(rng), 5 + 35 * unit(rng), 10 + 20 * unit(rng)),
-                        0.0, Vec3::Zero(), path.rail_direction, std::pow(0.5 + 3.0 * unit(rng), 2)};
-    if (trial % 2 == 1) test.hi.x() = joints[std::uniform_int_distribution<size_t>(0, joints.size() - 1)(rng)].x();
+    const ScanCase c = random_scan_case(rng, trial, false);
+    const Points& joints = c.joints;
+    const std::vector<double>& arcs = c.arcs;
+    const int poses = c.poses, n = c.arm.num_links;
+    const Manipulator& arm = c.arm;
+    const GuidePath& path = c.path;
+    const BezierCurve& curve = c.curve;
+    const JointPlaceTest& test = c.test;
     std::vector<unsigned char> expected_places;
     const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
     for (const ScanKernel kernel : {ScanKernel::Automatic, ScanKernel::Scalar, ScanKernel::Avx2}) {
@@ -153,30 +179,18 @@ TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) 
   // its scalar fallback, against place_motion then the plain loop: joints, arcs, segments,
   // places and the scan bit for bit, on pose counts across the 64-pose chunks and 4-pose lanes.
   std::mt19937_64 rng(31415);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   int fused_runs = 0;
   for (int trial = 0; trial < 80; ++trial) {
-    Manipulator arm;
-    arm.num_links = std::uniform_int_distribution<int>(1, 20)(rng);
-    arm.link_length = 0.5 + 11.0 * unit(rng);
-    const BezierCurve curve = test_support::random_tank_curve(rng);
-    GuideOptions guide;
-    guide.portions_per_segment = std::uniform_int_distribution<int>(5, 200)(rng);
-    GuidePath path;
-    ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, arm, guide, &path).ok());
-    const int n = arm.num_links;
-    const size_t stride = static_cast<size_t>(n) + 1;
-    std::vector<PathLocation> tips;
-    for (int k = 0; k < path.num_steps(); ++k) tips.push_back(locate_point(path, path.stops[k]));
-    const int poses = std::uniform_int_distribution<int>(1, static_cast<int>(tips.size()))(rng);
-    Points joints(poses * stride);
-    std::vector<double> arcs(joints.size());
-    std::vector<int> segments(joints.size());
-    ASSERT_EQ(place_motion(path, tips.data(), poses, n, arm.link_length, joints.data(), arcs.data(), segments.data()),
-              Status::Ok);
-    JointPlaceTest test{Vec3(-60 + 50 * unit(rng), -40 + 30 * unit(rng), 0.0), Vec3(10 + 50 * unit(rng), 5 + 35 * unit(rng), 10 + 20 * unit(rng)),
-                        0.0, Vec3::Zero(), path.rail_direction, std::pow(0.5 + 3.0 * unit(rng), 2)};
-    if (trial % 2 == 1) test.hi.x() = joints[std::uniform_int_distribution<size_t>(0, joints.size() - 1)(rng)].x();
+    const ScanCase c = random_scan_case(rng, trial, true);
+    const Points& joints = c.joints;
+    const std::vector<double>& arcs = c.arcs;
+    const std::vector<int>& segments = c.segments;
+    const int poses = c.poses, n = c.arm.num_links;
+    const Manipulator& arm = c.arm;
+    const GuidePath& path = c.path;
+    const BezierCurve& curve = c.curve;
+    const JointPlaceTest& test = c.test;
+    const std::vector<PathLocation>& tips = c.tips;
     std::vector<unsigned char> expected_places;
     const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
     for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {

@@ -182,6 +182,17 @@ ContainmentExcess containment_reference(const Tank& tank, double link_radius, co
   return want;
 }
 
+// A link of 9 with ends near the rim of the hole on either side of the floor, some exactly on it,
+// some (every 11th) out at the tank's walls.
+void rim_link(std::mt19937_64& rng, const Tank& tank, int trial, Vec3* a, Vec3* b) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double scale = trial % 11 == 0 ? 70.0 : 3.5;
+  *a = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
+  *b = *a + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
+  if (trial % 13 == 0) b->z() = 0.0;
+  if (trial % 2) std::swap(*a, *b);
+}
+
 TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -192,13 +203,8 @@ TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
     if (trial % 5 == 2) tank.wall_clearance = 1.0;
     const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;  // allowed = 3 or 2.5
     const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
-    // Ends near the rim of the hole (radius ~ allowed) on either side of the floor, some exactly
-    // on it, some at the tank's walls.
-    const double scale = trial % 11 == 0 ? 70.0 : 3.5;
-    Vec3 a = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
-    Vec3 b = a + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
-    if (trial % 13 == 0) b.z() = 0.0;
-    if (trial % 2) std::swap(a, b);
+    Vec3 a, b;
+    rim_link(rng, tank, trial, &a, &b);
     const ContainmentExcess got = link_containment_excess(tank, link_radius, rail, a, b);
     const ContainmentExcess want = containment_reference(tank, link_radius, rail, a, b);
     ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got)) << "trial " << trial;
@@ -230,11 +236,7 @@ TEST(Containment, FourCrossingsSettledAtOnceAreContainedLinks) {
     const Vec3* from[4];
     const Vec3* to[4];
     for (int k = 0; k < 4; ++k) {
-      const double scale = (trial + k) % 11 == 0 ? 70.0 : 3.5;
-      a[k] = tank.entrance + Vec3(scale * u(rng), scale * u(rng), 9.0 * u(rng));
-      b[k] = a[k] + 9.0 * Vec3(u(rng), u(rng), u(rng)).normalized();
-      if ((trial + k) % 13 == 0) b[k].z() = 0.0;
-      if ((trial + k) % 2) std::swap(a[k], b[k]);
+      rim_link(rng, tank, trial + k, &a[k], &b[k]);
       from[k] = &a[k], to[k] = &b[k];
     }
     const int mask = detail::plainly_contained_crossings4(limits, from, to);

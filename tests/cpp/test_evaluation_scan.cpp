@@ -105,13 +105,8 @@ TEST(EvaluationScan, EveryKernelMatchesThePlainLoopBitForBit) {
   int kernels_run = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const ScanCase c = random_scan_case(rng, trial, false);
-    const Points& joints = c.joints;
-    const std::vector<double>& arcs = c.arcs;
-    const int poses = c.poses, n = c.arm.num_links;
-    const Manipulator& arm = c.arm;
-    const GuidePath& path = c.path;
-    const BezierCurve& curve = c.curve;
-    const JointPlaceTest& test = c.test;
+    const auto& [arm, curve, path, tips, poses, joints, arcs, segments, test] = c;
+    const int n = arm.num_links;
     std::vector<unsigned char> expected_places;
     const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
     for (const ScanKernel kernel : {ScanKernel::Automatic, ScanKernel::Scalar, ScanKernel::Avx2}) {
@@ -182,15 +177,8 @@ TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) 
   int fused_runs = 0;
   for (int trial = 0; trial < 80; ++trial) {
     const ScanCase c = random_scan_case(rng, trial, true);
-    const Points& joints = c.joints;
-    const std::vector<double>& arcs = c.arcs;
-    const std::vector<int>& segments = c.segments;
-    const int poses = c.poses, n = c.arm.num_links;
-    const Manipulator& arm = c.arm;
-    const GuidePath& path = c.path;
-    const BezierCurve& curve = c.curve;
-    const JointPlaceTest& test = c.test;
-    const std::vector<PathLocation>& tips = c.tips;
+    const auto& [arm, curve, path, tips, poses, joints, arcs, segments, test] = c;
+    const int n = arm.num_links;
     std::vector<unsigned char> expected_places;
     const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
     for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {

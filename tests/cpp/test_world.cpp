@@ -182,6 +182,23 @@ ContainmentExcess containment_reference(const Tank& tank, double link_radius, co
   return want;
 }
 
+// A tank (entrance moved, wall clearance on some trials), a link radius leaving 3 or 2.5 cm of
+// the hole, and a vertical or slightly tilted rail.
+struct RimScene {
+  Tank tank;
+  double link_radius;
+  Vec3 rail;
+};
+
+RimScene rim_scene(std::mt19937_64& rng, int trial) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RimScene scene{Tank{}, trial % 7 == 3 ? 2.5 : 2.0, Vec3(0, 0, 1)};
+  if (trial % 3 == 1) scene.tank.entrance = Vec3(10, 5, 0);
+  if (trial % 5 == 2) scene.tank.wall_clearance = 1.0;
+  if (trial % 2 == 0) scene.rail = Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
+  return scene;
+}
+
 // A link of 9 with ends near the rim of the hole on either side of the floor, some exactly on it,
 // some (every 11th) out at the tank's walls.
 void rim_link(std::mt19937_64& rng, const Tank& tank, int trial, Vec3* a, Vec3* b) {
@@ -195,18 +212,13 @@ void rim_link(std::mt19937_64& rng, const Tank& tank, int trial, Vec3* a, Vec3* 
 
 TEST(Containment, FloorCrossingEarlyExitGivesTheSameBitsAsTheFullTest) {
   std::mt19937_64 rng(14);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   long crossing = 0, zero = 0;
   for (int trial = 0; trial < 200000; ++trial) {
-    Tank tank;
-    if (trial % 3 == 1) tank.entrance = Vec3(10, 5, 0);
-    if (trial % 5 == 2) tank.wall_clearance = 1.0;
-    const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;  // allowed = 3 or 2.5
-    const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
+    const RimScene scene = rim_scene(rng, trial);
     Vec3 a, b;
-    rim_link(rng, tank, trial, &a, &b);
-    const ContainmentExcess got = link_containment_excess(tank, link_radius, rail, a, b);
-    const ContainmentExcess want = containment_reference(tank, link_radius, rail, a, b);
+    rim_link(rng, scene.tank, trial, &a, &b);
+    const ContainmentExcess got = link_containment_excess(scene.tank, scene.link_radius, scene.rail, a, b);
+    const ContainmentExcess want = containment_reference(scene.tank, scene.link_radius, scene.rail, a, b);
     ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got)) << "trial " << trial;
     if ((a.z() < 0.0) != (b.z() < 0.0)) {
       ++crossing;
@@ -223,20 +235,15 @@ TEST(Containment, FourCrossingsSettledAtOnceAreContainedLinks) {
   // link that link_containment_excess finds contained (both excesses +0), and it settles most
   // of the crossing links that are contained, near the hole's rim, with tilted rails too.
   std::mt19937_64 rng(41);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   long settled = 0, contained_crossings = 0;
   for (int trial = 0; trial < 50000; ++trial) {
-    Tank tank;
-    if (trial % 3 == 1) tank.entrance = Vec3(10, 5, 0);
-    if (trial % 5 == 2) tank.wall_clearance = 1.0;
-    const double link_radius = trial % 7 == 3 ? 2.5 : 2.0;
-    const Vec3 rail = trial % 2 ? Vec3(0, 0, 1) : Vec3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
-    const ContainmentLimits limits(tank, link_radius, rail);
+    const RimScene scene = rim_scene(rng, trial);
+    const ContainmentLimits limits(scene.tank, scene.link_radius, scene.rail);
     Vec3 a[4], b[4];
     const Vec3* from[4];
     const Vec3* to[4];
     for (int k = 0; k < 4; ++k) {
-      rim_link(rng, tank, trial + k, &a[k], &b[k]);
+      rim_link(rng, scene.tank, trial + k, &a[k], &b[k]);
       from[k] = &a[k], to[k] = &b[k];
     }
     const int mask = detail::plainly_contained_crossings4(limits, from, to);

@@ -15,6 +15,7 @@
 
 #include "snakeplan/distance.hpp"
 #include "snakeplan/collision_world.hpp"
+#include "flat_box_scan.hpp"
 #include "mesh_distance_field.hpp"
 #include "segment_box_gap.hpp"
 #include "triangle_distance_tree.hpp"
@@ -147,6 +148,8 @@ struct CollisionWorld::Impl {
   std::vector<std::pair<int, int>> id_to_index;  // sorted by id
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
+  detail::FlatBoxScan flat_boxes;  // the objects' FCL boxes (filled when the flat scan is used)
+  bool flat = false;
   Geometry query_geometry = std::make_shared<fcl::Sphered>(1.0);
 };
 
@@ -156,7 +159,8 @@ CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
-                              double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field) {
+                              double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field,
+                              const BroadphaseOptions& broadphase) {
   if (Outcome ok = validate(tank); !ok.ok()) return ok;
   if (!std::isfinite(link_radius)) return Outcome::error(Status::ErrorNonFinite, "link_radius is not finite");
   if (!(link_radius > 0.0))
@@ -216,6 +220,9 @@ Outcome CollisionWorld::build(const Tank& tank, std::vector<Obstacle> obstacles,
     registered.push_back(object.get());
     impl->objects.push_back(std::move(object));
   }
+  impl->flat = static_cast<long>(obstacles.size()) <= static_cast<long>(broadphase.flat_scan_max_obstacles);
+  if (impl->flat)
+    for (const auto& object : impl->objects) impl->flat_boxes.add(object->getAABB().min_, object->getAABB().max_);
   impl->obstacles = std::move(obstacles);
   impl->manager.registerObjects(registered);
   impl->manager.setup();
@@ -391,6 +398,13 @@ void CollisionWorld::query_box(const Vec3& lo, const Vec3& hi, std::vector<int>*
   QueryData data{indices};
   impl_->manager.collide(&query, &data, collect);
 }
+
+void CollisionWorld::overlapping_boxes(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const {
+  if (impl_->flat) impl_->flat_boxes.overlapping(lo, hi, indices);
+  else query_box(lo, hi, indices);
+}
+
+bool CollisionWorld::flat_broadphase() const noexcept { return impl_->flat; }
 
 ContainmentExcess CollisionWorld::containment_excess(const Vec3& a, const Vec3& b,
                                                      const Vec3& rail_direction) const noexcept {

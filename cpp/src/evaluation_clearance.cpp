@@ -163,7 +163,7 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       hi = hi.cwiseMax(path.points[k]);
     }
     candidates_.clear();
-    world_->query_box(lo.array() - reach, hi.array() + reach, &candidates_);
+    world_->overlapping_boxes(lo.array() - reach, hi.array() + reach, &candidates_);
     for (const int o : candidates_) {
       const BoundingSphere& bound = world_->bound(o);
       for (int j = begin; j < end; ++j) {
@@ -193,8 +193,12 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
                                ? -std::numeric_limits<double>::infinity()
                                : interval.lower_bound - max_chord_deviation_ - inflation;
   }
-  std::sort(intervals_.begin(), intervals_.end(),
-            [](const Interval& a, const Interval& b) { return a.lower_bound < b.lower_bound; });
+  // Ties by obstacle and arc (an obstacle's intervals are disjoint): the order, and so which
+  // intervals at the same bound run, never depends on the order the broadphase found them in.
+  std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
+    return a.lower_bound != b.lower_bound ? a.lower_bound < b.lower_bound
+                                          : (a.obstacle != b.obstacle ? a.obstacle < b.obstacle : a.arc_lo < b.arc_lo);
+  });
 
   // (6) Meshes, in the first pass: for each mesh, the link with the smallest cheap bound (7) is
   // measured first, so that every other link is settled by its bound or asked only whether it

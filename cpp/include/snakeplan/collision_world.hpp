@@ -29,6 +29,15 @@ struct MeshFieldOptions {
   long max_nodes = 2'000'000;
 };
 
+/// How CollisionWorld::overlapping_boxes (the evaluator's broadphase) finds the obstacles whose box
+/// meets a query box. It never changes the set found, only its cost.
+struct BroadphaseOptions {
+  /// Worlds of at most this many obstacles scan every obstacle's box (kept as arrays, compared
+  /// branch-free), which there costs less than a query of FCL's tree; larger ones ask the tree.
+  /// 0: always the tree.
+  int flat_scan_max_obstacles = 256;
+};
+
 /// Tank + obstacles with their envelopes. Static obstacles live in an FCL DynamicAABBTree
 /// broadphase; all const member functions are thread-safe. Movable (a moved-from world may only
 /// be assigned to or destroyed), not copyable.
@@ -37,7 +46,8 @@ class CollisionWorld {
   /// Validates everything (tank, each obstacle, unique ids, link_radius > 0, margin >= 0, the
   /// link fits through the entrance) and builds the broadphase. `out` is untouched on error.
   static Outcome build(const Tank& tank, std::vector<Obstacle> obstacles, double link_radius,
-                       double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field = {});
+                       double safety_margin, CollisionWorld* out, const MeshFieldOptions& mesh_field = {},
+                       const BroadphaseOptions& broadphase = {});
 
   CollisionWorld();
   ~CollisionWorld();
@@ -101,6 +111,12 @@ class CollisionWorld {
 
   /// Appends the indices of obstacles whose bounding box overlaps [lo, hi] (broadphase).
   void query_box(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const;
+  /// The same set as query_box (the same boxes and the same closed overlap test), found by a
+  /// flat scan in increasing index order in small worlds (BroadphaseOptions), else by query_box
+  /// in the tree's order.
+  void overlapping_boxes(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const;
+  /// Whether overlapping_boxes scans the boxes (true) or asks the tree.
+  bool flat_broadphase() const noexcept;
 
   /// Containment of a link axis in this world's tank (see link_containment_excess).
   ContainmentExcess containment_excess(const Vec3& a, const Vec3& b, const Vec3& rail_direction) const noexcept;

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "allocation_counter.hpp"
 #include "random_paths.hpp"
@@ -255,6 +258,82 @@ TEST(Evaluation, PrunedClearanceIsExactWhenEveryObstacleIsFar) {
   ASSERT_TRUE(build_guide_path(vertical_path(), Manipulator{}, GuideOptions{}, &path).ok());
   expect_same_clearance(evaluator, path, "vertical path, far obstacles");
   EXPECT_GT(evaluator.evaluate(path).min_clearance, 40.0);
+}
+
+bool same_bits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+// Every field of two evaluations, doubles bit for bit (clearance_checks too: the broadphases
+// find the same candidate sets, so even the diagnostic agrees).
+void expect_identical(const PathEvaluation& a, const PathEvaluation& b, const std::string& what) {
+  const std::string both = what + "\nflat: " + describe_evaluation(a) + "\ntree: " + describe_evaluation(b);
+  EXPECT_EQ(a.status, b.status) << both;
+  EXPECT_EQ(a.feasible, b.feasible) << both;
+  for (const auto& [x, y, name] : {std::make_tuple(a.max_theta, b.max_theta, "max_theta"),
+                                   std::make_tuple(a.min_clearance, b.min_clearance, "min_clearance"),
+                                   std::make_tuple(a.workspace_violation, b.workspace_violation, "workspace"),
+                                   std::make_tuple(a.entrance_violation, b.entrance_violation, "entrance"),
+                                   std::make_tuple(a.max_base_s, b.max_base_s, "max_base_s"),
+                                   std::make_tuple(a.feed_excess, b.feed_excess, "feed_excess"),
+                                   std::make_tuple(a.violation, b.violation, "violation")})
+    EXPECT_TRUE(same_bits(x, y)) << name << ": " << both;
+  EXPECT_EQ(std::make_tuple(a.max_theta_step, a.max_theta_joint, a.clearance_step, a.clearance_link,
+                            a.clearance_obstacle_id, a.workspace_step, a.workspace_link, a.entrance_step,
+                            a.entrance_link, a.num_poses, a.clearance_checks),
+            std::make_tuple(b.max_theta_step, b.max_theta_joint, b.clearance_step, b.clearance_link,
+                            b.clearance_obstacle_id, b.workspace_step, b.workspace_link, b.entrance_step,
+                            b.entrance_link, b.num_poses, b.clearance_checks))
+      << both;
+}
+
+// The evaluator's broadphase (CollisionWorld::overlapping_boxes): the flat scan of small worlds
+// and FCL's tree give the very same evaluation, on worlds of a few to a few hundred obstacles of
+// every type (spheres, boxes, capsules, cylinders, closed meshes), paths that collide and that do
+// not, with and without the dense re-check; and both equal the brute force.
+TEST(Evaluation, PrunedClearanceIsTheSameWithTheFlatScanAndTheTree) {
+  std::mt19937_64 rng(4242);
+  const Points tetra = {Vec3(0, 0, 0), Vec3(6, 0, 0), Vec3(0, 6, 0), Vec3(0, 0, 6)};
+  const std::vector<std::array<int, 3>> faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  BroadphaseOptions tree, flat;
+  tree.flat_scan_max_obstacles = 0;
+  flat.flat_scan_max_obstacles = 1 << 30;
+  int compared = 0, colliding = 0;
+  for (const int count : {1, 5, 42, 64, 65, 120, 257, 300}) {
+    std::vector<Obstacle> obstacles = count == 42 ? paper_obstacles() : random_obstacles(rng, count);
+    if (count == 65) {  // with meshes (their own pruning, (6)-(8))
+      obstacles.push_back(Obstacle::mesh(1, tetra, faces, Vec3(5, 5, 8)));
+      obstacles.push_back(Obstacle::mesh(2, tetra, faces, Vec3(-10, 0, 12)));
+    }
+    CollisionWorld by_tree, by_scan;
+    ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &by_tree, MeshFieldOptions{}, tree).ok());
+    ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &by_scan, MeshFieldOptions{}, flat).ok());
+    ASSERT_FALSE(by_tree.flat_broadphase());
+    ASSERT_TRUE(by_scan.flat_broadphase());
+    for (const int substeps : {1, 3}) {
+      EvaluationOptions options;
+      options.substeps = substeps;
+      PathEvaluator a(Manipulator{}, by_scan, GuideOptions{}, options), b(Manipulator{}, by_tree, GuideOptions{}, options);
+      for (int trial = 0; trial < (substeps == 1 ? 8 : 3); ++trial) {
+        const BezierCurve curve = test_support::random_tank_curve(rng);
+        GuidePath path;
+        ASSERT_TRUE(build_guide_path(BezierChain{{curve}}, Manipulator{}, GuideOptions{}, &path).ok());
+        const std::string what = std::to_string(count) + " obstacles, substeps " + std::to_string(substeps) + ", " +
+                                 test_support::describe(curve);
+        const PathEvaluation scanned = a.evaluate(path);
+        expect_identical(scanned, b.evaluate(path), what);
+        if (trial % 3 == 0) expect_same_clearance(a, path, what);
+        ++compared;
+        colliding += scanned.min_clearance < 0.0;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 8 * 11);
+  EXPECT_GT(colliding, 8);  // both sides of the envelopes
+  EXPECT_LT(colliding, compared - 8);
 }
 
 TEST(Evaluation, ThreadsWithTheirOwnEvaluatorsAgreeWithSerial) {

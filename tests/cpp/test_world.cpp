@@ -242,5 +242,63 @@ TEST(CollisionWorld, BroadphaseQueryMatchesBruteForceAabbOverlap) {
   }
 }
 
+// The evaluator's broadphase: the flat scan finds exactly the tree's set (FCL's closed overlap
+// test on the same boxes), in increasing order, including boxes that only touch the query box
+// (the query's faces placed on an obstacle box's faces) and for every obstacle type.
+TEST(CollisionWorld, FlatBroadphaseScanFindsTheTreesSet) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> x(-60, 60), y(-40, 40), z(0, 30), size(0.1, 3), q(0, 15), pick(0, 1);
+  std::vector<Obstacle> obstacles;
+  for (int k = 0; k < 203; ++k) {  // an odd count: the vector loops' tails are scanned too
+    const Vec3 c(x(rng), y(rng), z(rng));
+    const Mat3 r = test_support::random_rotation(rng);
+    if (k % 4 == 0) obstacles.push_back(Obstacle::sphere(k, c, size(rng)));
+    else if (k % 4 == 1) obstacles.push_back(Obstacle::box(k, c, Vec3(size(rng), size(rng), size(rng)), r));
+    else if (k % 4 == 2) obstacles.push_back(Obstacle::capsule(k, c, size(rng), size(rng), r));
+    else obstacles.push_back(Obstacle::cylinder(k, c, size(rng), size(rng), r));
+  }
+  BroadphaseOptions tree, flat;
+  tree.flat_scan_max_obstacles = 0;
+  flat.flat_scan_max_obstacles = 203;
+  CollisionWorld by_tree, by_scan;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &by_tree, MeshFieldOptions{}, tree).ok());
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &by_scan, MeshFieldOptions{}, flat).ok());
+  ASSERT_FALSE(by_tree.flat_broadphase());
+  ASSERT_TRUE(by_scan.flat_broadphase());
+  int touching = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    Vec3 lo(x(rng), y(rng), z(rng)), hi = lo + Vec3(q(rng), q(rng), q(rng));
+    if (trial % 3 == 0) {
+      // A face of the query on a face of a sphere's box (FCL's: centre -+ radius).
+      const Obstacle& s = obstacles[4 * (trial % 50)];
+      const int axis = (trial / 3) % 3;
+      lo = s.center - Vec3(q(rng), q(rng), q(rng));
+      hi = s.center + Vec3(q(rng), q(rng), q(rng));
+      if ((trial / 9) % 2 == 0) hi[axis] = s.center[axis] - s.radius, lo[axis] = hi[axis] - q(rng);
+      else lo[axis] = s.center[axis] + s.radius, hi[axis] = lo[axis] + q(rng);
+      ++touching;
+    }
+    std::vector<int> expected, scanned, asked;
+    by_tree.query_box(lo, hi, &expected);
+    std::sort(expected.begin(), expected.end());
+    by_scan.overlapping_boxes(lo, hi, &scanned);
+    by_tree.overlapping_boxes(lo, hi, &asked);
+    std::sort(asked.begin(), asked.end());
+    ASSERT_EQ(scanned, expected) << "query box " << test_support::str(lo) << " - " << test_support::str(hi);
+    ASSERT_EQ(asked, expected);
+    if (trial % 3 == 0) ASSERT_TRUE(std::binary_search(expected.begin(), expected.end(), 4 * (trial % 50)));
+  }
+  EXPECT_EQ(touching, 200);
+  // An empty world and one obstacle.
+  CollisionWorld none, one;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, {}, 2.0, 1.0, &none).ok());
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, {obstacles[0]}, 2.0, 1.0, &one).ok());
+  std::vector<int> found;
+  none.overlapping_boxes(Vec3::Constant(-100), Vec3::Constant(100), &found);
+  EXPECT_TRUE(found.empty());
+  one.overlapping_boxes(Vec3::Constant(-100), Vec3::Constant(100), &found);
+  EXPECT_EQ(found, std::vector<int>{0});
+}
+
 }  // namespace
 }  // namespace snakeplan

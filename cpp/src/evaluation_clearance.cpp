@@ -11,6 +11,9 @@
 //     segment j the broadphase returns (a superset of) the obstacles whose AABB meets segment j's
 //     AABB grown by r, kept if dist(segment j, bounding-sphere centre) - bounding radius <= r.
 //     Every obstacle NOT kept for segment j is farther than r from every point of segment j.
+//     The broadphase (CollisionWorld::overlapping_boxes) is a flat scan of the obstacles' FCL
+//     boxes in small worlds and FCL's tree in large ones: the same closed overlap test on the
+//     same boxes, so the same set either way (tests: FlatBroadphaseScanFindsTheTreesSet).
 // (3) Each obstacle's kept segments form arc intervals; a link is checked against an obstacle
 //     when its arc span [s0, s1] meets one of them (closed intervals). A link not checked has
 //     its whole polyline piece in segments not kept, so by (1) and (2) its axis is farther than
@@ -29,7 +32,9 @@
 //     axis distance minus the inflation, so a link whose bound is >= max(best so far, 0) cannot
 //     lower the minimum and is not measured. (Not below 0: an overlapping capsule's EPA depth is
 //     no such bound.)
-// (8) What only changes the cost, never a value: which links are measured first (per mesh the
+// (8) What only changes the cost, never a value: the order the broadphase lists an obstacle in
+//     (the intervals are sorted by bound, ties by obstacle and arc, so their order and which of
+//     them run at an equal bound never depend on it); which links are measured first (per mesh the
 //     kSeedsPerMesh links of smallest cheap bound, in every pass); whether a segment's exact
 //     search runs (skipped when the field's interpolated estimate of its distance is already
 //     below the target: the links it would settle are measured instead); the cheap bound of a link
@@ -82,9 +87,6 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
   }
-  // Distance beyond which a pass has certainly examined every obstacle at every link.
-  Vec3 lo = path.points.front(), hi = lo;
-  for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   double slack = kInitialSlackInLinkRadii * world_->link_radius();
   double found = std::numeric_limits<double>::infinity();
   for (int pass = 0;; ++pass) {
@@ -94,7 +96,10 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
       slack = found;  // the next pass is exact
       continue;
     }
-    // Nothing within reach: is the whole scene already covered?
+    // Nothing within reach: is the whole scene already covered? (The distance beyond which a
+    // pass has certainly examined every obstacle at every link.)
+    Vec3 lo = path.points.front(), hi = lo;
+    for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
     double scene = 0.0;
     for (int o = 0; o < world_->num_obstacles(); ++o) {
       const BoundingSphere& b = world_->bound(o);

@@ -45,6 +45,7 @@
 //     pose, link) order, as the brute force does.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
@@ -198,11 +199,11 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
                                ? -std::numeric_limits<double>::infinity()
                                : interval.lower_bound - max_chord_deviation_ - inflation;
   }
-  // Ties by obstacle and arc (an obstacle's intervals are disjoint): the order, and so which
-  // intervals at the same bound run, never depends on the order the broadphase found them in.
+  // Ties by obstacle and arcs: the order, and so which intervals at the same bound run, never
+  // depends on the order the broadphase found the obstacles in.
   std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
-    return a.lower_bound != b.lower_bound ? a.lower_bound < b.lower_bound
-                                          : (a.obstacle != b.obstacle ? a.obstacle < b.obstacle : a.arc_lo < b.arc_lo);
+    return std::tie(a.lower_bound, a.obstacle, a.arc_lo, a.arc_hi) <
+           std::tie(b.lower_bound, b.obstacle, b.arc_lo, b.arc_hi);
   });
 
   // (6) Meshes, in the first pass: for each mesh, the link with the smallest cheap bound (7) is

@@ -1,7 +1,8 @@
 #pragma once
 // Axis-aligned boxes kept as structure-of-arrays and scanned in full for those meeting a query
-// box: for a few dozen boxes a straight pass of comparisons (vectorised by the compiler) costs a
-// fraction of a tree query (FCL's dynamic AABB tree: a recursion with two virtual calls per node).
+// box: for up to a few hundred boxes a straight pass of comparisons (four boxes per step with
+// AVX2 where the CPU has it, two with SSE2, the last one by one) costs less than a query of FCL's
+// dynamic AABB tree (a query object, then a recursion with virtual calls at every node).
 // The test is fcl::AABB::overlap's, comparison for comparison (closed intervals; a box is missed
 // only when some lo > query hi or some hi < query lo), so on the same boxes the set found is
 // exactly the tree's (its inner nodes' boxes are exact unions of their leaves' boxes).
@@ -60,7 +61,8 @@ class FlatBoxScan {
 #if defined(__x86_64__) && defined(__GNUC__)
   // Four boxes at a time (the same ordered comparisons, _CMP_GT_OQ / _CMP_LT_OQ); returns the
   // first box not examined.
-  __attribute__((target("avx2"))) int overlapping_avx2(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const {
+  __attribute__((target("avx2"))) int overlapping_avx2(const Vec3& lo, const Vec3& hi,
+                                                        std::vector<int>* indices) const {
     const int n = size();
     const double *lx = lo_[0].data(), *ly = lo_[1].data(), *lz = lo_[2].data();
     const double *hx = hi_[0].data(), *hy = hi_[1].data(), *hz = hi_[2].data();

@@ -11,6 +11,9 @@
 //     segment j the broadphase returns (a superset of) the obstacles whose AABB meets segment j's
 //     AABB grown by r, kept if dist(segment j, bounding-sphere centre) - bounding radius <= r.
 //     Every obstacle NOT kept for segment j is farther than r from every point of segment j.
+//     The broadphase (CollisionWorld::overlapping_boxes) is a flat scan of the obstacles' FCL
+//     boxes in small worlds and FCL's tree in large ones: the same closed overlap test on the
+//     same boxes, so the same set either way (tests: FlatBroadphaseScanFindsTheTreesSet).
 // (3) Each obstacle's kept segments form arc intervals; a link is checked against an obstacle
 //     when its arc span [s0, s1] meets one of them (closed intervals). A link not checked has
 //     its whole polyline piece in segments not kept, so by (1) and (2) its axis is farther than
@@ -29,7 +32,9 @@
 //     axis distance minus the inflation, so a link whose bound is >= max(best so far, 0) cannot
 //     lower the minimum and is not measured. (Not below 0: an overlapping capsule's EPA depth is
 //     no such bound.)
-// (8) What only changes the cost, never a value: which links are measured first (per mesh the
+// (8) What only changes the cost, never a value: the order the broadphase lists an obstacle in
+//     (the intervals are sorted by bound, ties by obstacle and arc, so their order and which of
+//     them run at an equal bound never depend on it); which links are measured first (per mesh the
 //     kSeedsPerMesh links of smallest cheap bound, in every pass); whether a segment's exact
 //     search runs (skipped when the field's interpolated estimate of its distance is already
 //     below the target: the links it would settle are measured instead); the cheap bound of a link
@@ -40,6 +45,7 @@
 //     pose, link) order, as the brute force does.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
@@ -82,9 +88,6 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
   }
-  // Distance beyond which a pass has certainly examined every obstacle at every link.
-  Vec3 lo = path.points.front(), hi = lo;
-  for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   double slack = kInitialSlackInLinkRadii * world_->link_radius();
   double found = std::numeric_limits<double>::infinity();
   for (int pass = 0;; ++pass) {
@@ -94,7 +97,10 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
       slack = found;  // the next pass is exact
       continue;
     }
-    // Nothing within reach: is the whole scene already covered?
+    // Nothing within reach: is the whole scene already covered? (The distance beyond which a
+    // pass has certainly examined every obstacle at every link.)
+    Vec3 lo = path.points.front(), hi = lo;
+    for (const Vec3& p : path.points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
     double scene = 0.0;
     for (int o = 0; o < world_->num_obstacles(); ++o) {
       const BoundingSphere& b = world_->bound(o);
@@ -163,7 +169,7 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       hi = hi.cwiseMax(path.points[k]);
     }
     candidates_.clear();
-    world_->query_box(lo.array() - reach, hi.array() + reach, &candidates_);
+    world_->overlapping_boxes(lo.array() - reach, hi.array() + reach, &candidates_);
     for (const int o : candidates_) {
       const BoundingSphere& bound = world_->bound(o);
       for (int j = begin; j < end; ++j) {
@@ -193,8 +199,12 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
                                ? -std::numeric_limits<double>::infinity()
                                : interval.lower_bound - max_chord_deviation_ - inflation;
   }
-  std::sort(intervals_.begin(), intervals_.end(),
-            [](const Interval& a, const Interval& b) { return a.lower_bound < b.lower_bound; });
+  // Ties by obstacle and arcs: the order, and so which intervals at the same bound run, never
+  // depends on the order the broadphase found the obstacles in.
+  std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
+    return std::tie(a.lower_bound, a.obstacle, a.arc_lo, a.arc_hi) <
+           std::tie(b.lower_bound, b.obstacle, b.arc_lo, b.arc_hi);
+  });
 
   // (6) Meshes, in the first pass: for each mesh, the link with the smallest cheap bound (7) is
   // measured first, so that every other link is settled by its bound or asked only whether it

@@ -48,7 +48,7 @@ class Searcher {
     rest_.assign(targets.size() + 1, 0.0);
     for (int k = static_cast<int>(targets.size()) - 2; k >= 0; --k)
       rest_[k] = rest_[k + 1] + (targets[k + 1] - targets[k]).norm();
-    for (const Vec3& t : targets) target_clearance_.push_back(clearance(t, t, 1e9));
+    for (const Vec3& t : targets) target_clearance_.push_back(nearest_clearance(t));
   }
 
   Route run() {
@@ -84,6 +84,17 @@ class Searcher {
       best = std::min(best, world_.link_clearance(a, b, o));
       if (best < enough) break;
     }
+    return best;
+  }
+
+  // The target's clearance to its nearest obstacle within 10 m (+inf if none): every candidate
+  // is measured (clearance() stops at the first one below its `enough`).
+  double nearest_clearance(const Vec3& t) {
+    const double reach = world_.inflation() + 1e3;
+    candidates_.clear();
+    world_.query_box(t.array() - reach, t.array() + reach, &candidates_);
+    double best = std::numeric_limits<double>::infinity();
+    for (const int o : candidates_) best = std::min(best, world_.link_clearance(t, t, o));
     return best;
   }
 

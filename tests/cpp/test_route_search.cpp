@@ -180,3 +180,31 @@ TEST(RouteSearch, LastRungApartGivesTheWholeLadder) {
 
 }  // namespace
 }  // namespace snakeplan
+
+namespace snakeplan {
+namespace {
+
+TEST(RouteSearch, ClearanceNearATargetIsHalfItsClearanceToTheNearestObstacle) {
+  // The target is 0.6 from a small sphere's envelope and far from eight others round the walls: steps near it
+  // need min(clearance, 0.3), wherever the near sphere is in the list (measured against the first
+  // candidate the broadphase listed only, a far one could set 2 and no step could reach it).
+  const Vec3 target(30, 0, 10);
+  for (int place = 0; place <= 8; ++place) {
+    std::vector<Obstacle> obstacles;
+    for (int k = 0; k < 8; ++k)  // round the tank's walls, on both sides of the target
+      obstacles.push_back(Obstacle::sphere(10 + k, Vec3(52 * std::cos(0.785 * k), 32 * std::sin(0.785 * k), 5 + 3 * k), 1.0));
+    obstacles.insert(obstacles.begin() + place, Obstacle::sphere(1, Vec3(30, 0, 14.6), 1.0));  // 4.6 - 1 - 3 = 0.6
+    CollisionWorld world;
+    ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &world).ok());
+    Manipulator arm;
+    arm.theta_max = deg_to_rad(45.0);
+    RouteSearchOptions options;
+    options.clearance = 2.0;
+    Route route;
+    ASSERT_TRUE(search_route(arm, world, {target}, Vec3::UnitZ(), options, &route).ok());
+    EXPECT_TRUE(route.found) << "near sphere at " << place;
+  }
+}
+
+}  // namespace
+}  // namespace snakeplan

@@ -322,8 +322,24 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
 }
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {
+  if (impl_->obstacles[index].type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  double bound = 0.0, estimate = 0.0;
+  mesh_segment_cheap_bounds(a, b, index, mesh_field_sample(a, index), mesh_field_sample(b, index), &bound, &estimate);
+  return bound;
+}
+
+CollisionWorld::MeshFieldSample CollisionWorld::mesh_field_sample(const Vec3& p, int index) const {
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  if (field.empty()) return {};
   const Obstacle& o = impl_->obstacles[index];
-  if (o.type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  const Vec3 local = o.rotation.transpose() * (p - o.center);
+  return {field.lower_bound(local), field.upper_estimate(local)};
+}
+
+void CollisionWorld::mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, const MeshFieldSample& at_a,
+                                               const MeshFieldSample& at_b, double* lower_bound,
+                                               double* estimate) const {
+  const Obstacle& o = impl_->obstacles[index];
   // The mesh lies in its box: no point of it is nearer the axis than the box. Outside the box by
   // more than the inflation, the capsule is apart and FCL's distance is that of the axis minus
   // the inflation (to its tolerance); the link's start is outside the box, so not inside the mesh.
@@ -333,14 +349,16 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
                                           to_local * (b - o.center - o.rotation * centre), half);
   const double tolerance = 1e-6 * (1.0 + half.norm());
   double bound = apart;
+  *estimate = std::numeric_limits<double>::infinity();
   const detail::MeshDistanceField& field = impl_->fields[index];
   if (!field.empty()) {
-    const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+    const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center), mid = 0.5 * (la + lb);
     // Every point of the axis is within |ab| / 4 of a, b or the midpoint.
-    const double ends = std::min({field.lower_bound(la), field.lower_bound(0.5 * (la + lb)), field.lower_bound(lb)});
+    const double ends = std::min({at_a.lower, field.lower_bound(mid), at_b.lower});
     bound = std::max(bound, ends - 0.25 * (lb - la).norm());
+    *estimate = std::min({at_a.estimate, field.upper_estimate(mid), at_b.estimate});
   }
-  return bound - inflation() - tolerance;
+  *lower_bound = bound - inflation() - tolerance;
 }
 
 double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const {
@@ -364,12 +382,10 @@ double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, in
 }
 
 double CollisionWorld::mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const {
-  const detail::MeshDistanceField& field = impl_->fields[index];
-  if (field.empty()) return std::numeric_limits<double>::infinity();
-  const Obstacle& o = impl_->obstacles[index];
-  const Mat3 to_local = o.rotation.transpose();
-  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
-  return std::min({field.upper_estimate(la), field.upper_estimate(0.5 * (la + lb)), field.upper_estimate(lb)});
+  if (impl_->fields[index].empty()) return std::numeric_limits<double>::infinity();
+  double bound = 0.0, estimate = 0.0;
+  mesh_segment_cheap_bounds(a, b, index, mesh_field_sample(a, index), mesh_field_sample(b, index), &bound, &estimate);
+  return estimate;
 }
 
 long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }

@@ -79,6 +79,9 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
     segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0.0, 0});
     measured_.assign(static_cast<size_t>(num_meshes_) * out->num_poses * arm_.num_links, 0);
     link_bounds_.resize(measured_.size());
+    // Not yet sampled (NaN): a polyline point's field values, shared by its two segments.
+    point_samples_.assign(static_cast<size_t>(num_meshes_) * path.points.size(),
+                          CollisionWorld::MeshFieldSample{std::numeric_limits<double>::quiet_NaN(), 0.0});
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
   }
@@ -116,12 +119,20 @@ double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int p
   const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1);
   const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
   SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
+  CollisionWorld::MeshFieldSample* samples = &point_samples_[static_cast<size_t>(mesh_slot_[obstacle]) * path.points.size()];
+  const auto sample = [&](int k) -> const CollisionWorld::MeshFieldSample& {
+    if (std::isnan(samples[k].lower)) samples[k] = world_->mesh_field_sample(path.points[k], obstacle);
+    return samples[k];
+  };
   double least = std::numeric_limits<double>::infinity();
   for (int j = first; j <= last; ++j) {
     SegmentBound& bound = bounds[j];
     if (bound.level == 0) {
-      bound.value = world_->mesh_clearance_lower_bound(path.points[j], path.points[j + 1], obstacle) + inflation;
-      bound.estimate = world_->mesh_segment_distance_estimate(path.points[j], path.points[j + 1], obstacle);
+      // mesh_clearance_lower_bound and mesh_segment_distance_estimate, the field sampled once per point.
+      double lower = 0.0;
+      world_->mesh_segment_cheap_bounds(path.points[j], path.points[j + 1], obstacle, sample(j), sample(j + 1), &lower,
+                                        &bound.estimate);
+      bound.value = lower + inflation;
       bound.level = 1;
     }
     // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped

@@ -10,13 +10,15 @@
 namespace snakeplan::detail {
 namespace {
 
-// A lower bound of the distance from the segment a-b to anything in the box [lo, hi] (boxes are
-// grown far beyond rounding): the gap between the box and the segment's own box, which is enough
-// when it is not below `best` (the node is skipped), else the exact segment-box distance (the
-// sort-free closed form of segment_box_gap.hpp, equal to segment_aabb_distance to rounding).
-double node_gap(const Vec3& a, const Vec3& b, const SegmentBoxGap& exact, const Vec3& lo, const Vec3& hi, double best) {
-  const double gap = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).norm();
-  return gap < best ? std::sqrt(exact.squared(lo, hi)) : gap;
+// A lower bound of the squared distance from the segment a-b to anything in the box [lo, hi]
+// (boxes are grown far beyond rounding), for a node worth visiting, else +inf (the node is
+// skipped): the gap between the box and the segment's own box when it is not below `best`
+// (compared squared, best > 0), else the exact segment-box distance (the sort-free closed form of
+// segment_box_gap.hpp, equal to segment_aabb_distance to rounding). Squares, not distances: the
+// pruning compares them with best^2 (rounding far below the boxes' margin), no square root.
+double node_gap2(const Vec3& a, const Vec3& b, const SegmentBoxGap& exact, const Vec3& lo, const Vec3& hi, double best2) {
+  const double gap2 = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).squaredNorm();
+  return gap2 < best2 ? exact.squared(lo, hi) : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -48,38 +50,52 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
                                       double cutoff) const {
   if (tree_.nodes.empty()) return std::numeric_limits<double>::infinity();
   double best = cutoff;
+  // Every triangle distance is >= 0: below a cutoff <= 0 nothing is found (as every box's gap is
+  // >= 0); beyond, the squared gaps are compared with best^2 (best > 0 from here on, or 0 once a
+  // triangle touches: then nothing is nearer).
+  if (!(best > 0.0)) return best;
   const SegmentBoxGap exact(pa, pb);
-  // Nearest child first, the farther one kept with its gap so it is skipped once best drops.
+  // Nearest child first, the farther one kept with its squared gap so it is skipped once best drops.
   struct Entry {
     int node;
-    double gap;
+    double gap2;
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = {0, node_gap(pa, pb, exact, tree_.nodes[0].lo, tree_.nodes[0].hi, best)};
+  double best2 = best * best;
+  stack[top++] = {0, node_gap2(pa, pb, exact, tree_.nodes[0].lo, tree_.nodes[0].hi, best2)};
   while (top > 0) {
     const Entry entry = stack[--top];
-    if (!(entry.gap < best)) continue;
+    if (!(entry.gap2 < best2)) continue;
     const TriangleTree::Node& node = tree_.nodes[entry.node];
     if (node.left < 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        // The triangle's circumscribed sphere (grown by the margin) first: most are skipped so.
+        // The triangle's circumscribed sphere (grown by the margin) first: most are skipped so
+        // (|segment - centre| < best + radius, compared squared: both sides are >= 0).
         const Sphere& bound = spheres_[i];
-        if (!(segment_point_distance(pa, pb, bound.centre) - bound.radius < best)) continue;
+        const double reach = best + bound.radius;
+        if (!((pa + segment_nearest_parameter(pa, pb, bound.centre) * (pb - pa) - bound.centre).squaredNorm() <
+              reach * reach))
+          continue;
         const auto& t = corners_[i];
-        best = std::min(best, segment_triangle_distance(a, b, t[0], t[1], t[2]));
+        const double d = segment_triangle_distance(a, b, t[0], t[1], t[2]);
+        if (d < best) {
+          best = d;
+          best2 = d * d;
+        }
       }
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap(pa, pb, exact, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best);
-    const double gr = node_gap(pa, pb, exact, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best);
+    const double gl = node_gap2(pa, pb, exact, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best2);
+    const double gr = node_gap2(pa, pb, exact, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best2);
+    // A skipped child (+inf) is not stacked.
     if (gl <= gr) {
-      stack[top++] = {node.right, gr};
-      stack[top++] = {node.left, gl};
+      if (gr < best2) stack[top++] = {node.right, gr};
+      if (gl < best2) stack[top++] = {node.left, gl};
     } else {
-      stack[top++] = {node.left, gl};
-      stack[top++] = {node.right, gr};
+      if (gl < best2) stack[top++] = {node.left, gl};
+      if (gr < best2) stack[top++] = {node.right, gr};
     }
   }
   return best;

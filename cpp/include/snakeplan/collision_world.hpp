@@ -2,6 +2,7 @@
 // The collision world: tank + obstacles with their envelopes. Clearances are measured on the link
 // AXIS: a link is clear of an obstacle when every point of its axis is farther than
 // link_radius + safety_margin from the obstacle's surface. FCL stays behind the pimpl.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -91,6 +92,19 @@ class CollisionWorld {
   /// Only to skip a mesh_segment_lower_bound search that is not expected to reach a target: it
   /// never changes a result (a skipped search leaves the links to be measured exactly).
   double mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const;
+  /// The distance field's values at the point p of mesh `index` that a segment ending at p uses
+  /// (see mesh_segment_cheap_bounds): a polyline's neighbouring segments share them, so they are
+  /// sampled once per point. Both +inf without a field.
+  struct MeshFieldSample {
+    double lower = std::numeric_limits<double>::infinity();     ///< the field's lower bound at p
+    double estimate = std::numeric_limits<double>::infinity();  ///< its interpolated estimate at p
+  };
+  MeshFieldSample mesh_field_sample(const Vec3& p, int index) const;
+  /// mesh_clearance_lower_bound(a, b, index) and mesh_segment_distance_estimate(a, b, index), the
+  /// very same two values, given the samples at a and b (mesh_field_sample): only the midpoint is
+  /// looked up.
+  void mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, const MeshFieldSample& at_a,
+                                 const MeshFieldSample& at_b, double* lower_bound, double* estimate) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.

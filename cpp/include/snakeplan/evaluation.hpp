@@ -174,6 +174,7 @@ class PathEvaluator {
   std::vector<SegmentBound> segment_bounds_;
   std::vector<unsigned char> measured_;
   std::vector<double> link_bounds_;  // per slot, pose and link: its cheap bound in this pass's seed scan
+  std::vector<CollisionWorld::MeshFieldSample> point_samples_;  // per slot and polyline point (NaN: not yet)
   double arc_tolerance_ = 0.0;
 };
 

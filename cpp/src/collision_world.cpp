@@ -323,8 +323,10 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {
   if (impl_->obstacles[index].type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  const double unsampled = std::numeric_limits<double>::quiet_NaN();
+  MeshFieldSample at_a{unsampled, 0.0}, at_b{unsampled, 0.0};
   double bound = 0.0, estimate = 0.0;
-  mesh_segment_cheap_bounds(a, b, index, mesh_field_sample(a, index), mesh_field_sample(b, index), &bound, &estimate);
+  mesh_segment_cheap_bounds(a, b, index, &at_a, &at_b, &bound, &estimate);
   return bound;
 }
 
@@ -336,9 +338,8 @@ CollisionWorld::MeshFieldSample CollisionWorld::mesh_field_sample(const Vec3& p,
   return {field.lower_bound(local), field.upper_estimate(local)};
 }
 
-void CollisionWorld::mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, const MeshFieldSample& at_a,
-                                               const MeshFieldSample& at_b, double* lower_bound,
-                                               double* estimate) const {
+void CollisionWorld::mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, MeshFieldSample* at_a,
+                                               MeshFieldSample* at_b, double* lower_bound, double* estimate) const {
   const Obstacle& o = impl_->obstacles[index];
   // The mesh lies in its box: no point of it is nearer the axis than the box. Outside the box by
   // more than the inflation, the capsule is apart and FCL's distance is that of the axis minus
@@ -351,12 +352,14 @@ void CollisionWorld::mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int
   double bound = apart;
   *estimate = std::numeric_limits<double>::infinity();
   const detail::MeshDistanceField& field = impl_->fields[index];
-  if (!field.empty()) {
+  if (!field.empty() && !(apart >= field.reach())) {
+    if (std::isnan(at_a->lower)) *at_a = mesh_field_sample(a, index);
+    if (std::isnan(at_b->lower)) *at_b = mesh_field_sample(b, index);
     const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center), mid = 0.5 * (la + lb);
     // Every point of the axis is within |ab| / 4 of a, b or the midpoint.
-    const double ends = std::min({at_a.lower, field.lower_bound(mid), at_b.lower});
+    const double ends = std::min({at_a->lower, field.lower_bound(mid), at_b->lower});
     bound = std::max(bound, ends - 0.25 * (lb - la).norm());
-    *estimate = std::min({at_a.estimate, field.upper_estimate(mid), at_b.estimate});
+    *estimate = std::min({at_a->estimate, field.upper_estimate(mid), at_b->estimate});
   }
   *lower_bound = bound - inflation() - tolerance;
 }
@@ -382,10 +385,12 @@ double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, in
 }
 
 double CollisionWorld::mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const {
-  if (impl_->fields[index].empty()) return std::numeric_limits<double>::infinity();
-  double bound = 0.0, estimate = 0.0;
-  mesh_segment_cheap_bounds(a, b, index, mesh_field_sample(a, index), mesh_field_sample(b, index), &bound, &estimate);
-  return estimate;
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  if (field.empty()) return std::numeric_limits<double>::infinity();
+  const Obstacle& o = impl_->obstacles[index];
+  const Mat3 to_local = o.rotation.transpose();
+  const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  return std::min({field.upper_estimate(la), field.upper_estimate(0.5 * (la + lb)), field.upper_estimate(lb)});
 }
 
 long CollisionWorld::mesh_field_nodes(int index) const noexcept { return impl_->fields[index].num_nodes(); }

@@ -120,21 +120,28 @@ double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int p
   const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
   SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
   CollisionWorld::MeshFieldSample* samples = &point_samples_[static_cast<size_t>(mesh_slot_[obstacle]) * path.points.size()];
-  const auto sample = [&](int k) -> const CollisionWorld::MeshFieldSample& {
-    if (std::isnan(samples[k].lower)) samples[k] = world_->mesh_field_sample(path.points[k], obstacle);
-    return samples[k];
-  };
-  double least = std::numeric_limits<double>::infinity();
-  for (int j = first; j <= last; ++j) {
+  // Segment j's bound, at least the cheap one (mesh_clearance_lower_bound and an estimate, see
+  // CollisionWorld::mesh_segment_cheap_bounds: the field sampled once per polyline point, if at all).
+  const auto cheap = [&](int j) -> SegmentBound& {
     SegmentBound& bound = bounds[j];
     if (bound.level == 0) {
-      // mesh_clearance_lower_bound and mesh_segment_distance_estimate, the field sampled once per point.
       double lower = 0.0;
-      world_->mesh_segment_cheap_bounds(path.points[j], path.points[j + 1], obstacle, sample(j), sample(j + 1), &lower,
-                                        &bound.estimate);
+      world_->mesh_segment_cheap_bounds(path.points[j], path.points[j + 1], obstacle, &samples[j], &samples[j + 1],
+                                        &lower, &bound.estimate);
       bound.value = lower + inflation;
       bound.level = 1;
     }
+    return bound;
+  };
+  double least = std::numeric_limits<double>::infinity();
+  if (need == -std::numeric_limits<double>::infinity()) {
+    // The seeds' scan (no target: no exact search, no early stop, as the loop below would do):
+    // the least known bound over the piece.
+    for (int j = first; j <= last; ++j) least = std::min(least, cheap(j).value);
+    return least - delta - inflation;
+  }
+  for (int j = first; j <= last; ++j) {
+    SegmentBound& bound = cheap(j);
     // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped
     // at a cutoff below this target). The cutoff covers the targets of the later links (the best
     // so far only decreases; delta is at most about the largest over the motion).

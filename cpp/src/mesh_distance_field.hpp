@@ -26,6 +26,8 @@ class MeshDistanceField {
 
   bool empty() const { return values_.empty(); }
   double spacing() const { return h_; }
+  /// Node values are capped at this (so lower_bound(p) < max(reach(), distance from p to the box)).
+  double reach() const { return reach_; }
   long num_nodes() const { return static_cast<long>(values_.size()); }
 
   /// A lower bound of the signed distance from p (local frame) to the surface: the best of the

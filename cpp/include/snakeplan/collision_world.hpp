@@ -94,17 +94,21 @@ class CollisionWorld {
   double mesh_segment_distance_estimate(const Vec3& a, const Vec3& b, int index) const;
   /// The distance field's values at the point p of mesh `index` that a segment ending at p uses
   /// (see mesh_segment_cheap_bounds): a polyline's neighbouring segments share them, so they are
-  /// sampled once per point. Both +inf without a field.
+  /// sampled once per point. Both +inf without a field; lower NaN: not sampled yet.
   struct MeshFieldSample {
     double lower = std::numeric_limits<double>::infinity();     ///< the field's lower bound at p
     double estimate = std::numeric_limits<double>::infinity();  ///< its interpolated estimate at p
   };
   MeshFieldSample mesh_field_sample(const Vec3& p, int index) const;
-  /// mesh_clearance_lower_bound(a, b, index) and mesh_segment_distance_estimate(a, b, index), the
-  /// very same two values, given the samples at a and b (mesh_field_sample): only the midpoint is
-  /// looked up.
-  void mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, const MeshFieldSample& at_a,
-                                 const MeshFieldSample& at_b, double* lower_bound, double* estimate) const;
+  /// mesh_clearance_lower_bound(a, b, index) (the very same value) and an estimate as
+  /// mesh_segment_distance_estimate's, given the caller's samples at a and b, filled in here when
+  /// first needed (lower NaN: not yet sampled). A segment at least the field's reach from the
+  /// mesh's box needs no lookup: the field cannot raise its bound above the box distance (every
+  /// field bound at a point is below max(reach, the point's box distance), and one of a, b and the
+  /// midpoint is within |ab| / 4 of the segment's point nearest the box); its estimate is then +inf
+  /// (none: it only ever lets an exact search run).
+  void mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, MeshFieldSample* at_a,
+                                 MeshFieldSample* at_b, double* lower_bound, double* estimate) const;
   /// The same value computed by FCL's narrowphase for every shape type (a capsule of radius
   /// inflation() against the obstacle). Slower; for cross-checks. Accurate when apart; on
   /// overlap FCL's signed distance (GJK/EPA, about sqrt(tolerance) accurate) is returned.

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace snakeplan::detail {
 namespace {
@@ -117,10 +120,24 @@ double MeshDistanceField::lower_bound(const Vec3& p) const {
   const float* base = &values_[(static_cast<size_t>(k) * ny_ + j) * nx_ + i];
   const size_t row = static_cast<size_t>(nx_), slice = static_cast<size_t>(nx_) * ny_;
   double bound = -std::numeric_limits<double>::infinity();
+#if defined(__SSE2__)
+  // The same corner values, two square roots at a time (sqrtpd rounds as sqrtsd: correctly), the
+  // same maximum in the same order.
+  const __m128d xx = _mm_loadu_pd(x2);
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy) {
+      double root[2];  // sqrt((x2[dx] + y2[dy]) + z2[dz]), dx = 0, 1
+      _mm_storeu_pd(root, _mm_sqrt_pd(_mm_add_pd(_mm_add_pd(xx, _mm_set1_pd(y2[dy])), _mm_set1_pd(z2[dz]))));
+      const float* v = &base[dz * slice + dy * row];
+      bound = std::max(bound, static_cast<double>(v[0]) - root[0]);
+      bound = std::max(bound, static_cast<double>(v[1]) - root[1]);
+    }
+#else
   for (int dz = 0; dz < 2; ++dz)
     for (int dy = 0; dy < 2; ++dy)
       for (int dx = 0; dx < 2; ++dx)
         bound = std::max(bound, static_cast<double>(base[dz * slice + dy * row + dx]) - std::sqrt(x2[dx] + y2[dy] + z2[dz]));
+#endif
   // Outside the mesh's box: at least the distance to the box.
   const Vec3 gap = (box_lo_ - p).cwiseMax(p - box_hi_).cwiseMax(0.0);
   if (gap.maxCoeff() > 0.0) bound = std::max(bound, gap.norm());

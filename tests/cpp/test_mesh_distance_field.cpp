@@ -135,6 +135,32 @@ TEST(MeshDistanceField, SphereTracingAgainstBruteForce) {
   }
 }
 
+// Why a segment at least the reach from the mesh's box needs no field lookup for its cheap bound
+// (CollisionWorld::mesh_segment_cheap_bounds): there the field's three-point bound minus a quarter
+// of the length never exceeds the box distance, so max(box distance, it) is the box distance.
+TEST(MeshDistanceField, FieldCannotRaiseTheBoxBoundBeyondTheReach) {
+  std::mt19937_64 rng(4747);
+  int far = 0;
+  for (const FieldCase& c : field_cases()) {
+    const detail::TriangleDistanceTree tree(c.mesh.vertices, c.mesh.triangles);
+    const detail::TriangleRayTree rays(c.mesh.vertices, c.mesh.triangles);
+    for (const double spacing : {0.5, 1.3}) {
+      const detail::MeshDistanceField field = field_of(c, tree, rays, spacing);
+      std::uniform_real_distribution<double> x(-20, 20), y(-18, 18), z(-12, 19), length(0.0, 30.0);
+      for (int k = 0; k < 4000; ++k) {
+        const Vec3 a(x(rng), y(rng), z(rng));
+        const Vec3 b = a + length(rng) * random_unit(rng);
+        const double apart = segment_aabb_distance(a, b, c.lo, c.hi);
+        if (!(apart >= field.reach())) continue;
+        ++far;
+        const double ends = std::min({field.lower_bound(a), field.lower_bound(0.5 * (a + b)), field.lower_bound(b)});
+        ASSERT_LT(ends - 0.25 * (b - a).norm(), apart) << show(a) << "-" << show(b) << " spacing " << spacing;
+      }
+    }
+  }
+  EXPECT_GT(far, 2000);
+}
+
 MeshFieldOptions no_field() {
   MeshFieldOptions options;
   options.enabled = false;
@@ -146,6 +172,41 @@ MeshFieldOptions small_field(double spacing) {
   options.min_triangles = 0;
   options.spacing = spacing;
   return options;
+}
+
+// The cheap bounds with the field samples shared along a polyline (as the evaluator calls them):
+// the very value of mesh_clearance_lower_bound, and the estimate of mesh_segment_distance_estimate
+// or +inf (none, beyond the field's reach from the box); the samples are only filled when needed.
+TEST(MeshDistanceField, SharedSamplesGiveTheSameCheapBounds) {
+  CollisionWorld world;
+  ASSERT_TRUE(CollisionWorld::build(Tank{}, bench::rib_obstacles(3), kLinkRadius, kMargin, &world, small_field(0.5)).ok());
+  std::mt19937_64 rng(4848);
+  std::uniform_real_distribution<double> x(-10, 60), y(-30, 50), z(-5, 35);
+  int sampled = 0, skipped = 0;
+  for (int c = 0; c < 40; ++c) {
+    Points polyline{Vec3(x(rng), y(rng), z(rng))};
+    for (int k = 0; k < 30; ++k) polyline.push_back(polyline.back() + 2.5 * random_unit(rng));
+    for (int o = 0; o < world.num_obstacles(); ++o) {
+      const double unsampled = std::numeric_limits<double>::quiet_NaN();
+      std::vector<CollisionWorld::MeshFieldSample> samples(polyline.size(), {unsampled, 0.0});
+      for (size_t j = 0; j + 1 < polyline.size(); ++j) {
+        const Vec3 &a = polyline[j], &b = polyline[j + 1];
+        double lower = 0.0, estimate = 0.0;
+        world.mesh_segment_cheap_bounds(a, b, o, &samples[j], &samples[j + 1], &lower, &estimate);
+        ASSERT_EQ(lower, world.mesh_clearance_lower_bound(a, b, o)) << "case " << c << " segment " << j;
+        if (std::isinf(estimate)) {
+          ++skipped;
+        } else {
+          ++sampled;
+          ASSERT_EQ(estimate, world.mesh_segment_distance_estimate(a, b, o)) << "case " << c << " segment " << j;
+          ASSERT_FALSE(std::isnan(samples[j].lower));
+          ASSERT_EQ(samples[j].lower, world.mesh_field_sample(a, o).lower);
+        }
+      }
+    }
+  }
+  EXPECT_GT(sampled, 200);
+  EXPECT_GT(skipped, 200);
 }
 
 // The rib (as 4 closed meshes, 432 triangles) with and without fields: link_clearance_below is

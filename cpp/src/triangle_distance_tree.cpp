@@ -29,6 +29,7 @@ TriangleDistanceTree::TriangleDistanceTree(const Points& vertices, const std::ve
     : tree_(build_triangle_tree(vertices, triangles, 1e-9)) {
   spheres_.resize(tree_.order.size());
   corners_.resize(tree_.order.size());
+  boxes_.resize(tree_.order.size());
   for (size_t i = 0; i < tree_.order.size(); ++i) {
     const auto& t = triangles[tree_.order[i]];
     corners_[i] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
@@ -36,6 +37,9 @@ TriangleDistanceTree::TriangleDistanceTree(const Points& vertices, const std::ve
     double radius = 0.0;
     for (int k : t) radius = std::max(radius, (vertices[k] - centre).norm());
     spheres_[i] = {centre, radius + tree_.margin};
+    const Vec3 lo = vertices[t[0]].cwiseMin(vertices[t[1]]).cwiseMin(vertices[t[2]]);
+    const Vec3 hi = vertices[t[0]].cwiseMax(vertices[t[1]]).cwiseMax(vertices[t[2]]);
+    boxes_[i] = {lo.array() - tree_.margin, hi.array() + tree_.margin};
   }
 }
 
@@ -77,6 +81,8 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
         if (!((pa + segment_nearest_parameter(pa, pb, bound.centre) * (pb - pa) - bound.centre).squaredNorm() <
               reach * reach))
           continue;
+        // Then its box (grown by the margin; tight for the flat, axis-aligned faces of CAD meshes).
+        if (!(exact.squared(boxes_[i].first, boxes_[i].second) < best2)) continue;
         const auto& t = corners_[i];
         const double d = segment_triangle_distance(a, b, t[0], t[1], t[2]);
         if (d < best) {

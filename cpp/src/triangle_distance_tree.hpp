@@ -3,6 +3,7 @@
 // axis) to the mesh surface, with a cutoff: subtrees whose box is farther than the best distance
 // so far (or the cutoff) are skipped, so a link far from the mesh costs a few box tests.
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "snakeplan/types.hpp"
@@ -37,6 +38,7 @@ class TriangleDistanceTree {
   // Per position in tree_.order: the triangle's corners (a copy, so that a leaf's triangles are
   // read from one place rather than through the index and vertex arrays: fewer cache misses).
   std::vector<std::array<Vec3, 3>> corners_;
+  std::vector<std::pair<Vec3, Vec3>> boxes_;  // per position in tree_.order: the triangle's box, grown by the margin
 };
 
 }  // namespace snakeplan::detail

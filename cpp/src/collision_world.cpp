@@ -329,8 +329,25 @@ double CollisionWorld::link_clearance_below(const Vec3& a, const Vec3& b, int in
 }
 
 double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, int index) const {
+  if (impl_->obstacles[index].type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  const double unsampled = std::numeric_limits<double>::quiet_NaN();
+  MeshFieldSample at_a{unsampled, 0.0}, at_b{unsampled, 0.0};
+  double bound = 0.0, estimate = 0.0;
+  mesh_segment_cheap_bounds(a, b, index, &at_a, &at_b, &bound, &estimate);
+  return bound;
+}
+
+CollisionWorld::MeshFieldSample CollisionWorld::mesh_field_sample(const Vec3& p, int index) const {
+  const detail::MeshDistanceField& field = impl_->fields[index];
+  if (field.empty()) return {};
   const Obstacle& o = impl_->obstacles[index];
-  if (o.type != ObstacleType::Mesh) return -std::numeric_limits<double>::infinity();
+  const Vec3 local = o.rotation.transpose() * (p - o.center);
+  return {field.lower_bound(local), field.upper_estimate(local)};
+}
+
+void CollisionWorld::mesh_segment_cheap_bounds(const Vec3& a, const Vec3& b, int index, MeshFieldSample* at_a,
+                                               MeshFieldSample* at_b, double* lower_bound, double* estimate) const {
+  const Obstacle& o = impl_->obstacles[index];
   // The mesh lies in its box: no point of it is nearer the axis than the box. Outside the box by
   // more than the inflation, the capsule is apart and FCL's distance is that of the axis minus
   // the inflation (to its tolerance); the link's start is outside the box, so not inside the mesh.
@@ -340,14 +357,18 @@ double CollisionWorld::mesh_clearance_lower_bound(const Vec3& a, const Vec3& b, 
                                           to_local * (b - o.center - o.rotation * centre), half);
   const double tolerance = 1e-6 * (1.0 + half.norm());
   double bound = apart;
+  *estimate = std::numeric_limits<double>::infinity();
   const detail::MeshDistanceField& field = impl_->fields[index];
-  if (!field.empty()) {
-    const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center);
+  if (!field.empty() && !(apart >= field.reach())) {
+    if (std::isnan(at_a->lower)) *at_a = mesh_field_sample(a, index);
+    if (std::isnan(at_b->lower)) *at_b = mesh_field_sample(b, index);
+    const Vec3 la = to_local * (a - o.center), lb = to_local * (b - o.center), mid = 0.5 * (la + lb);
     // Every point of the axis is within |ab| / 4 of a, b or the midpoint.
-    const double ends = std::min({field.lower_bound(la), field.lower_bound(0.5 * (la + lb)), field.lower_bound(lb)});
+    const double ends = std::min({at_a->lower, field.lower_bound(mid), at_b->lower});
     bound = std::max(bound, ends - 0.25 * (lb - la).norm());
+    *estimate = std::min({at_a->estimate, field.upper_estimate(mid), at_b->estimate});
   }
-  return bound - inflation() - tolerance;
+  *lower_bound = bound - inflation() - tolerance;
 }
 
 double CollisionWorld::mesh_segment_lower_bound(const Vec3& a, const Vec3& b, int index, double cutoff) const {

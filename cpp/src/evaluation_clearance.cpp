@@ -85,6 +85,9 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
     segment_bounds_.assign(static_cast<size_t>(num_meshes_) * segments, SegmentBound{0.0, 0.0, 0.0, 0});
     measured_.assign(static_cast<size_t>(num_meshes_) * out->num_poses * arm_.num_links, 0);
     link_bounds_.resize(measured_.size());
+    // Not yet sampled (NaN): a polyline point's field values, shared by its two segments.
+    point_samples_.assign(static_cast<size_t>(num_meshes_) * path.points.size(),
+                          CollisionWorld::MeshFieldSample{std::numeric_limits<double>::quiet_NaN(), 0.0});
     // Far above the rounding of the cumulative arcs (a link's span is a difference of two).
     arc_tolerance_ = 1e-9 * (1.0 + path.arc.back());
   }
@@ -122,14 +125,29 @@ double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int p
   const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1);
   const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
   SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
-  double least = std::numeric_limits<double>::infinity();
-  for (int j = first; j <= last; ++j) {
+  CollisionWorld::MeshFieldSample* samples = &point_samples_[static_cast<size_t>(mesh_slot_[obstacle]) * path.points.size()];
+  // Segment j's bound, at least the cheap one (mesh_clearance_lower_bound and an estimate, see
+  // CollisionWorld::mesh_segment_cheap_bounds: the field sampled once per polyline point, if at all).
+  const auto cheap = [&](int j) -> SegmentBound& {
     SegmentBound& bound = bounds[j];
     if (bound.level == 0) {
-      bound.value = world_->mesh_clearance_lower_bound(path.points[j], path.points[j + 1], obstacle) + inflation;
-      bound.estimate = world_->mesh_segment_distance_estimate(path.points[j], path.points[j + 1], obstacle);
+      double lower = 0.0;
+      world_->mesh_segment_cheap_bounds(path.points[j], path.points[j + 1], obstacle, &samples[j], &samples[j + 1],
+                                        &lower, &bound.estimate);
+      bound.value = lower + inflation;
       bound.level = 1;
     }
+    return bound;
+  };
+  double least = std::numeric_limits<double>::infinity();
+  if (need == -std::numeric_limits<double>::infinity()) {
+    // The seeds' scan (no target: no exact search, no early stop, as the loop below would do):
+    // the least known bound over the piece.
+    for (int j = first; j <= last; ++j) least = std::min(least, cheap(j).value);
+    return least - delta - inflation;
+  }
+  for (int j = first; j <= last; ++j) {
+    SegmentBound& bound = cheap(j);
     // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped
     // at a cutoff below this target). The cutoff covers the targets of the later links (the best
     // so far only decreases; delta is at most about the largest over the motion).

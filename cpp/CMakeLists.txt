@@ -29,6 +29,7 @@ add_library(snakeplan
   src/blockers.cpp
   src/pso_options.cpp
   src/pso.cpp
+  src/work_team.cpp
   src/affine_map.cpp
   src/chain_target.cpp
   src/target_chain_map.cpp

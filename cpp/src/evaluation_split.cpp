@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "work_team.hpp"
+
 namespace snakeplan {
 
 PathEvaluation combine_ranges(const std::vector<PathEvaluation>& ranges, const std::vector<double>& bends,
@@ -89,13 +91,19 @@ PathEvaluation SplitEvaluator::evaluate(const GuidePath& path, int threads) {
   if (path.points.size() < 2 || path.stops.empty()) return parts_.front().evaluate(path);  // the error
   const int chunks = static_cast<int>(parts_.size());
   const int total = (path.num_steps() - 1) * parts_.front().options().substeps + 1;
-  const bool parallel = threads > 1 && !omp_in_parallel();
-#pragma omp parallel for num_threads(std::min(threads, chunks)) schedule(static, 1) if (parallel)
-  for (int c = 0; c < chunks; ++c) {
+  auto range = [&](int c) {
     const int begin = static_cast<int>(static_cast<long long>(total) * c / chunks);
     const int end = static_cast<int>(static_cast<long long>(total) * (c + 1) / chunks);
     results_[c] = parts_[c].evaluate_poses(path, begin, end);
     bends_[c] = parts_[c].last_worst_bend();
+  };
+  const bool parallel = threads > 1 && !omp_in_parallel() && !detail::WorkTeam::in_task();
+  if (detail::WorkTeam* team = detail::WorkTeam::current(); parallel && team != nullptr) {
+    // A lone re-check inside the swarm: on its team (awake between steps), not OpenMP's.
+    team->run(chunks, std::min(threads, chunks), [&](int c, int) { range(c); });
+  } else {
+#pragma omp parallel for num_threads(std::min(threads, chunks)) schedule(static, 1) if (parallel)
+    for (int c = 0; c < chunks; ++c) range(c);
   }
   return combine_ranges(results_, bends_, parts_.front().manipulator());
 }

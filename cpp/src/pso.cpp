@@ -1,4 +1,6 @@
 // The particle swarm loop: parallel move-and-evaluate, then pbest/gbest updates in particle order.
+// The parallel steps run on the swarm's own persistent team (detail::WorkTeam), whose threads
+// stay awake between the steps of a run.
 #include <omp.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include "counter_rng.hpp"
 #include "snakeplan/pso.hpp"
 #include "validation.hpp"
+#include "work_team.hpp"
 
 namespace snakeplan {
 namespace {
@@ -40,7 +43,8 @@ class Swarm {
   Swarm(const PsoProblem& problem, const PsoOptions& options)
       : p_(problem), o_(options), n_(options.swarm_size), d_(problem.dimension()),
         x_(n_ * d_), v_(n_ * d_), pbest_(n_ * d_), vmax_(d_), fit_(n_), pbest_fit_(n_), failed_(n_, 0),
-        refined_(n_, 0) {
+        refined_(n_, 0), team_(options.openmp_steps ? 1 : options.threads),
+        scope_(options.openmp_steps ? nullptr : &team_) {
     for (int j = 0; j < d_; ++j) vmax_[j] = o_.velocity_clamp * (p_.upper[j] - p_.lower[j]);
     if (o_.variant == PsoVariant::Constriction) {
       const double phi = o_.c1 + o_.c2;
@@ -50,8 +54,8 @@ class Swarm {
 
   // New positions for every particle (seeds first on the first run) and their evaluation.
   void initialise(int restart) {
-#pragma omp parallel for num_threads(team()) schedule(dynamic, 1)
-    for (int i = 0; i < n_; ++i) {
+    const int threads = team();
+    parallel_for(n_, threads, [&](int i, int worker) {
       detail::CounterRng rng(o_.seed, kInitStream + static_cast<std::uint64_t>(restart), static_cast<std::uint64_t>(i));
       double* x = position(i);
       double* v = velocity(i);
@@ -65,8 +69,8 @@ class Swarm {
           v[j] = clamp_velocity(0.5 * (rng.uniform(p_.lower[j], p_.upper[j]) - x[j]), j);
         }
       }
-      evaluate(i, omp_get_thread_num());
-    }
+      evaluate(i, worker);
+    });
     refine_best_candidates(/*fresh=*/true);
   }
 
@@ -74,8 +78,8 @@ class Swarm {
   void move(int iteration) {
     const double w = inertia(iteration);
     const double* g = run_best_.data();
-#pragma omp parallel for num_threads(team()) schedule(dynamic, 1)
-    for (int i = 0; i < n_; ++i) {
+    const int threads = team();
+    parallel_for(n_, threads, [&](int i, int worker) {
       detail::CounterRng rng(o_.seed, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(i));
       double* x = position(i);
       double* v = velocity(i);
@@ -88,8 +92,8 @@ class Swarm {
         x[j] += v[j];
         keep_inside(x[j], v[j], j, rng);
       }
-      evaluate(i, omp_get_thread_num());
-    }
+      evaluate(i, worker);
+    });
     refine_best_candidates(/*fresh=*/false);
   }
 
@@ -126,6 +130,17 @@ class Swarm {
 
  private:
   double* position(int i) { return x_.data() + i * d_; }
+
+  // fn(i, worker) for i in [0, count) on up to `threads` threads, one item at a time in order.
+  template <class Fn>
+  void parallel_for(int count, int threads, const Fn& fn) {
+    if (!o_.openmp_steps) {
+      team_.run(count, threads, fn);
+      return;
+    }
+#pragma omp parallel for num_threads(std::max(1, std::min(threads, count))) schedule(dynamic, 1)
+    for (int i = 0; i < count; ++i) fn(i, omp_get_thread_num());
+  }
 
   int team() const { return p_.thread_limit ? std::clamp(p_.thread_limit->load(), 1, o_.threads) : o_.threads; }
   double* velocity(int i) { return v_.data() + i * d_; }
@@ -185,8 +200,7 @@ class Swarm {
       refine_one(candidates_[0], 0);
       return;
     }
-#pragma omp parallel for num_threads(std::min(team(), std::max(count, 1))) schedule(dynamic, 1)
-    for (int c = 0; c < count; ++c) refine_one(candidates_[c], omp_get_thread_num());
+    parallel_for(count, team(), [&](int c, int worker) { refine_one(candidates_[c], worker); });
   }
 
   void refine_one(int i, int worker) {
@@ -217,6 +231,8 @@ class Swarm {
   Fitness run_best_fit_;
   std::vector<char> failed_, refined_;
   std::vector<int> candidates_;
+  detail::WorkTeam team_;
+  detail::WorkTeam::Scope scope_;  // a lone re-check splits across the team
 };
 
 Outcome callback_error(const char* which, int particle) {

@@ -24,8 +24,9 @@ class SplitEvaluator {
 
   const Outcome& setup() const { return parts_.front().setup(); }
 
-  /// Splits across up to `threads` OpenMP threads (in the calling thread if 1, or when called
-  /// from inside a parallel region).
+  /// Splits across up to `threads` threads: the swarm's team when called from the thread running
+  /// a swarm (a lone re-check), OpenMP's otherwise; in the calling thread if 1, or when called
+  /// from inside a parallel region or a team's task.
   PathEvaluation evaluate(const BezierChain& chain, int threads = 1);
   PathEvaluation evaluate(const GuidePath& path, int threads = 1);
 

@@ -79,7 +79,11 @@ struct PsoOptions {
   double stagnation_tolerance = 1e-9;  ///< An improvement must exceed this (absolute, on J or violation).
   int restarts = 3;              ///< Re-seed the swarm this often if a run stagnates while infeasible.
   std::uint64_t seed = 1;        ///< Same seed -> same result at any thread count.
-  int threads = 1;               ///< OpenMP threads evaluating particles (>= 1).
+  int threads = 1;               ///< Threads evaluating particles (>= 1).
+  /// Run each parallel step as an OpenMP region (the code before the swarm's own persistent
+  /// team, whose threads stay awake between steps); same results. For comparisons
+  /// (`bench_threads --compare`).
+  bool openmp_steps = false;
 };
 
 /// Checks every field; the message names the first bad one.

@@ -169,6 +169,13 @@ TEST(Pso, SameSeedIsBitIdenticalWithOneOrTwoThreads) {
     ASSERT_TRUE(minimize_pso(problem, o, nullptr, &one).ok());
     o.threads = 2;
     ASSERT_TRUE(minimize_pso(problem, o, nullptr, &two).ok());
+    // The steps as OpenMP regions (the code before the swarm's own team): the same run.
+    PsoResult omp;
+    o.openmp_steps = true;
+    ASSERT_TRUE(minimize_pso(problem, o, nullptr, &omp).ok());
+    o.openmp_steps = false;
+    EXPECT_TRUE(same_bits(one.best_position, omp.best_position));
+    EXPECT_EQ(one.iterations, omp.iterations);
     EXPECT_TRUE(same_bits(one.best_position, two.best_position));
     EXPECT_EQ(std::memcmp(&one.best, &two.best, sizeof(Fitness)), 0);
     EXPECT_EQ(one.evaluations, two.evaluations);

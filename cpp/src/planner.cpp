@@ -137,6 +137,7 @@ Outcome plan(const Manipulator& arm, const CollisionWorld& world, const AffineMa
   };
   problem.refine_min_improvement = options.refine_min_improvement;
   problem.max_refinements_per_iteration = options.max_dense_per_iteration;
+  problem.refine_splits = true;  // a split re-check at a time balances better than whole ones side by side
   problem.thread_limit = &team;
   const std::vector<std::vector<double>> arches = arch_guesses(map, world.tank(), guide.rail_direction, 15);
   // The route seeds. With threads to spare the ladder's last rung (the costliest, an exhaustive

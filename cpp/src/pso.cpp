@@ -196,8 +196,8 @@ class Swarm {
     if (p_.max_refinements_per_iteration > 0 && static_cast<int>(candidates_.size()) > p_.max_refinements_per_iteration)
       candidates_.resize(p_.max_refinements_per_iteration);
     const int count = static_cast<int>(candidates_.size());
-    if (count == 1) {  // no fork for a single re-check
-      refine_one(candidates_[0], 0);
+    if (count == 1 || (p_.refine_splits && !o_.openmp_steps)) {  // each splits across the team by itself
+      for (int c = 0; c < count; ++c) refine_one(candidates_[c], 0);
       return;
     }
     parallel_for(count, team(), [&](int c, int worker) { refine_one(candidates_[c], worker); });

@@ -314,6 +314,36 @@ TEST(Pso, RefineIsCalledOnlyForCandidatesBeatingTheGlobalBest) {
   EXPECT_LT(coarse.best.objective, 1e-2);
 }
 
+TEST(Pso, RefineThatSplitsItselfRunsOnTheCallingThreadWithTheSameResult) {
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{0}, other_worker{0}, calls{0};
+  PsoProblem problem = box_problem(3, -5.0, 5.0, [](const double* x, int) { return sphere(x, 3); });
+  problem.refine = [&](const double* x, int worker) {
+    ++calls;
+    if (std::this_thread::get_id() != caller) ++elsewhere;
+    if (worker != 0) ++other_worker;
+    Fitness f = sphere(x, 3);
+    f.violation = std::max(0.0, x[1] - 0.5);  // the re-check forbids x1 > 0.5
+    return f;
+  };
+  PsoOptions o;
+  o.threads = 2;
+  o.seed = 7;
+  PsoResult side_by_side, one_at_a_time;
+  ASSERT_TRUE(minimize_pso(problem, o, nullptr, &side_by_side).ok());
+  const int before = calls.load();
+  problem.refine_splits = true;
+  elsewhere = other_worker = 0;
+  ASSERT_TRUE(minimize_pso(problem, o, nullptr, &one_at_a_time).ok());
+  EXPECT_EQ(elsewhere.load(), 0);
+  EXPECT_EQ(other_worker.load(), 0);
+  EXPECT_EQ(calls.load() - before, one_at_a_time.refinements);
+  EXPECT_GT(one_at_a_time.refinements, 0);
+  EXPECT_TRUE(same_bits(side_by_side.best_position, one_at_a_time.best_position));
+  EXPECT_EQ(side_by_side.refinements, one_at_a_time.refinements);
+  EXPECT_EQ(side_by_side.iterations, one_at_a_time.iterations);
+}
+
 TEST(Pso, UnrefinedCandidatesNeverBecomeAFeasibleBest) {
   // The cheap objective calls everything feasible; the re-check calls everything infeasible.
   // Only one re-check per iteration: the other "feasible" particles must not lead.

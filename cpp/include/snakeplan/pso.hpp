@@ -111,6 +111,11 @@ struct PsoProblem {
   double refine_min_improvement = 0.0;
   /// At most this many re-checks per iteration (the best candidates first); 0 = no limit.
   int max_refinements_per_iteration = 0;
+  /// The refine callback spreads one re-check over the threads itself (the planner's split
+  /// dense re-check): the candidates are then re-checked one after another from the swarm's
+  /// thread (worker 0) instead of side by side, one per thread (not with
+  /// PsoOptions::openmp_steps, the code before). Same results either way.
+  bool refine_splits = false;
   /// Positions for the first particles (clamped into the bounds); the rest start uniformly.
   std::vector<std::vector<double>> initial_positions;
   /// Optional: how many of options.threads each parallel step may use now (read as the step

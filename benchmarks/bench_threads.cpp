@@ -3,7 +3,7 @@
 // fixed number of independent evaluations of one paper-5.2 path, each thread its own evaluator,
 // one join at the end: the ceiling any plan can reach on the machine at that moment) and a
 // regions control (the same evaluations as OpenMP regions of one swarm's size: what waking a
-// team per step costs). Each round prints the speed-ups and the plan's share of the control's
+// team per step costs; and the same steps on the swarm's own team). Each round prints the speed-ups and the plan's share of the control's
 // (its parallel efficiency relative to the machine's ceiling), and the end prints their medians:
 // on a noisy shared machine the share is the figure to read. --compare adds, in the same rounds,
 // the plan on 2 threads with its parallel steps as OpenMP regions (PsoOptions::openmp_steps, the
@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "../cpp/src/work_team.hpp"
 #include "../tests/cpp/chain_maps.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/planner.hpp"
@@ -102,6 +103,20 @@ double regions_seconds(const PlanProblem& problem, const CollisionWorld& world, 
   return seconds;
 }
 
+// The same steps on the swarm's own team (detail::WorkTeam) instead of OpenMP regions.
+double team_steps_seconds(const PlanProblem& problem, const CollisionWorld& world, const BezierChain& chain, int threads,
+                          int count, int per_step, double* sink) {
+  std::vector<PathEvaluator> evaluators(threads, PathEvaluator(problem.manipulator, world, problem.guide));
+  std::vector<double> sums(threads, 0.0);
+  detail::WorkTeam team(threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int done = 0; done < count; done += per_step)
+    team.run(per_step, threads, [&](int, int t) { sums[t] += evaluators[t].evaluate(chain).max_theta; });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (double v : sums) *sink += v;
+  return seconds;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
@@ -114,6 +129,8 @@ constexpr const char* kUsage =
     "  per seed with a control (independent evaluations on 1 and 2 threads) in the same round, and\n"
     "  prints per round and as medians the plan's speed-up, the control's and the plan's share of\n"
     "  the control's, the total wall times and whether the plans are identical.\n"
+    "  Also per round: the control's evaluations as OpenMP regions (rgn) and as steps on the swarm's\n"
+    "  team (team), each of one swarm's size, against the control.\n"
     "  --compare: also the 2-thread plan with its steps as OpenMP regions (openmp_steps), same rounds.\n"
     "  Exit status: 0 if every plan is identical with 1 and 2 threads, 1 if not, 2 on bad arguments.\n";
 
@@ -168,11 +185,12 @@ int main(int argc, char** argv) {
   const int count = 2000, per_region = PlannerOptions{}.pso.swarm_size;
   double one = 0.0, two = 0.0, two_omp = 0.0, control_one = 0.0, control_two = 0.0, sink = 0.0;
   double cpu_one = 0.0, cpu_two = 0.0, cpu_omp = 0.0;
-  std::vector<double> plan_ratio, omp_ratio, control_ratio, region_ratio, share, omp_share, region_share;
+  std::vector<double> plan_ratio, omp_ratio, control_ratio, region_ratio, team_ratio, share, omp_share, region_share,
+      team_share;
   int identical = 0;
   long dense = 0, evaluations = 0, sleeps = 0, sleeps_omp = 0;
-  std::printf("%5s %8s %8s %7s %7s %7s %7s %8s %8s %8s\n", "seed", "1 thr s", "2 thr s", "plan x", "omp x", "ctl x",
-              "rgn x", "plan/ctl", "omp/ctl", "rgn/ctl");
+  std::printf("%5s %8s %8s %7s %7s %7s %7s %8s %8s %8s %8s\n", "seed", "1 thr s", "2 thr s", "plan x", "omp x", "ctl x",
+              "rgn x", "plan/ctl", "omp/ctl", "rgn/ctl", "team/ctl");
   for (int seed = 1; seed <= plans; ++seed) {
     PlanResult a, b, c;
     double cpu = cpu_seconds();
@@ -195,6 +213,8 @@ int main(int argc, char** argv) {
     const double c2 = control_seconds(problem, world, first.chain, 2, count, &sink);
     const double r1 = regions_seconds(problem, world, first.chain, 1, count, per_region, &sink);
     const double r2 = regions_seconds(problem, world, first.chain, 2, count, per_region, &sink);
+    const double s1 = team_steps_seconds(problem, world, first.chain, 1, count, per_region, &sink);
+    const double s2 = team_steps_seconds(problem, world, first.chain, 2, count, per_region, &sink);
     const bool same = a.decision == b.decision && a.history_objective == b.history_objective &&
                       (!compare || (a.decision == c.decision && a.history_objective == c.history_objective));
     identical += same;
@@ -206,13 +226,15 @@ int main(int argc, char** argv) {
     region_ratio.push_back(r1 / r2);
     share.push_back(plan_ratio.back() / control_ratio.back());
     region_share.push_back(region_ratio.back() / control_ratio.back());
+    team_ratio.push_back(s1 / s2);
+    team_share.push_back(team_ratio.back() / control_ratio.back());
     if (compare) {
       omp_ratio.push_back(t1 / t3);
       omp_share.push_back(omp_ratio.back() / control_ratio.back());
     }
-    std::printf("%5d %8.3f %8.3f %6.2fx %6.2fx %6.2fx %6.2fx %8.2f %8.2f %8.2f%s\n", seed, t1, t2, plan_ratio.back(),
+    std::printf("%5d %8.3f %8.3f %6.2fx %6.2fx %6.2fx %6.2fx %8.2f %8.2f %8.2f %8.2f%s\n", seed, t1, t2, plan_ratio.back(),
                 compare ? omp_ratio.back() : 0.0, control_ratio.back(), region_ratio.back(), share.back(),
-                compare ? omp_share.back() : 0.0, region_share.back(), same ? "" : "  (plans differ)");
+                compare ? omp_share.back() : 0.0, region_share.back(), team_share.back(), same ? "" : "  (plans differ)");
   }
   std::printf("%-44s %10.3f s\n", "1 thread, total wall", one);
   std::printf("%-44s %10.3f s\n", "2 threads, total wall", two);
@@ -228,6 +250,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "median plan / control over rounds", median(share));
   if (compare) std::printf("%-44s %10.2f\n", "omp: median plan / control over rounds", median(omp_share));
   std::printf("%-44s %10.2f\n", "median regions-control / control", median(region_share));
+  std::printf("%-44s %10.2f  (the same steps on the swarm's team)\n", "median team-steps-control / control",
+              median(team_share));
   std::printf("%-44s %7d / %d\n", compare ? "plans identical, 1 / 2 / 2 omp threads" : "plans identical with 1 and 2 threads",
               identical, plans);
   std::printf("%-44s %10ld / %ld\n", "dense re-checks / search evaluations", dense, evaluations);

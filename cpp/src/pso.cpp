@@ -184,8 +184,9 @@ class Swarm {
     return f.objective < run_best_fit_.objective - p_.refine_min_improvement;
   }
 
-  // Re-checks (in parallel) the best few candidates worth it; the choice depends only on the
-  // fitness values and particle order, never on the threads.
+  // Re-checks the best few candidates worth it, side by side on the team (or one after another
+  // when each splits itself, PsoProblem::refine_splits); the choice depends only on the fitness
+  // values and particle order, never on the threads.
   void refine_best_candidates(bool fresh) {
     std::fill(refined_.begin(), refined_.end(), 0);
     if (!p_.refine) return;

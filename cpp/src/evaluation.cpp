@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "snakeplan/joint_commands.hpp"
+#include "containment_avx2.hpp"
 #include "evaluation_scan.hpp"
+#include "placement_motion_kernels.hpp"
 #include "snakeplan/placement.hpp"
 #include "validation.hpp"
 
@@ -21,6 +23,16 @@ Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const E
     return Outcome::error(Status::ErrorInvalidParameter, "the world's link_radius " + str(world.link_radius()) +
                                                              " is not half the manipulator diameter " + str(arm.diameter));
   return Outcome::success();
+}
+
+// Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
+// near the rail axis): a link with both ends inside, or both on the rail, is contained
+// (convexity). The others are measured after the bends.
+detail::JointPlaceTest joint_place_test(const CollisionWorld& world, const Vec3& rail) {
+  const Tank& tank = world.tank();
+  const AxisBox interior = tank.interior();
+  const double allowed = tank.entrance_radius() - world.link_radius();
+  return {interior.min_corner, interior.max_corner, tank.min_corner.z(), tank.entrance, rail, allowed * allowed};
 }
 
 PathEvaluation failed(const Outcome& why) {
@@ -107,8 +119,9 @@ int PathEvaluator::total_poses(const GuidePath& path) const { return (path.num_s
 
 PathEvaluation PathEvaluator::run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force) {
   PathEvaluation out;
-  if (!place_poses(path, first_pose, end_pose, &out)) return out;
-  measure_angles_and_containment(path, &out);
+  detail::BendScan scan;
+  if (!place_poses(path, first_pose, end_pose, &scan, &out)) return out;
+  measure_angles_and_containment(path, scan, &out);
   if (brute_force)
     measure_clearance_brute_force(&out);
   else
@@ -136,7 +149,8 @@ PathEvaluation PathEvaluator::evaluate_poses(const GuidePath& path, int first_po
   return run_range(path, first_pose, end_pose, false);
 }
 
-bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, PathEvaluation* out) {
+bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan,
+                                PathEvaluation* out) {
   const int n = arm_.num_links, sub = options_.substeps;
   const int poses = end_pose - first_pose;
   const size_t stride = static_cast<size_t>(n) + 1;
@@ -156,8 +170,10 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
     }
   }
   int failed_pose = -1;
-  const Status placed = place_motion(path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
-                                     segments_.data(), &failed_pose);
+  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
+  const Status placed = detail::place_and_scan_motion(
+      detail::PlacementKernel::Automatic, path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
+      segments_.data(), joint_place_test(*world_, path.rail_direction), places_.data(), scan, &failed_pose);
   if (placed != Status::Ok) {
     *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;
@@ -165,33 +181,44 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   return true;
 }
 
-void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEvaluation* out) {
+void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan,
+                                                   PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
-  const double l = arm_.link_length;
   const Vec3 rail = path.rail_direction;
-  // |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and free of cancellation
-  // near 0; the exact angle is taken once, for the worst joint.
+  // The bends were scanned as |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and
+  // free of cancellation near 0; the exact angle is taken once, for the worst joint.
   const Tank& tank = world_->tank();
-  const AxisBox interior = tank.interior();
-  const Vec3& lo = interior.min_corner;
-  const Vec3& hi = interior.max_corner;
-  const double floor = tank.min_corner.z();
-  const double allowed = tank.entrance_radius() - world_->link_radius();
-  const double allowed2 = allowed * allowed;
-  // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
-  // near the rail axis): a link with both ends inside, or both on the rail, is contained
-  // (convexity). The others are measured after the bends.
-  const detail::JointPlaceTest test{lo, hi, floor, tank.entrance, rail, allowed2};
-  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
-  const detail::BendScan scan = detail::scan_joints(detail::ScanKernel::Automatic, joints_.data(), arcs_.data(), poses,
-                                                    n, l, rail, test, places_.data());
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
   out->max_theta_step = scan.pose;
   out->max_theta_joint = scan.joint;
   const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
+  // The links the places do not settle, in (pose, link) order, four at a time: the plainly
+  // contained floor crossings (one per pose, mostly) settled together, the others measured.
+  const auto record = [&](int p, int i) {
+    const ContainmentExcess excess = link_containment_excess(limits, joints_[p * stride + i], joints_[p * stride + i + 1]);
+    if (excess.workspace > out->workspace_violation) {
+      out->workspace_violation = excess.workspace;
+      out->workspace_step = p;
+      out->workspace_link = i;
+    }
+    if (excess.entrance > out->entrance_violation) {
+      out->entrance_violation = excess.entrance;
+      out->entrance_step = p;
+      out->entrance_link = i;
+    }
+  };
+  int pending = 0, pending_pose[4], pending_link[4];
+  const Vec3* from[4];
+  const Vec3* to[4];
+  const auto flush = [&] {
+    const int settled = pending == 4 ? detail::plainly_contained_crossings4(limits, from, to) : 0;
+    for (int k = 0; k < pending; ++k)
+      if (!(settled >> k & 1)) record(pending_pose[k], pending_link[k]);
+    pending = 0;
+  };
   for (int p = 0; p < poses; ++p) {
     const Vec3* joint = &joints_[p * stride];
     const double* arc = &arcs_[p * stride];
@@ -199,23 +226,16 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, PathEv
     for (int base = 0; base < n; base += 64) {
       for (uint64_t todo = detail::links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
         const int i = base + __builtin_ctzll(todo);
-        const ContainmentExcess excess = link_containment_excess(limits, joint[i], joint[i + 1]);
-        if (excess.workspace > out->workspace_violation) {
-          out->workspace_violation = excess.workspace;
-          out->workspace_step = p;
-          out->workspace_link = i;
-        }
-        if (excess.entrance > out->entrance_violation) {
-          out->entrance_violation = excess.entrance;
-          out->entrance_step = p;
-          out->entrance_link = i;
-        }
+        pending_pose[pending] = p, pending_link[pending] = i;
+        from[pending] = &joint[i], to[pending] = &joint[i + 1];
+        if (++pending == 4) flush();
       }
     }
     out->max_base_s = std::max(out->max_base_s, arc[0] - path.rest_base_arc);
     min_base_arc_ = std::min(min_base_arc_, arc[0]);
     max_tip_arc_ = std::max(max_tip_arc_, arc[n]);
   }
+  flush();
   // Every chord of length l spanning arc length L lies within sqrt(L^2 - l^2) / 2 of the
   // polyline between its ends (see measure_clearance).
   max_chord_deviation_ = 0.5 * std::sqrt(std::max(0.0, deviation));

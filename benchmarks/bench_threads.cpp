@@ -82,36 +82,26 @@ double control_seconds(const PlanProblem& problem, const CollisionWorld& world, 
   return seconds;
 }
 
-// Wall time of the same evaluations as the control, but `per_region` at a time in one parallel
-// region each with schedule(dynamic, 1), as the swarm evaluates one iteration's particles: what
-// this costs beyond the control is the price of the regions (waking the team, the join, the
-// tail of each region), without anything else a plan does.
-double regions_seconds(const PlanProblem& problem, const CollisionWorld& world, const BezierChain& chain, int threads,
-                       int count, int per_region, double* sink) {
+// Wall time of the same evaluations as the control, but `per_step` at a time, one step each as
+// the swarm evaluates one iteration's particles: on the swarm's own team (detail::WorkTeam), or
+// as an OpenMP region with schedule(dynamic, 1) (`openmp`). What this costs beyond the control is
+// the price of the steps (waking the threads, the join, the tail of each step), without anything
+// else a plan does.
+double steps_seconds(const PlanProblem& problem, const CollisionWorld& world, const BezierChain& chain, int threads,
+                     int count, int per_step, bool openmp, double* sink) {
   std::vector<PathEvaluator> evaluators(threads, PathEvaluator(problem.manipulator, world, problem.guide));
   std::vector<double> sums(threads, 0.0);
+  auto evaluate = [&](int, int t) { sums[t] += evaluators[t].evaluate(chain).max_theta; };
+  detail::WorkTeam team(openmp ? 1 : threads);
   const auto t0 = std::chrono::steady_clock::now();
-  for (int done = 0; done < count; done += per_region) {
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int k = 0; k < per_region; ++k) {
-      const int t = omp_get_thread_num();
-      sums[t] += evaluators[t].evaluate(chain).max_theta;
+  for (int done = 0; done < count; done += per_step) {
+    if (!openmp) {
+      team.run(per_step, threads, evaluate);
+      continue;
     }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int k = 0; k < per_step; ++k) evaluate(k, omp_get_thread_num());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (double v : sums) *sink += v;
-  return seconds;
-}
-
-// The same steps on the swarm's own team (detail::WorkTeam) instead of OpenMP regions.
-double team_steps_seconds(const PlanProblem& problem, const CollisionWorld& world, const BezierChain& chain, int threads,
-                          int count, int per_step, double* sink) {
-  std::vector<PathEvaluator> evaluators(threads, PathEvaluator(problem.manipulator, world, problem.guide));
-  std::vector<double> sums(threads, 0.0);
-  detail::WorkTeam team(threads);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int done = 0; done < count; done += per_step)
-    team.run(per_step, threads, [&](int, int t) { sums[t] += evaluators[t].evaluate(chain).max_theta; });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (double v : sums) *sink += v;
   return seconds;
@@ -211,10 +201,10 @@ int main(int argc, char** argv) {
     }
     const double c1 = control_seconds(problem, world, first.chain, 1, count, &sink);
     const double c2 = control_seconds(problem, world, first.chain, 2, count, &sink);
-    const double r1 = regions_seconds(problem, world, first.chain, 1, count, per_region, &sink);
-    const double r2 = regions_seconds(problem, world, first.chain, 2, count, per_region, &sink);
-    const double s1 = team_steps_seconds(problem, world, first.chain, 1, count, per_region, &sink);
-    const double s2 = team_steps_seconds(problem, world, first.chain, 2, count, per_region, &sink);
+    const double r1 = steps_seconds(problem, world, first.chain, 1, count, per_region, /*openmp=*/true, &sink);
+    const double r2 = steps_seconds(problem, world, first.chain, 2, count, per_region, /*openmp=*/true, &sink);
+    const double s1 = steps_seconds(problem, world, first.chain, 1, count, per_region, /*openmp=*/false, &sink);
+    const double s2 = steps_seconds(problem, world, first.chain, 2, count, per_region, /*openmp=*/false, &sink);
     const bool same = a.decision == b.decision && a.history_objective == b.history_objective &&
                       (!compare || (a.decision == c.decision && a.history_objective == c.history_objective));
     identical += same;

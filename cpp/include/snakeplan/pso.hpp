@@ -79,7 +79,11 @@ struct PsoOptions {
   double stagnation_tolerance = 1e-9;  ///< An improvement must exceed this (absolute, on J or violation).
   int restarts = 3;              ///< Re-seed the swarm this often if a run stagnates while infeasible.
   std::uint64_t seed = 1;        ///< Same seed -> same result at any thread count.
-  int threads = 1;               ///< OpenMP threads evaluating particles (>= 1).
+  int threads = 1;               ///< Threads evaluating particles (>= 1).
+  /// Run each parallel step as an OpenMP region (the code before the swarm's own persistent
+  /// team, whose threads stay awake between steps); same results. For comparisons
+  /// (`bench_threads --compare`).
+  bool openmp_steps = false;
 };
 
 /// Checks every field; the message names the first bad one.
@@ -107,6 +111,11 @@ struct PsoProblem {
   double refine_min_improvement = 0.0;
   /// At most this many re-checks per iteration (the best candidates first); 0 = no limit.
   int max_refinements_per_iteration = 0;
+  /// The refine callback spreads one re-check over the threads itself (the planner's split
+  /// dense re-check): the candidates are then re-checked one after another from the swarm's
+  /// thread (worker 0) instead of side by side, one per thread (not with
+  /// PsoOptions::openmp_steps, the code before). Same results either way.
+  bool refine_splits = false;
   /// Positions for the first particles (clamped into the bounds); the rest start uniformly.
   std::vector<std::vector<double>> initial_positions;
   /// Optional: how many of options.threads each parallel step may use now (read as the step

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <system_error>
 
 namespace snakeplan::detail {
 namespace {
@@ -19,7 +20,13 @@ thread_local bool inside_task = false;
 WorkTeam::WorkTeam(int threads) {
   const int workers = std::max(threads, 1) - 1;
   workers_.reserve(workers);
-  for (int w = 1; w <= workers; ++w) workers_.emplace_back([this, w] { work(w); });
+  for (int w = 1; w <= workers; ++w) {
+    try {
+      workers_.emplace_back([this, w] { work(w); });
+    } catch (const std::system_error&) {
+      break;  // no more threads: a smaller team, as OpenMP would (results do not depend on its size)
+    }
+  }
 }
 
 WorkTeam::~WorkTeam() {

@@ -4,17 +4,13 @@
 
 #include <algorithm>
 
+#include "cpu_features.hpp"
 #include "joint_scan_avx2.hpp"
 
 namespace snakeplan::detail {
 namespace {
 
 #if SNAKEPLAN_HAS_AVX2_PIECES
-
-bool avx2_available() noexcept {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
 
 // Parameters [0, 4 * (count / 4)) of a curve of M points (M > 0: unrolled for that count, 0: any
 // count); returns how many were done. Per lane the scalar expressions: u = 1 - t, then
@@ -55,7 +51,6 @@ int bezier_points_avx2(const BezierCurve& curve, const double* ts, int count, Ve
 
 #else
 
-bool avx2_available() noexcept { return false; }
 int bezier_points_avx2(const BezierCurve&, const double*, int, Vec3*) { return 0; }
 
 #endif
@@ -67,7 +62,7 @@ void bezier_points_scalar(const BezierCurve& curve, const double* ts, int count,
 }
 
 void bezier_points(const BezierCurve& curve, const double* ts, int count, Vec3* out) noexcept {
-  const int done = avx2_available() ? bezier_points_avx2(curve, ts, count, out) : 0;
+  const int done = cpu_has_avx2() ? bezier_points_avx2(curve, ts, count, out) : 0;
   bezier_points_scalar(curve, ts + done, count - done, out + done);
 }
 

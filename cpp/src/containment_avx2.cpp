@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "cpu_features.hpp"
 #include "joint_scan_avx2.hpp"
 
 namespace snakeplan::detail {
@@ -11,11 +12,6 @@ namespace snakeplan::detail {
 #if SNAKEPLAN_HAS_AVX2_PIECES
 
 namespace {
-
-bool avx2_available() noexcept {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
 
 SNAKEPLAN_AVX2 inline __m256d lanes(const Vec3* const p[4], int c) {
   return _mm256_set_pd((*p[3])[c], (*p[2])[c], (*p[1])[c], (*p[0])[c]);
@@ -74,7 +70,7 @@ SNAKEPLAN_AVX2 int crossings4(const ContainmentLimits& limits, const Vec3* const
 int plainly_contained_crossings4(const ContainmentLimits& limits, const Vec3* const a[4], const Vec3* const b[4]) noexcept {
   const double allowed2 = limits.allowed * limits.allowed;
   // link_containment_excess takes its fast path only when allowed^2 is a normal finite number.
-  if (!avx2_available() || !(limits.allowed > 0.0 && allowed2 >= std::numeric_limits<double>::min() &&
+  if (!cpu_has_avx2() || !(limits.allowed > 0.0 && allowed2 >= std::numeric_limits<double>::min() &&
                              allowed2 <= std::numeric_limits<double>::max()))
     return 0;
   return crossings4(limits, a, b);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "cpu_features.hpp"
 #include "joint_scan_avx2.hpp"
 
 #define SNAKEPLAN_AVX2_SCAN SNAKEPLAN_HAS_AVX2_PIECES
@@ -127,10 +128,7 @@ SNAKEPLAN_AVX2 int scan_avx2(const Vec3* joints, const double* arcs, int poses, 
 }  // namespace
 
 #if SNAKEPLAN_AVX2_SCAN
-bool avx2_scan_available() noexcept {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
+bool avx2_scan_available() noexcept { return cpu_has_avx2(); }
 #else
 bool avx2_scan_available() noexcept { return false; }
 #endif

@@ -13,6 +13,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "cpu_features.hpp"
 #include "snakeplan/types.hpp"
 
 namespace snakeplan::detail {
@@ -85,7 +86,7 @@ class FlatBoxScan {
     }
     return o;
   }
-  bool avx2_ = __builtin_cpu_supports("avx2");
+  bool avx2_ = cpu_has_avx2();
 #endif
   std::vector<double> lo_[3], hi_[3];
 };

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 
+#include "cpu_features.hpp"
 #include "joint_scan_avx2.hpp"
 #include "placement_chunk.hpp"
 
@@ -22,10 +23,7 @@ namespace snakeplan::detail {
 
 #if SNAKEPLAN_AVX2_KERNEL
 
-bool avx2_placement_available() noexcept {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
+bool avx2_placement_available() noexcept { return cpu_has_avx2(); }
 
 namespace {
 

@@ -76,25 +76,26 @@ class Searcher {
 
   // Smallest clearance of segment a-b from any envelope, stopping early once below `enough`.
   double clearance(const Vec3& a, const Vec3& b, double enough) {
-    const double reach = world_.inflation() + std::max(0.0, std::min(enough, 1e3));
-    candidates_.clear();
-    world_.query_box(a.cwiseMin(b).array() - reach, a.cwiseMax(b).array() + reach, &candidates_);
-    double best = std::numeric_limits<double>::infinity();
-    for (const int o : candidates_) {
-      best = std::min(best, world_.link_clearance(a, b, o));
-      if (best < enough) break;
-    }
-    return best;
+    return clearance_within(a, b, std::max(0.0, std::min(enough, 1e3)), enough);
   }
 
   // The target's clearance to its nearest obstacle within 10 m (+inf if none): every candidate
   // is measured (clearance() stops at the first one below its `enough`).
   double nearest_clearance(const Vec3& t) {
-    const double reach = world_.inflation() + 1e3;
+    return clearance_within(t, t, 1e3, -std::numeric_limits<double>::infinity());
+  }
+
+  // Smallest clearance of segment a-b from the envelopes of the obstacles whose box comes within
+  // `reach` of its own, stopping early once below `enough`.
+  double clearance_within(const Vec3& a, const Vec3& b, double reach, double enough) {
+    const double grow = world_.inflation() + reach;
     candidates_.clear();
-    world_.query_box(t.array() - reach, t.array() + reach, &candidates_);
+    world_.query_box(a.cwiseMin(b).array() - grow, a.cwiseMax(b).array() + grow, &candidates_);
     double best = std::numeric_limits<double>::infinity();
-    for (const int o : candidates_) best = std::min(best, world_.link_clearance(t, t, o));
+    for (const int o : candidates_) {
+      best = std::min(best, world_.link_clearance(a, b, o));
+      if (best < enough) break;
+    }
     return best;
   }
 

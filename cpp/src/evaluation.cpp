@@ -27,12 +27,9 @@ Outcome check_setup(const Manipulator& arm, const CollisionWorld& world, const E
 
 // Where each joint lies (kInside: in the shrunk box above the floor; kOnRail: below the floor,
 // near the rail axis): a link with both ends inside, or both on the rail, is contained
-// (convexity). The others are measured after the bends.
-detail::JointPlaceTest joint_place_test(const CollisionWorld& world, const Vec3& rail) {
-  const Tank& tank = world.tank();
-  const AxisBox interior = tank.interior();
-  const double allowed = tank.entrance_radius() - world.link_radius();
-  return {interior.min_corner, interior.max_corner, tank.min_corner.z(), tank.entrance, rail, allowed * allowed};
+// (convexity). The others are measured after the bends, against the same limits.
+detail::JointPlaceTest joint_place_test(const ContainmentLimits& limits) {
+  return {limits.lo, limits.hi, limits.floor, limits.entrance, limits.rail, limits.allowed * limits.allowed};
 }
 
 PathEvaluation failed(const Outcome& why) {
@@ -173,7 +170,8 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
   const Status placed = detail::place_and_scan_motion(
       detail::PlacementKernel::Automatic, path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
-      segments_.data(), joint_place_test(*world_, path.rail_direction), places_.data(), scan, &failed_pose);
+      segments_.data(), joint_place_test(ContainmentLimits(world_->tank(), world_->link_radius(), path.rail_direction)),
+      places_.data(), scan, &failed_pose);
   if (placed != Status::Ok) {
     *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;

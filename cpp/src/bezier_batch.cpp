@@ -1,8 +1,6 @@
-// bezier_points: de Casteljau of four parameters at a time. Only the function marked AVX2 uses
-// AVX2; it runs only when the CPU reports it.
+// bezier_uniform_points, chord_lengths: four values at a time. Only the functions marked AVX2 use
+// AVX2; they run only when the CPU reports it.
 #include "bezier_batch.hpp"
-
-#include <algorithm>
 
 #include "cpu_features.hpp"
 #include "joint_scan_avx2.hpp"
@@ -12,58 +10,89 @@ namespace {
 
 #if SNAKEPLAN_HAS_AVX2_PIECES
 
-// Parameters [0, 4 * (count / 4)) of a curve of M points (M > 0: unrolled for that count, 0: any
-// count); returns how many were done. Per lane the scalar expressions: u = 1 - t, then
-// work[i] = u * work[i] + t * work[i + 1] per coordinate, level by level.
+// Points [0, 4 * (count / 4)) of a curve of M control points (M > 0: unrolled for that count, 0:
+// any count); returns how many were done. Per lane the scalar expressions: t = k / portions,
+// u = 1 - t, then work[i] = u * work[i] + t * work[i + 1], level by level, one coordinate at a
+// time (its m values fit the registers).
 template <int M>
-SNAKEPLAN_AVX2 int bezier_points_avx2(const BezierCurve& curve, const double* ts, int count, Vec3* out) {
+SNAKEPLAN_AVX2 int bezier_uniform_avx2(const BezierCurve& curve, int first, int count, int portions, double* x,
+                                       double* y, double* z) {
   const int m = M > 0 ? M : static_cast<int>(curve.control_points.size());
   constexpr int kCapacity = M > 0 ? M : kMaxBezierOrder + 1;
+  const double* control = curve.control_points.front().data();  // Vec3 is three packed doubles
+  double* const out[3] = {x, y, z};
+  const __m256d divisor = _mm256_set1_pd(static_cast<double>(portions));
+  __m128i k = _mm_add_epi32(_mm_set1_epi32(first), _mm_setr_epi32(0, 1, 2, 3));
   const int groups = count / 4;
   for (int g = 0; g < groups; ++g) {
-    const __m256d t = _mm256_loadu_pd(ts + 4 * g);
+    const __m256d t = _mm256_div_pd(_mm256_cvtepi32_pd(k), divisor);
     const __m256d u = _mm256_sub_pd(_mm256_set1_pd(1.0), t);
-    __m256d x[kCapacity], y[kCapacity], z[kCapacity];
-    for (int i = 0; i < m; ++i) {
-      const Vec3& p = curve.control_points[i];
-      x[i] = _mm256_set1_pd(p.x()), y[i] = _mm256_set1_pd(p.y()), z[i] = _mm256_set1_pd(p.z());
+    k = _mm_add_epi32(k, _mm_set1_epi32(4));
+    for (int c = 0; c < 3; ++c) {
+      __m256d w[kCapacity];
+      for (int i = 0; i < m; ++i) w[i] = _mm256_broadcast_sd(control + 3 * i + c);
+      for (int level = m - 1; level > 0; --level)
+        for (int i = 0; i < level; ++i) w[i] = _mm256_add_pd(_mm256_mul_pd(u, w[i]), _mm256_mul_pd(t, w[i + 1]));
+      _mm256_storeu_pd(out[c] + 4 * g, w[0]);
     }
-    for (int level = m - 1; level > 0; --level)
-      for (int i = 0; i < level; ++i) {
-        x[i] = _mm256_add_pd(_mm256_mul_pd(u, x[i]), _mm256_mul_pd(t, x[i + 1]));
-        y[i] = _mm256_add_pd(_mm256_mul_pd(u, y[i]), _mm256_mul_pd(t, y[i + 1]));
-        z[i] = _mm256_add_pd(_mm256_mul_pd(u, z[i]), _mm256_mul_pd(t, z[i + 1]));
-      }
-    alignas(32) double px[4], py[4], pz[4];
-    _mm256_store_pd(px, x[0]), _mm256_store_pd(py, y[0]), _mm256_store_pd(pz, z[0]);
-    for (int k = 0; k < 4; ++k) out[4 * g + k] = Vec3(px[k], py[k], pz[k]);
   }
   return 4 * groups;
 }
 
-int bezier_points_avx2(const BezierCurve& curve, const double* ts, int count, Vec3* out) {
+int bezier_uniform_avx2(const BezierCurve& curve, int first, int count, int portions, double* x, double* y,
+                        double* z) {
   switch (curve.control_points.size()) {  // the common orders (cubic, quartic) unrolled
-    case 4: return bezier_points_avx2<4>(curve, ts, count, out);
-    case 5: return bezier_points_avx2<5>(curve, ts, count, out);
-    default: return bezier_points_avx2<0>(curve, ts, count, out);
+    case 4: return bezier_uniform_avx2<4>(curve, first, count, portions, x, y, z);
+    case 5: return bezier_uniform_avx2<5>(curve, first, count, portions, x, y, z);
+    default: return bezier_uniform_avx2<0>(curve, first, count, portions, x, y, z);
   }
+}
+
+// Chords [0, 4 * (count / 4)): sqrt((dx * dx + dy * dy) + dz * dz), Eigen's norm of a Vec3.
+SNAKEPLAN_AVX2 int chord_lengths_avx2(const double* x, const double* y, const double* z, int count, double* out) {
+  const int groups = count / 4;
+  for (int g = 0; g < groups; ++g) {
+    const int i = 4 * g;
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + i + 1), _mm256_loadu_pd(x + i));
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + i + 1), _mm256_loadu_pd(y + i));
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + i + 1), _mm256_loadu_pd(z + i));
+    const __m256d squared =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    _mm256_storeu_pd(out + i, _mm256_sqrt_pd(squared));
+  }
+  return 4 * groups;
 }
 
 #else
 
-int bezier_points_avx2(const BezierCurve&, const double*, int, Vec3*) { return 0; }
+int bezier_uniform_avx2(const BezierCurve&, int, int, int, double*, double*, double*) { return 0; }
+int chord_lengths_avx2(const double*, const double*, const double*, int, double*) { return 0; }
 
 #endif
 
 }  // namespace
 
-void bezier_points_scalar(const BezierCurve& curve, const double* ts, int count, Vec3* out) noexcept {
-  for (int q = 0; q < count; ++q) out[q] = bezier_point(curve, ts[q]);
+void bezier_uniform_points_scalar(const BezierCurve& curve, int first, int count, int portions, double* x, double* y,
+                                  double* z) noexcept {
+  for (int q = 0; q < count; ++q) {
+    const Vec3 p = bezier_point(curve, static_cast<double>(first + q) / portions);
+    x[q] = p.x(), y[q] = p.y(), z[q] = p.z();
+  }
 }
 
-void bezier_points(const BezierCurve& curve, const double* ts, int count, Vec3* out) noexcept {
-  const int done = cpu_has_avx2() ? bezier_points_avx2(curve, ts, count, out) : 0;
-  bezier_points_scalar(curve, ts + done, count - done, out + done);
+void bezier_uniform_points(const BezierCurve& curve, int first, int count, int portions, double* x, double* y,
+                           double* z) noexcept {
+  const int done = cpu_has_avx2() ? bezier_uniform_avx2(curve, first, count, portions, x, y, z) : 0;
+  bezier_uniform_points_scalar(curve, first + done, count - done, portions, x + done, y + done, z + done);
+}
+
+void chord_lengths_scalar(const double* x, const double* y, const double* z, int count, double* out) noexcept {
+  for (int q = 0; q < count; ++q) out[q] = (Vec3(x[q + 1], y[q + 1], z[q + 1]) - Vec3(x[q], y[q], z[q])).norm();
+}
+
+void chord_lengths(const double* x, const double* y, const double* z, int count, double* out) noexcept {
+  const int done = cpu_has_avx2() ? chord_lengths_avx2(x, y, z, count, out) : 0;
+  chord_lengths_scalar(x + done, y + done, z + done, count - done, out + done);
 }
 
 }  // namespace snakeplan::detail

@@ -156,14 +156,18 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   segments_.resize(poses * stride);
   tips_.resize(poses);
   out->num_poses = poses;
-  for (int p = first_pose; p < end_pose; ++p) {
-    const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k
-    PathLocation& tip = tips_[p - first_pose];
-    if (p == 0 || q == sub) {
-      tip = locate_point(path, path.stops[k]);
-    } else {
-      const double from = path.arc[path.stops[k - 1]], to = path.arc[path.stops[k]];
-      tip = locate_arc(path, from + (to - from) * q / sub);
+  if (sub == 1) {  // every pose a stop: the locations the loop below finds, without its divisions
+    for (int p = first_pose; p < end_pose; ++p) tips_[p - first_pose] = locate_point(path, path.stops[p]);
+  } else {
+    for (int p = first_pose; p < end_pose; ++p) {
+      const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k
+      PathLocation& tip = tips_[p - first_pose];
+      if (p == 0 || q == sub) {
+        tip = locate_point(path, path.stops[k]);
+      } else {
+        const double from = path.arc[path.stops[k - 1]], to = path.arc[path.stops[k]];
+        tip = locate_arc(path, from + (to - from) * q / sub);
+      }
     }
   }
   int failed_pose = -1;

@@ -15,6 +15,38 @@ void append(GuidePath& path, const Vec3& p) {
   path.points.push_back(p);
 }
 
+// The common case, the same values as append(path, k == portions ? the end point
+// : bezier_point(curve, k / portions)) for k = 1 .. portions, each a stop: the samples and their
+// chords in blocks (bezier_uniform_points, chord_lengths), then the running arc length.
+void append_uniform_samples(const BezierCurve& curve, int portions, GuidePath& path) {
+  constexpr int kBlock = 64;
+  alignas(32) double x[kBlock + 1], y[kBlock + 1], z[kBlock + 1], chord[kBlock];  // [0]: the previous point
+  size_t index = path.points.size();
+  const size_t first_stop = path.stops.size();
+  path.points.resize(index + portions);
+  path.arc.resize(index + portions);
+  path.stops.resize(first_stop + portions);
+  Vec3* points = path.points.data();
+  double* arc = path.arc.data();
+  int* stop = path.stops.data() + first_stop;
+  for (int k0 = 0; k0 < portions; k0 += kBlock) {
+    const int count = std::min(kBlock, portions - k0);
+    const Vec3& previous = points[index - 1];
+    x[0] = previous.x(), y[0] = previous.y(), z[0] = previous.z();
+    detail::bezier_uniform_points(curve, k0 + 1, count, portions, x + 1, y + 1, z + 1);
+    if (k0 + count == portions) {  // the last sample is the end point itself
+      const Vec3& end = curve.control_points.back();
+      x[count] = end.x(), y[count] = end.y(), z[count] = end.z();
+    }
+    detail::chord_lengths(x, y, z, count, chord);
+    for (int q = 0; q < count; ++q, ++index) {
+      points[index] = Vec3(x[q + 1], y[q + 1], z[q + 1]);
+      arc[index] = arc[index - 1] + chord[q];
+      *stop++ = static_cast<int>(index);
+    }
+  }
+}
+
 // Sub-parameters in (t0, t1] such that no chord exceeds max_spacing.
 int refinement_count(const BezierCurve& curve, double t0, double t1, double max_spacing) {
   int count = std::max(1, static_cast<int>(std::ceil(bezier_arc_length(curve, t0, t1) / max_spacing)));
@@ -77,19 +109,7 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
     if (!uniform) arc_parameters = sample_parameters(segment, portions, options.sampling);
     const auto t = [&](int k) { return uniform ? static_cast<double>(k) / portions : arc_parameters[k]; };
     if (uniform && !(options.max_spacing > 0.0)) {
-      // The common case, the same points as the loop below: the samples four at a time.
-      constexpr int kBatch = 16;
-      double ts[kBatch];
-      Vec3 samples[kBatch];
-      for (int k0 = 0; k0 < portions; k0 += kBatch) {
-        const int count = std::min(kBatch, portions - k0);
-        for (int q = 0; q < count; ++q) ts[q] = t(k0 + q + 1);
-        detail::bezier_points(segment, ts, count, samples);
-        for (int q = 0; q < count; ++q) {
-          append(path, k0 + q + 1 == portions ? segment.control_points.back() : samples[q]);
-          path.stops.push_back(static_cast<int>(path.points.size()) - 1);
-        }
-      }
+      append_uniform_samples(segment, portions, path);
       continue;
     }
     for (int k = 0; k < portions; ++k) {

@@ -15,21 +15,6 @@ PathLocation locate_arc(const GuidePath& path, double s) noexcept {
   return {j, f};
 }
 
-PathLocation locate_point(const GuidePath& /*path*/, int index) noexcept {
-  if (index <= 0) return {0, 0.0};
-  return {index - 1, 1.0};
-}
-
-double arc_of(const GuidePath& path, const PathLocation& where) noexcept {
-  const int j = where.segment;
-  return path.arc[j] + where.fraction * (path.arc[j + 1] - path.arc[j]);
-}
-
-Vec3 point_of(const GuidePath& path, const PathLocation& where) noexcept {
-  const Vec3& a = path.points[where.segment];
-  return a + where.fraction * (path.points[where.segment + 1] - a);
-}
-
 Status place_arm(const GuidePath& path, const PathLocation& tip, int num_links,
                  double link_length, Vec3* joints, double* joint_arcs) noexcept {
   const double l2 = link_length * link_length;

@@ -140,26 +140,50 @@ TEST(Bezier, UnrolledOrdersGiveTheSameBitsAsThePlainDeCasteljauLoop) {
 }
 
 TEST(BezierPoints, EveryBatchPointIsBezierPointBitForBit) {
-  // Every order (1 to 25 control points), parameter counts around the four lanes, parameters in
-  // [0, 1] and a few at its ends and beyond: the batch (AVX2 where available) against
-  // bezier_point one at a time.
+  // Every order (1 to 25 control points), point counts around the four lanes, parameters k /
+  // portions from 0 to 1 and a few beyond it: the batch (AVX2 where available) and its scalar
+  // reference against bezier_point one at a time.
   std::mt19937_64 rng(90210);
-  std::uniform_real_distribution<double> coordinate(-80.0, 80.0), unit(0.0, 1.0);
+  std::uniform_real_distribution<double> coordinate(-80.0, 80.0);
   for (int trial = 0; trial < 400; ++trial) {
     const int m = 1 + trial % (kMaxBezierOrder + 1);
     Points points;
     for (int i = 0; i < m; ++i) points.push_back(Vec3(coordinate(rng), coordinate(rng), coordinate(rng)));
     const BezierCurve curve{points};
-    const int count = trial % 23;
-    std::vector<double> ts(count);
-    for (int q = 0; q < count; ++q) ts[q] = q % 7 == 0 ? static_cast<double>(q % 3) * 0.5 : q % 11 == 5 ? 1.25 : unit(rng);
-    std::vector<Vec3> got(count, Vec3::Constant(7.0)), scalar(count, Vec3::Constant(9.0));
-    detail::bezier_points(curve, ts.data(), count, got.data());
-    detail::bezier_points_scalar(curve, ts.data(), count, scalar.data());
+    const int count = trial % 23, portions = 1 + trial % 67, first = trial % 5;
+    std::vector<double> x(count, 7.0), y(count, 7.0), z(count, 7.0), sx(count, 9.0), sy(count, 9.0), sz(count, 9.0);
+    detail::bezier_uniform_points(curve, first, count, portions, x.data(), y.data(), z.data());
+    detail::bezier_uniform_points_scalar(curve, first, count, portions, sx.data(), sy.data(), sz.data());
     for (int q = 0; q < count; ++q) {
-      const Vec3 expected = bezier_point(curve, ts[q]);
-      EXPECT_EQ(std::memcmp(got[q].data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " t " << ts[q];
-      EXPECT_EQ(std::memcmp(scalar[q].data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " t " << ts[q];
+      const Vec3 expected = bezier_point(curve, static_cast<double>(first + q) / portions);
+      const Vec3 got(x[q], y[q], z[q]), scalar(sx[q], sy[q], sz[q]);
+      EXPECT_EQ(std::memcmp(got.data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " k " << first + q;
+      EXPECT_EQ(std::memcmp(scalar.data(), expected.data(), sizeof(Vec3)), 0) << "m " << m << " k " << first + q;
+    }
+  }
+}
+
+TEST(BezierPoints, EveryBatchChordIsTheNormOfTheDifferenceBitForBit) {
+  // Random points of every scale (and repeated ones): chord_lengths (AVX2 where available) and
+  // its scalar reference against Eigen's (p[q + 1] - p[q]).norm().
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-30.0, 30.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int count = trial % 37;
+    std::vector<double> x(count + 1), y(count + 1), z(count + 1), got(count, 7.0), scalar(count, 9.0);
+    const double scale = std::pow(2.0, exponent(rng));
+    for (int i = 0; i <= count; ++i) {
+      const bool repeat = i > 0 && i % 5 == 0;
+      x[i] = repeat ? x[i - 1] : scale * unit(rng);
+      y[i] = repeat ? y[i - 1] : scale * unit(rng);
+      z[i] = repeat ? z[i - 1] : scale * unit(rng);
+    }
+    detail::chord_lengths(x.data(), y.data(), z.data(), count, got.data());
+    detail::chord_lengths_scalar(x.data(), y.data(), z.data(), count, scalar.data());
+    for (int q = 0; q < count; ++q) {
+      const double expected = (Vec3(x[q + 1], y[q + 1], z[q + 1]) - Vec3(x[q], y[q], z[q])).norm();
+      EXPECT_EQ(std::memcmp(&got[q], &expected, sizeof(double)), 0) << "trial " << trial << " chord " << q;
+      EXPECT_EQ(std::memcmp(&scalar[q], &expected, sizeof(double)), 0) << "trial " << trial << " chord " << q;
     }
   }
 }

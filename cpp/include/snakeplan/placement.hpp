@@ -15,11 +15,20 @@ struct PathLocation {
 
 /// Location of arc position s (clamped to the path).
 PathLocation locate_arc(const GuidePath& path, double s) noexcept;
-/// Location of guide point `index`.
-PathLocation locate_point(const GuidePath& path, int index) noexcept;
-/// Arc position of a location.
-double arc_of(const GuidePath& path, const PathLocation& where) noexcept;
-Vec3 point_of(const GuidePath& path, const PathLocation& where) noexcept;
+/// Location of guide point `index` (the end of the segment before it; the path's start for 0).
+inline PathLocation locate_point(const GuidePath& /*path*/, int index) noexcept {
+  if (index <= 0) return {0, 0.0};
+  return {index - 1, 1.0};
+}
+/// Arc position of a location (inline: the placement kernels read every tip through it).
+inline double arc_of(const GuidePath& path, const PathLocation& where) noexcept {
+  const int j = where.segment;
+  return path.arc[j] + where.fraction * (path.arc[j + 1] - path.arc[j]);
+}
+inline Vec3 point_of(const GuidePath& path, const PathLocation& where) noexcept {
+  const Vec3& a = path.points[where.segment];
+  return a + where.fraction * (path.points[where.segment + 1] - a);
+}
 
 /// Places joints 0 (base) .. n (tip) with the tip at `tip`. `joints` must hold n + 1 points;
 /// `joint_arcs`, if not null, receives each joint's arc position (n + 1 values).

@@ -216,6 +216,42 @@ TEST(Evaluation, PrunedClearanceEqualsBruteForceOnRandomPaths) {
   EXPECT_LT(pruned_checks * 5, brute_checks);  // the pruning does prune
 }
 
+TEST(Evaluation, JointsOfEveryPoseAreThoseOfPlaceArmAtItsTipBitForBit) {
+  // The evaluator's tips (substeps 1: the stops themselves; 3: also two arc positions between
+  // consecutive stops), written out here as plainly as the options define them, placed one pose
+  // at a time by place_arm: the same joints to the bit, for whole motions and pose ranges.
+  std::mt19937_64 rng(8086);
+  const CollisionWorld world = make_world({});
+  const Manipulator arm;
+  const int n = arm.num_links;
+  for (int substeps : {1, 3}) {
+    EvaluationOptions options;
+    options.substeps = substeps;
+    PathEvaluator evaluator(arm, world, GuideOptions{}, options);
+    for (int trial = 0; trial < 8; ++trial) {
+      GuidePath path;
+      ASSERT_TRUE(build_guide_path(BezierChain{{test_support::random_tank_curve(rng)}}, arm, GuideOptions{}, &path).ok());
+      const int total = (path.num_steps() - 1) * substeps + 1;
+      const int first = trial % 2 == 0 ? 0 : 1 + trial * 13 % (total / 2), end = trial % 3 == 0 ? total : total - trial;
+      const PathEvaluation e = evaluator.evaluate_poses(path, first, end);
+      if (e.status != Status::Ok) continue;  // a path behind the tip too short for the arm
+      ASSERT_EQ(evaluator.last_joints().size(), static_cast<size_t>(end - first) * (n + 1));
+      Points joints(n + 1);
+      for (int p = first; p < end; ++p) {
+        PathLocation tip{path.stops[p / substeps] - 1, 1.0};  // a stop: the end of the segment before it
+        if (p % substeps != 0) {
+          const double from = path.arc[path.stops[p / substeps]], to = path.arc[path.stops[p / substeps + 1]];
+          tip = locate_arc(path, from + (to - from) * (p % substeps) / substeps);
+        }
+        ASSERT_EQ(place_arm(path, tip, n, arm.link_length, joints.data()), Status::Ok);
+        for (int i = 0; i <= n; ++i)
+          ASSERT_EQ(std::memcmp(joints[i].data(), evaluator.last_joints()[(p - first) * (n + 1) + i].data(), sizeof(Vec3)), 0)
+              << "substeps " << substeps << " trial " << trial << " pose " << p << " joint " << i;
+      }
+    }
+  }
+}
+
 // Claim (1) of the pruning proof: every link (a chord of length l spanning arc L of the guide
 // polyline) stays within sqrt(L^2 - l^2) / 2 of the polyline piece between its ends.
 TEST(Evaluation, LinksStayWithinTheChordDeviationBound) {

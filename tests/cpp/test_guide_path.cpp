@@ -72,25 +72,27 @@ TEST(GuidePath, BadInputIsAnErrorNamingTheProblem) {
 }
 
 TEST(GuidePath, SamplesAreBezierPointsOneByOneBitForBit) {
-  // build_guide_path samples each curve in batches (bezier_points): the same points, arcs and
-  // stops as sampling with bezier_point one at a time, on chains of random curves and portions.
+  // build_guide_path samples each curve in blocks (bezier_uniform_points, chord_lengths): the
+  // same points, arcs and stops as the rail and bezier_point one at a time, on chains of random
+  // curves (orders 1 to 9) and portions (1 to 90: blocks of 64 and a part).
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> coordinate(-40.0, 40.0);
-  for (int trial = 0; trial < 40; ++trial) {
+  GuidePath path;  // rebuilt in place trial after trial, as the evaluator does
+  for (int trial = 0; trial < 60; ++trial) {
     Manipulator arm;
     BezierChain chain;
     Vec3 start(0, 0, 0);
     for (int s = 0; s <= trial % 3; ++s) {
       Points points{start};
-      for (int i = 0; i < 2 + trial % 4; ++i) points.push_back(Vec3(coordinate(rng), coordinate(rng), 5.0 + std::abs(coordinate(rng))));
+      for (int i = 0; i < 1 + trial % 9; ++i) points.push_back(Vec3(coordinate(rng), coordinate(rng), 5.0 + std::abs(coordinate(rng))));
       chain.segments.push_back(BezierCurve{points});
       start = points.back();
     }
     GuideOptions options;
     options.portions_per_segment = 1 + trial * 7 % 90;
-    GuidePath path;
     ASSERT_TRUE(build_guide_path(chain, arm, options, &path).ok());
-    Points expected{path.points[0], path.points[1]};
+    const Vec3 entrance = chain.segments.front().control_points.front();
+    Points expected{entrance - (arm.arm_length() + arm.link_length) * options.rail_direction.normalized(), entrance};
     for (const BezierCurve& curve : chain.segments)
       for (int k = 0; k < options.portions_per_segment; ++k)
         expected.push_back(k + 1 == options.portions_per_segment

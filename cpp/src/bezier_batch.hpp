@@ -1,6 +1,6 @@
 #pragma once
 // build_guide_path's samples, several at a time: the points of one Bezier curve at t = k / portions
-// by bezier_point's de Casteljau and the chords between consecutive points by Eigen's norm, four
+// by bezier_point's de Casteljau, the chords between consecutive points by Eigen's norm, four
 // per AVX2 register when the CPU has it, the same operations in the same order (no FMA), so every
 // value is the one-at-a-time code's bit for bit. Points are passed as coordinate arrays.
 #include "snakeplan/bezier.hpp"
@@ -15,9 +15,12 @@ void bezier_uniform_points(const BezierCurve& curve, int first, int count, int p
 void bezier_uniform_points_scalar(const BezierCurve& curve, int first, int count, int portions, double* x, double* y,
                                   double* z) noexcept;
 
-/// out[q] = (p[q + 1] - p[q]).norm() for q < count, p[i] = (x[i], y[i], z[i]) (count + 1 points).
-void chord_lengths(const double* x, const double* y, const double* z, int count, double* out) noexcept;
+/// For q < count, p[i] = (x[i], y[i], z[i]) (count + 1 points): chord[q] = (p[q + 1] - p[q]).norm()
+/// and points[q] = p[q + 1].
+void chords_and_points(const double* x, const double* y, const double* z, int count, double* chord,
+                       Vec3* points) noexcept;
 /// The same with the portable scalar code only.
-void chord_lengths_scalar(const double* x, const double* y, const double* z, int count, double* out) noexcept;
+void chords_and_points_scalar(const double* x, const double* y, const double* z, int count, double* chord,
+                              Vec3* points) noexcept;
 
 }  // namespace snakeplan::detail

@@ -17,7 +17,7 @@ void append(GuidePath& path, const Vec3& p) {
 
 // The common case, the same values as append(path, k == portions ? the end point
 // : bezier_point(curve, k / portions)) for k = 1 .. portions, each a stop: the samples and their
-// chords in blocks (bezier_uniform_points, chord_lengths), then the running arc length.
+// chords in blocks (bezier_uniform_points, chords_and_points), then the running arc length.
 void append_uniform_samples(const BezierCurve& curve, int portions, GuidePath& path) {
   constexpr int kBlock = 64;
   alignas(32) double x[kBlock + 1], y[kBlock + 1], z[kBlock + 1], chord[kBlock];  // [0]: the previous point
@@ -38,12 +38,12 @@ void append_uniform_samples(const BezierCurve& curve, int portions, GuidePath& p
       const Vec3& end = curve.control_points.back();
       x[count] = end.x(), y[count] = end.y(), z[count] = end.z();
     }
-    detail::chord_lengths(x, y, z, count, chord);
-    for (int q = 0; q < count; ++q, ++index) {
-      points[index] = Vec3(x[q + 1], y[q + 1], z[q + 1]);
-      arc[index] = arc[index - 1] + chord[q];
-      *stop++ = static_cast<int>(index);
-    }
+    detail::chords_and_points(x, y, z, count, chord, points + index);
+    double running = arc[index - 1];
+    for (int q = 0; q < count; ++q) arc[index + q] = running += chord[q];
+    for (int q = 0; q < count; ++q) stop[q] = static_cast<int>(index) + q;
+    index += count;
+    stop += count;
   }
 }
 

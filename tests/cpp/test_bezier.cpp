@@ -164,13 +164,14 @@ TEST(BezierPoints, EveryBatchPointIsBezierPointBitForBit) {
 }
 
 TEST(BezierPoints, EveryBatchChordIsTheNormOfTheDifferenceBitForBit) {
-  // Random points of every scale (and repeated ones): chord_lengths (AVX2 where available) and
-  // its scalar reference against Eigen's (p[q + 1] - p[q]).norm().
+  // Random points of every scale (and repeated ones): chords_and_points (AVX2 where available)
+  // and its scalar reference against Eigen's (p[q + 1] - p[q]).norm(), and the points they end at.
   std::mt19937_64 rng(4242);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-30.0, 30.0);
   for (int trial = 0; trial < 200; ++trial) {
     const int count = trial % 37;
     std::vector<double> x(count + 1), y(count + 1), z(count + 1), got(count, 7.0), scalar(count, 9.0);
+    std::vector<Vec3> got_points(count, Vec3::Constant(7.0)), scalar_points(count, Vec3::Constant(9.0));
     const double scale = std::pow(2.0, exponent(rng));
     for (int i = 0; i <= count; ++i) {
       const bool repeat = i > 0 && i % 5 == 0;
@@ -178,12 +179,15 @@ TEST(BezierPoints, EveryBatchChordIsTheNormOfTheDifferenceBitForBit) {
       y[i] = repeat ? y[i - 1] : scale * unit(rng);
       z[i] = repeat ? z[i - 1] : scale * unit(rng);
     }
-    detail::chord_lengths(x.data(), y.data(), z.data(), count, got.data());
-    detail::chord_lengths_scalar(x.data(), y.data(), z.data(), count, scalar.data());
+    detail::chords_and_points(x.data(), y.data(), z.data(), count, got.data(), got_points.data());
+    detail::chords_and_points_scalar(x.data(), y.data(), z.data(), count, scalar.data(), scalar_points.data());
     for (int q = 0; q < count; ++q) {
-      const double expected = (Vec3(x[q + 1], y[q + 1], z[q + 1]) - Vec3(x[q], y[q], z[q])).norm();
+      const Vec3 end(x[q + 1], y[q + 1], z[q + 1]);
+      const double expected = (end - Vec3(x[q], y[q], z[q])).norm();
       EXPECT_EQ(std::memcmp(&got[q], &expected, sizeof(double)), 0) << "trial " << trial << " chord " << q;
       EXPECT_EQ(std::memcmp(&scalar[q], &expected, sizeof(double)), 0) << "trial " << trial << " chord " << q;
+      EXPECT_EQ(std::memcmp(got_points[q].data(), end.data(), sizeof(Vec3)), 0) << "trial " << trial << " point " << q;
+      EXPECT_EQ(std::memcmp(scalar_points[q].data(), end.data(), sizeof(Vec3)), 0) << "trial " << trial << " point " << q;
     }
   }
 }

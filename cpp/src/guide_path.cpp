@@ -15,22 +15,18 @@ void append(GuidePath& path, const Vec3& p) {
   path.points.push_back(p);
 }
 
-// The common case, the same values as append(path, k == portions ? the end point
-// : bezier_point(curve, k / portions)) for k = 1 .. portions, each a stop: the samples and their
-// chords in blocks (bezier_uniform_points, chords_and_points), then the running arc length.
-void append_uniform_samples(const BezierCurve& curve, int portions, GuidePath& path) {
+// Points [first, first + portions) of a path sized for them: the same values as append(path,
+// k == portions ? the end point : bezier_point(curve, k / portions)) for k = 1 .. portions, each a
+// stop. The samples and their chords in blocks (bezier_uniform_points, chords_and_points), then
+// the running arc length.
+void fill_uniform_samples(const BezierCurve& curve, int portions, size_t first, GuidePath& path) {
   constexpr int kBlock = 64;
   alignas(32) double x[kBlock + 1], y[kBlock + 1], z[kBlock + 1], chord[kBlock];  // [0]: the previous point
-  size_t index = path.points.size();
-  const size_t first_stop = path.stops.size();
-  path.points.resize(index + portions);
-  path.arc.resize(index + portions);
-  path.stops.resize(first_stop + portions);
   Vec3* points = path.points.data();
   double* arc = path.arc.data();
-  int* stop = path.stops.data() + first_stop;
-  for (int k0 = 0; k0 < portions; k0 += kBlock) {
-    const int count = std::min(kBlock, portions - k0);
+  int* stops = path.stops.data();
+  for (size_t index = first; index < first + portions;) {
+    const int k0 = static_cast<int>(index - first), count = std::min(kBlock, portions - k0);
     const Vec3& previous = points[index - 1];
     x[0] = previous.x(), y[0] = previous.y(), z[0] = previous.z();
     detail::bezier_uniform_points(curve, k0 + 1, count, portions, x + 1, y + 1, z + 1);
@@ -41,9 +37,8 @@ void append_uniform_samples(const BezierCurve& curve, int portions, GuidePath& p
     detail::chords_and_points(x, y, z, count, chord, points + index);
     double running = arc[index - 1];
     for (int q = 0; q < count; ++q) arc[index + q] = running += chord[q];
-    for (int q = 0; q < count; ++q) stop[q] = static_cast<int>(index) + q;
+    for (int q = 0; q < count; ++q) stops[index - 1 + q] = static_cast<int>(index) + q;  // stop j is point j + 1
     index += count;
-    stop += count;
   }
 }
 
@@ -89,29 +84,42 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
     return Outcome::error(Status::ErrorDegeneratePath, "the path has zero length (all control points coincide)");
 
   GuidePath& path = *out;  // every check has passed: build in place, reusing its capacity
-  path.points.clear();
-  path.arc.clear();
-  path.stops.clear();
   path.rail_direction = options.rail_direction.normalized();
+  path.entrance_index = 1;
+  path.rest_base_arc = arm.link_length;
   const Vec3 entrance = chain.segments.front().control_points.front();
   // One spare link of rail below the rest position keeps the base strictly inside the polyline.
   const double rail_length = arm.arm_length() + arm.link_length;
-  append(path, entrance - rail_length * path.rail_direction);
-  append(path, entrance);
-  path.entrance_index = 1;
-  path.rest_base_arc = arm.link_length;
-  path.stops.push_back(1);
-
+  const Vec3 rail_start = entrance - rail_length * path.rail_direction;
   const int portions = options.portions_per_segment;
   const bool uniform = options.sampling == Sampling::UniformT;
+
+  if (uniform && !(options.max_spacing > 0.0)) {
+    // The common case, the same values as the loop below: every size known, the vectors resized
+    // (no work when they have that size already, as the evaluator's path has) and filled in place.
+    const size_t total = 2 + chain.segments.size() * static_cast<size_t>(portions);
+    path.points.resize(total);
+    path.arc.resize(total);
+    path.stops.resize(total - 1);
+    path.points[0] = rail_start;
+    path.arc[0] = 0.0;
+    path.points[1] = entrance;
+    path.arc[1] = path.arc[0] + (entrance - rail_start).norm();
+    path.stops[0] = 1;
+    for (size_t k = 0; k < chain.segments.size(); ++k) fill_uniform_samples(chain.segments[k], portions, 2 + k * portions, path);
+    return Outcome::success();
+  }
+
+  path.points.clear();
+  path.arc.clear();
+  path.stops.clear();
+  append(path, rail_start);
+  append(path, entrance);
+  path.stops.push_back(1);
   std::vector<double> arc_parameters;  // only arc-length sampling needs a table
   for (const BezierCurve& segment : chain.segments) {
     if (!uniform) arc_parameters = sample_parameters(segment, portions, options.sampling);
     const auto t = [&](int k) { return uniform ? static_cast<double>(k) / portions : arc_parameters[k]; };
-    if (uniform && !(options.max_spacing > 0.0)) {
-      append_uniform_samples(segment, portions, path);
-      continue;
-    }
     for (int k = 0; k < portions; ++k) {
       const int sub = options.max_spacing > 0.0 ? refinement_count(segment, t(k), t(k + 1), options.max_spacing) : 1;
       for (int q = 1; q < sub; ++q) append(path, bezier_point(segment, t(k) + (t(k + 1) - t(k)) * q / sub));

@@ -90,6 +90,11 @@ TEST(GuidePath, SamplesAreBezierPointsOneByOneBitForBit) {
     }
     GuideOptions options;
     options.portions_per_segment = 1 + trial * 7 % 90;
+    if (trial % 5 == 4) {  // the path left by the refining build (other sizes) is rebuilt as well
+      GuideOptions refined = options;
+      refined.max_spacing = 0.5;
+      ASSERT_TRUE(build_guide_path(chain, arm, refined, &path).ok());
+    }
     ASSERT_TRUE(build_guide_path(chain, arm, options, &path).ok());
     const Vec3 entrance = chain.segments.front().control_points.front();
     Points expected{entrance - (arm.arm_length() + arm.link_length) * options.rail_direction.normalized(), entrance};

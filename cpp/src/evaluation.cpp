@@ -156,8 +156,8 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   segments_.resize(poses * stride);
   tips_.resize(poses);
   out->num_poses = poses;
-  if (sub == 1) {  // every pose a stop: the locations the loop below finds, without its divisions
-    for (int p = first_pose; p < end_pose; ++p) tips_[p - first_pose] = locate_point(path, path.stops[p]);
+  if (sub == 1) {  // every pose a stop: the locations the loop below finds, four at a time
+    locate_stops(path, first_pose, poses, tips_.data());
   } else {
     for (int p = first_pose; p < end_pose; ++p) {
       const int k = (p + sub - 1) / sub, q = p - (k - 1) * sub;  // pose p lies q/sub of the way into portion k

@@ -192,6 +192,25 @@ Points random_rough_polyline(std::mt19937_64& rng) {
 
 }  // namespace
 
+TEST(Placement, LocateStopsIsLocatePointOfEachStop) {
+  // Stops of every kind locate_point distinguishes (0, negative, positive), counts around the
+  // four lanes and offsets: the batch (AVX2 where available) against locate_point one at a time.
+  std::mt19937_64 rng(1234);
+  std::uniform_int_distribution<int> index(-3, 500);
+  for (int trial = 0; trial < 200; ++trial) {
+    GuidePath path;
+    for (int k = 0; k < 40; ++k) path.stops.push_back(k % 9 == 0 ? 0 : index(rng));
+    const int first = trial % 7, count = trial % 33;
+    std::vector<PathLocation> got(count, PathLocation{-7, 7.0});
+    locate_stops(path, first, count, got.data());
+    for (int q = 0; q < count; ++q) {
+      const PathLocation expected = locate_point(path, path.stops[first + q]);
+      EXPECT_EQ(got[q].segment, expected.segment) << "trial " << trial << " stop " << first + q;
+      EXPECT_EQ(std::memcmp(&got[q].fraction, &expected.fraction, sizeof(double)), 0) << "trial " << trial << " stop " << first + q;
+    }
+  }
+}
+
 TEST(Placement, WholeMotionPlacementIsBitIdenticalToPerPosePlacement) {
   std::mt19937_64 rng(314);
   for (int trial = 0; trial < 40; ++trial) {

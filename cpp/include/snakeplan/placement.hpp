@@ -20,6 +20,9 @@ inline PathLocation locate_point(const GuidePath& /*path*/, int index) noexcept 
   if (index <= 0) return {0, 0.0};
   return {index - 1, 1.0};
 }
+/// out[q] = locate_point(path, path.stops[first + q]) for q < count (AVX2 four at a time where
+/// the CPU has it): the tips of a motion that stops only at the stops.
+void locate_stops(const GuidePath& path, int first, int count, PathLocation* out) noexcept;
 /// Arc position of a location (inline: the placement kernels read every tip through it).
 inline double arc_of(const GuidePath& path, const PathLocation& where) noexcept {
   const int j = where.segment;

@@ -36,6 +36,7 @@ void fill_uniform_samples(const BezierCurve& curve, int portions, size_t first, 
     }
     detail::chords_and_points(x, y, z, count, chord, points + index);
     double running = arc[index - 1];
+#pragma GCC unroll 4
     for (int q = 0; q < count; ++q) arc[index + q] = running += chord[q];
     for (int q = 0; q < count; ++q) stops[index - 1 + q] = static_cast<int>(index) + q;  // stop j is point j + 1
     index += count;

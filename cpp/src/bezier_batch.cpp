@@ -56,10 +56,10 @@ int bezier_uniform_avx2(const BezierCurve& curve, int first, int count, int port
 // norm of a Vec3, and points[q] the point it ends at, written as three packed doubles.
 SNAKEPLAN_AVX2 int chords_and_points_avx2(const double* x, const double* y, const double* z, int count,
                                           double* chord, Vec3* points) {
-  double* xyz = points->data();  // Vec3 is three packed doubles
   const int groups = count / 4;
   for (int g = 0; g < groups; ++g) {
     const int i = 4 * g;
+    double* xyz = points[i].data();  // Vec3 is three packed doubles
     const __m256d px = _mm256_loadu_pd(x + i + 1), py = _mm256_loadu_pd(y + i + 1), pz = _mm256_loadu_pd(z + i + 1);
     const __m256d dx = _mm256_sub_pd(px, _mm256_loadu_pd(x + i));
     const __m256d dy = _mm256_sub_pd(py, _mm256_loadu_pd(y + i));
@@ -71,9 +71,9 @@ SNAKEPLAN_AVX2 int chords_and_points_avx2(const double* x, const double* y, cons
     const __m256d xy = _mm256_unpacklo_pd(px, py);     // x0 y0 x2 y2
     const __m256d yz = _mm256_unpackhi_pd(py, pz);     // y1 z1 y3 z3
     const __m256d zx = _mm256_blend_pd(pz, px, 0b1010);  // z0 x1 z2 x3
-    _mm256_storeu_pd(xyz + 3 * i, _mm256_permute2f128_pd(xy, zx, 0x20));
-    _mm256_storeu_pd(xyz + 3 * i + 4, _mm256_permute2f128_pd(yz, xy, 0x30));
-    _mm256_storeu_pd(xyz + 3 * i + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
+    _mm256_storeu_pd(xyz, _mm256_permute2f128_pd(xy, zx, 0x20));
+    _mm256_storeu_pd(xyz + 4, _mm256_permute2f128_pd(yz, xy, 0x30));
+    _mm256_storeu_pd(xyz + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
   }
   return 4 * groups;
 }

@@ -1,5 +1,5 @@
-// bezier_uniform_points, chords_and_points: four values at a time. Only the functions marked AVX2 use
-// AVX2; they run only when the CPU reports it.
+// bezier_uniform_points, chords_and_points: four values at a time. Only the functions marked AVX2
+// use AVX2; they run only when the CPU reports it.
 #include "bezier_batch.hpp"
 
 #include "cpu_features.hpp"
@@ -13,18 +13,18 @@ namespace {
 // Points [0, 4 * (count / 4)) of a curve of M control points (M > 0: unrolled for that count, 0:
 // any count); returns how many were done. Per lane the scalar expressions: t = k / portions,
 // u = 1 - t, then work[i] = u * work[i] + t * work[i + 1], level by level, one coordinate at a
-// time (its m values fit the registers).
+// time (for the unrolled orders its m values stay in registers).
 template <int M>
 SNAKEPLAN_AVX2 int bezier_uniform_avx2(const BezierCurve& curve, int first, int count, int portions, double* x,
                                        double* y, double* z) {
+  const int groups = count / 4;
+  if (groups == 0) return 0;
   const int m = M > 0 ? M : static_cast<int>(curve.control_points.size());
   constexpr int kCapacity = M > 0 ? M : kMaxBezierOrder + 1;
   const double* control = curve.control_points.front().data();  // Vec3 is three packed doubles
   double* const out[3] = {x, y, z};
   const __m256d divisor = _mm256_set1_pd(static_cast<double>(portions));
   __m128i k = _mm_add_epi32(_mm_set1_epi32(first), _mm_setr_epi32(0, 1, 2, 3));
-  const int groups = count / 4;
-  if (groups == 0) return 0;
   __m256d broadcast[3][kCapacity];  // each control coordinate in every lane, read from memory by the multiplies
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < m; ++i) broadcast[c][i] = _mm256_broadcast_sd(control + 3 * i + c);

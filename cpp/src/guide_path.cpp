@@ -107,7 +107,8 @@ Outcome build_guide_path(const BezierChain& chain, const Manipulator& arm,
     path.points[1] = entrance;
     path.arc[1] = path.arc[0] + (entrance - rail_start).norm();
     path.stops[0] = 1;
-    for (size_t k = 0; k < chain.segments.size(); ++k) fill_uniform_samples(chain.segments[k], portions, 2 + k * portions, path);
+    for (size_t k = 0; k < chain.segments.size(); ++k)
+      fill_uniform_samples(chain.segments[k], portions, 2 + k * portions, path);
     return Outcome::success();
   }
 

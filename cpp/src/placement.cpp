@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstddef>
 
 #include "cpu_features.hpp"
@@ -25,7 +24,8 @@ SNAKEPLAN_AVX2 int locate_points_avx2(const int* index, int count, PathLocation*
     const __m128i i = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index + 4 * g));
     const __m128i positive = _mm_cmpgt_epi32(i, _mm_setzero_si128());
     const __m256i segment = _mm256_cvtepu32_epi64(_mm_and_si128(_mm_sub_epi32(i, _mm_set1_epi32(1)), positive));
-    const __m256i fraction = _mm256_castpd_si256(_mm256_and_pd(_mm256_castsi256_pd(_mm256_cvtepi32_epi64(positive)), one));
+    const __m256d wide = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(positive));  // all ones where index > 0
+    const __m256i fraction = _mm256_castpd_si256(_mm256_and_pd(wide, one));
     const __m256i even = _mm256_unpacklo_epi64(segment, fraction), odd = _mm256_unpackhi_epi64(segment, fraction);
     __m256i* to = reinterpret_cast<__m256i*>(out + 4 * g);
     _mm256_storeu_si256(to, _mm256_permute2x128_si256(even, odd, 0x20));

@@ -167,11 +167,11 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
     }
   }
   int failed_pose = -1;
-  places_.resize(poses * stride + 16);  // + the word reads past the last pose (detail::links_to_measure)
+  unsettled_.resize(detail::unsettled_words(poses, n));
   const Status placed = detail::place_and_scan_motion(
       detail::PlacementKernel::Automatic, path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
       segments_.data(), joint_place_test(ContainmentLimits(world_->tank(), world_->link_radius(), path.rail_direction)),
-      places_.data(), scan, &failed_pose);
+      unsettled_.data(), scan, &failed_pose);
   if (placed != Status::Ok) {
     *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;
@@ -193,16 +193,23 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const 
   const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
-  // The links the places do not settle, in (pose, link) order, four at a time: the plainly
-  // contained floor crossings (one per pose, mostly) settled together, the others measured.
+  // The links the places do not settle, four at a time: the plainly contained floor crossings
+  // (one per pose, mostly) settled together, the others measured. They come link by link within
+  // each block of poses; a tie goes to the first link in (pose, link) order, as in a pose-major
+  // scan with strict >.
+  const auto before = [](int p, int i, int step, int link) { return p != step ? p < step : i < link; };
   const auto record = [&](int p, int i) {
     const ContainmentExcess excess = link_containment_excess(limits, joints_[p * stride + i], joints_[p * stride + i + 1]);
-    if (excess.workspace > out->workspace_violation) {
+    if (excess.workspace > out->workspace_violation ||
+        (excess.workspace == out->workspace_violation && excess.workspace > 0.0 &&
+         before(p, i, out->workspace_step, out->workspace_link))) {
       out->workspace_violation = excess.workspace;
       out->workspace_step = p;
       out->workspace_link = i;
     }
-    if (excess.entrance > out->entrance_violation) {
+    if (excess.entrance > out->entrance_violation ||
+        (excess.entrance == out->entrance_violation && excess.entrance > 0.0 &&
+         before(p, i, out->entrance_step, out->entrance_link))) {
       out->entrance_violation = excess.entrance;
       out->entrance_step = p;
       out->entrance_link = i;
@@ -217,23 +224,22 @@ void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const 
       if (!(settled >> k & 1)) record(pending_pose[k], pending_link[k]);
     pending = 0;
   };
-  for (int p = 0; p < poses; ++p) {
-    const Vec3* joint = &joints_[p * stride];
-    const double* arc = &arcs_[p * stride];
-    const unsigned char* place = &places_[p * stride];
-    for (int base = 0; base < n; base += 64) {
-      for (uint64_t todo = detail::links_to_measure(place + base, std::min(64, n - base)); todo != 0; todo &= todo - 1) {
-        const int i = base + __builtin_ctzll(todo);
+  const uint64_t* unsettled = unsettled_.data();
+  for (int block = 0; block * detail::kMaskPoses < poses; ++block)
+    for (int i = 0; i < n; ++i)
+      for (uint64_t todo = *unsettled++; todo != 0; todo &= todo - 1) {
+        const int p = block * detail::kMaskPoses + __builtin_ctzll(todo);
         pending_pose[pending] = p, pending_link[pending] = i;
-        from[pending] = &joint[i], to[pending] = &joint[i + 1];
+        from[pending] = &joints_[p * stride + i], to[pending] = &joints_[p * stride + i + 1];
         if (++pending == 4) flush();
       }
-    }
+  flush();
+  for (int p = 0; p < poses; ++p) {
+    const double* arc = &arcs_[p * stride];
     out->max_base_s = std::max(out->max_base_s, arc[0] - path.rest_base_arc);
     min_base_arc_ = std::min(min_base_arc_, arc[0]);
     max_tip_arc_ = std::max(max_tip_arc_, arc[n]);
   }
-  flush();
   // Every chord of length l spanning arc length L lies within sqrt(L^2 - l^2) / 2 of the
   // polyline between its ends (see measure_clearance).
   max_chord_deviation_ = 0.5 * std::sqrt(std::max(0.0, deviation));

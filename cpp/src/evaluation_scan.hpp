@@ -1,9 +1,11 @@
 #pragma once
 // The per-joint pass of an evaluation (PathEvaluator::measure_angles_and_containment): each
 // joint's bend |u_{i-1} - u_i|^2 (u the unit link directions, u_{-1} the rail), the chord
-// deviation of each link and where each joint lies for the containment fast path. A portable
-// scalar kernel and an AVX2 one (four poses per register, chosen at run time), computing the
-// same expressions in the same order (no FMA), so the results are bit for bit the same.
+// deviation of each link and which links the containment check must measure. This is the
+// portable scalar kernel; the AVX2 placement kernel (placement_motion_avx2.cpp) does the same
+// scan as it places each joint, with the same expressions in the same order (no FMA), so the
+// results are bit for bit the same.
+#include <cstddef>
 #include <cstdint>
 
 #include "snakeplan/types.hpp"
@@ -29,18 +31,20 @@ struct BendScan {
   double deviation = 0.0;
 };
 
-enum class ScanKernel { Automatic, Scalar, Avx2 };
+/// The links the joints' places leave unsettled, as bit masks over blocks of kMaskPoses poses:
+/// bit p % kMaskPoses of word (p / kMaskPoses) * n + i is set unless joints i and i + 1 of pose p
+/// are both kInside or both kOnRail (then the link is contained: the box and the cylinder are
+/// convex); the containment check measures the links whose bit is set.
+constexpr int kMaskPoses = 64;
 
-/// joints, arcs: poses x (n + 1), pose-major; places receives poses x (n + 1) JointPlace values.
-BendScan scan_joints(ScanKernel kernel, const Vec3* joints, const double* arcs, int poses, int n, double link_length,
-                     const Vec3& rail, const JointPlaceTest& test, unsigned char* places) noexcept;
+/// Words of the unsettled masks of `poses` poses of n links.
+inline size_t unsettled_words(int poses, int n) {
+  return static_cast<size_t>((poses + kMaskPoses - 1) / kMaskPoses) * static_cast<size_t>(n);
+}
 
-/// Bit i set for each link i < n (1 <= n <= 64) that its joints' places do not settle as
-/// contained (place[i] != place[i + 1], or kElsewhere), lowest bit first. Reads place[0, n + 8):
-/// pad the places by 8 bytes past the last pose.
-uint64_t links_to_measure(const unsigned char* place, int n) noexcept;
-
-/// True if this build has the AVX2 kernel and the CPU can run it.
-bool avx2_scan_available() noexcept;
+/// joints, arcs: poses x (n + 1), pose-major; writes all unsettled_words(poses, n) words of
+/// `unsettled`.
+BendScan scan_joints(const Vec3* joints, const double* arcs, int poses, int n, double link_length, const Vec3& rail,
+                     const JointPlaceTest& test, uint64_t* unsettled) noexcept;
 
 }  // namespace snakeplan::detail

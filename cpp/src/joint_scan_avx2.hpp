@@ -1,8 +1,8 @@
 #pragma once
-// AVX2 pieces of the joint scan (evaluation_scan.hpp), shared by its own kernel and by the
-// placement kernel that scans each joint as it places it (placement_motion_avx2.cpp): where four
-// joints lie, and Eigen's order of a 3-vector dot product. Include only from a file whose
-// callers check the CPU for AVX2 at run time; the functions are marked target("avx2").
+// AVX2 pieces of the joint scan (evaluation_scan.hpp) that the placement kernel does as it places
+// each joint (placement_motion_avx2.cpp): where four joints lie, their stores, and Eigen's order
+// of a 3-vector dot product. Include only from a file whose callers check the CPU for AVX2 at run
+// time; the functions are marked target("avx2").
 #include <cstddef>
 #include <cstdint>
 
@@ -21,13 +21,6 @@ SNAKEPLAN_AVX2 inline __m256d dot3(__m256d ax, __m256d ay, __m256d az, __m256d b
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)), _mm256_mul_pd(az, bz));
 }
 
-static_assert(kInside == 0 && kOnRail == 1 && kElsewhere == 2, "place_word computes the places as 2 - 1 - 2");
-
-// kLaneBytes[m]: byte k is 1 where bit k of the 4-bit mask m is set.
-constexpr uint32_t kLaneBytes[16] = {0x00000000, 0x00000001, 0x00000100, 0x00000101, 0x00010000, 0x00010001,
-                                     0x00010100, 0x00010101, 0x01000000, 0x01000001, 0x01000100, 0x01000101,
-                                     0x01010000, 0x01010001, 0x01010100, 0x01010101};
-
 // JointPlaceTest broadcast to four lanes.
 struct PlaceTest4 {
   __m256d lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, floor, origin_x, origin_y, origin_z, axis_x, axis_y, axis_z, radius2;
@@ -41,26 +34,24 @@ SNAKEPLAN_AVX2 inline PlaceTest4 broadcast(const JointPlaceTest& test) {
           _mm256_set1_pd(test.axis.z()),   _mm256_set1_pd(test.radius2)};
 }
 
-// place_of (evaluation_scan.cpp) of four joints: their JointPlace values as the bytes of one
-// word, lane k in byte k.
-SNAKEPLAN_AVX2 inline uint32_t place_word(__m256d x, __m256d y, __m256d z, const PlaceTest4& t) {
-  const __m256d inside = _mm256_and_pd(
+// Where four joints lie (place_of in evaluation_scan.cpp), as 4-bit lane masks: *inside (bit k:
+// lane k in the box) and *rail (below the floor within the rail cylinder, whether or not inside;
+// place_of's kOnRail is rail & ~inside).
+SNAKEPLAN_AVX2 inline void place_masks(__m256d x, __m256d y, __m256d z, const PlaceTest4& t, int* inside, int* rail) {
+  const __m256d in = _mm256_and_pd(
       _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(x, t.lo_x, _CMP_GE_OQ), _mm256_cmp_pd(y, t.lo_y, _CMP_GE_OQ)),
                     _mm256_and_pd(_mm256_cmp_pd(z, t.lo_z, _CMP_GE_OQ), _mm256_cmp_pd(x, t.hi_x, _CMP_LE_OQ))),
       _mm256_and_pd(_mm256_cmp_pd(y, t.hi_y, _CMP_LE_OQ), _mm256_cmp_pd(z, t.hi_z, _CMP_LE_OQ)));
-  const int in = _mm256_movemask_pd(inside);
+  *inside = _mm256_movemask_pd(in);
   const __m256d below = _mm256_cmp_pd(z, t.floor, _CMP_LT_OQ);
-  int rail = 0;
-  if (_mm256_movemask_pd(below) != 0) {  // the rail test only matters below the floor (rarely reached)
+  *rail = 0;
+  if (_mm256_movemask_pd(below) != 0) {  // the rail test only matters below the floor
     const __m256d vx = _mm256_sub_pd(x, t.origin_x), vy = _mm256_sub_pd(y, t.origin_y), vz = _mm256_sub_pd(z, t.origin_z);
     const __m256d along = dot3(vx, vy, vz, t.axis_x, t.axis_y, t.axis_z);
     const __m256d near = _mm256_cmp_pd(_mm256_sub_pd(dot3(vx, vy, vz, vx, vy, vz), _mm256_mul_pd(along, along)),
                                        t.radius2, _CMP_LE_OQ);
-    rail = _mm256_movemask_pd(_mm256_and_pd(below, near));
+    *rail = _mm256_movemask_pd(_mm256_and_pd(below, near));
   }
-  // Without branches: kElsewhere (2) in every byte, minus 1 where on the rail and not inside,
-  // minus 2 where inside (inside wins, as in place_of).
-  return 0x02020202u - kLaneBytes[rail & ~in] - 2u * kLaneBytes[in];
 }
 
 // Joint i of four consecutive poses (the first at `at`, then every `stride`) to a motion's arrays

@@ -47,19 +47,23 @@ inline void load_tips(const GuidePath& path, const PathLocation* tips, int p0, i
 }
 
 /// skip_to_window_from for every lane, pose by pose, from where the previous pose's joint is
-/// (`previous`: that segment for the chunk's first pose, -1 if none).
+/// (`previous`: that segment for the chunk's first pose, -1 if none). The hint only changes the
+/// cost: arc is nondecreasing, so the answer is the last segment before s starting at or before
+/// the window wherever the search starts.
 inline void skip_to_windows(const double* arc, int lanes, double reach, int previous, State* now, int* segment) {
+  if (previous < 0) previous = 1 << 30;  // no hint: start at s - 1, as skip_to_window does
   for (int k = 0; k < lanes; ++k) {
     const int s = segment[k];
     const double window = now->arc[k] - reach;  // placement_window, the product rounded once
     if (s > 0 && arc[s] > window) {
       // The answer is where the previous pose's joint was, or (most often: the tip moved one
       // point) the segment after it; that guess is checked first, in one predictable branch.
-      int h = previous >= 0 ? std::clamp(previous + 1, 0, s - 1) : s - 1;
-      if (!(arc[h] <= window && (h + 1 >= s || !(arc[h + 1] <= window)))) {
-        h = previous >= 0 ? std::clamp(previous, 0, s - 1) : s - 1;
+      // arc[s] > window, so no search reaches s: h + 1 <= s needs no bound check.
+      int h = std::min(previous + 1, s - 1);
+      if (!(arc[h] <= window && !(arc[h + 1] <= window))) {
+        h = std::min(previous, s - 1);
         if (arc[h] <= window) {
-          while (h + 1 < s && arc[h + 1] <= window) ++h;
+          while (arc[h + 1] <= window) ++h;
         } else {
           while (h > 0 && arc[h] > window) --h;
         }
@@ -104,11 +108,6 @@ inline void store_joints(int p0, int from, int count, int i, int n, const State*
 inline void finish_scan(const Scan& scan, int p0, int count, BendScan* out) {
   for (int k = 0; k < count; ++k)
     if (scan.best[k] > out->worst_bend) *out = {scan.best[k], p0 + k, static_cast<int>(scan.best_joint[k]), out->deviation};
-}
-
-/// Bytes of `word` (lane k in byte k) to places[at + k * stride] for k < lanes.
-inline void store_places(uint64_t word, unsigned char* places, size_t at, size_t stride, int lanes) {
-  for (int k = 0; k < lanes; ++k, at += stride) places[at] = static_cast<unsigned char>(word >> (8 * k));
 }
 
 }  // namespace snakeplan::detail::chunk

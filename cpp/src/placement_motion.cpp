@@ -124,20 +124,19 @@ Status place_motion_with(PlacementKernel kernel, const GuidePath& path, const Pa
 
 Status place_and_scan_motion(PlacementKernel kernel, const GuidePath& path, const PathLocation* tips, int poses,
                              int num_links, double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
-                             const JointPlaceTest& test, unsigned char* places, BendScan* out,
+                             const JointPlaceTest& test, uint64_t* unsettled, BendScan* out,
                              int* failed_pose) noexcept {
   *out = BendScan{};
   if (kernel != PlacementKernel::Scalar && avx2_placement_available()) {
     if (place_and_scan_motion_avx2(path, tips, poses, num_links, link_length, joints, joint_arcs, joint_segments, test,
-                                   places, out))
+                                   unsettled, out))
       return Status::Ok;
     *out = BendScan{};
   }
   const Status placed = place_motion_with(PlacementKernel::Scalar, path, tips, poses, num_links, link_length, joints,
                                           joint_arcs, joint_segments, failed_pose);
   if (placed != Status::Ok) return placed;
-  *out = scan_joints(kernel == PlacementKernel::Scalar ? ScanKernel::Scalar : ScanKernel::Automatic, joints, joint_arcs,
-                     poses, num_links, link_length, path.rail_direction, test, places);
+  *out = scan_joints(joints, joint_arcs, poses, num_links, link_length, path.rail_direction, test, unsettled);
   return Status::Ok;
 }
 

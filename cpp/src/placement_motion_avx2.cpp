@@ -46,7 +46,7 @@ struct MotionScan {
   PlaceTest4 test;
   __m256d inv_l, l2, rail_x, rail_y, rail_z;
   __m256d deviation;  // per lane: the largest span^2 - l^2 so far
-  unsigned char* places;
+  uint64_t* unsettled;  // the motion's unsettled link masks (evaluation_scan.hpp)
   BendScan* out;
   // The motion's arrays, for the stores of whole groups of four.
   Vec3* joints;
@@ -54,24 +54,29 @@ struct MotionScan {
   int* joint_segments;
 };
 
-// Bytes of `word` to places[(p0 + k) * stride + i] for the chunk's lanes k < count - k0.
-inline void store_places(uint32_t word, unsigned char* places, size_t at, size_t stride, int lanes) {
-  if (lanes == 4) {
-    places[at] = static_cast<unsigned char>(word);
-    places[at + stride] = static_cast<unsigned char>(word >> 8);
-    places[at + 2 * stride] = static_cast<unsigned char>(word >> 16);
-    places[at + 3 * stride] = static_cast<unsigned char>(word >> 24);
-    return;
-  }
-  for (int k = 0; k < lanes; ++k, at += stride) places[at] = static_cast<unsigned char>(word >> (8 * k));
+static_assert(kChunk == kMaskPoses, "a chunk fills one word of each link's unsettled mask");
+
+// Where the joints of a sweep lie, bit k for lane k (the place_masks of its groups).
+struct Places {
+  uint64_t inside = 0, rail = 0;
+};
+
+SNAKEPLAN_AVX2 inline void add_places(Places* places, __m256d x, __m256d y, __m256d z, const PlaceTest4& test, int k) {
+  int inside, rail;
+  avx2::place_masks(x, y, z, test, &inside, &rail);
+  places->inside |= static_cast<uint64_t>(inside) << k;
+  places->rail |= static_cast<uint64_t>(rail) << k;
+}
+
+// Lanes whose link from joint `back` to joint `front` the places do not settle: not both inside
+// and not both on the rail outside the box (place_of's kInside and kOnRail).
+inline uint64_t unsettled_links(const Places& back, const Places& front) {
+  return ~((back.inside & front.inside) | (back.rail & ~back.inside & front.rail & ~front.inside));
 }
 
 // The places of the tip joints of lanes [k, k + 4), before any link.
-SNAKEPLAN_AVX2 inline void scan_tips(MotionScan* scan, ChunkScan* chunk, const ChunkState* tips, int k, size_t at,
-                                     size_t stride, int lanes) {
-  store_places(avx2::place_word(_mm256_load_pd(tips->x + k), _mm256_load_pd(tips->y + k), _mm256_load_pd(tips->z + k),
-                                scan->test),
-               scan->places, at, stride, lanes);
+SNAKEPLAN_AVX2 inline void scan_tips(MotionScan* scan, ChunkScan* chunk, const ChunkState* tips, int k, Places* places) {
+  add_places(places, _mm256_load_pd(tips->x + k), _mm256_load_pd(tips->y + k), _mm256_load_pd(tips->z + k), scan->test, k);
   _mm256_store_pd(chunk->best + k, _mm256_set1_pd(-1.0));
   _mm256_store_pd(chunk->best_joint + k, _mm256_setzero_pd());
 }
@@ -89,7 +94,7 @@ SNAKEPLAN_AVX2 inline void take_bend(ChunkScan* chunk, int k, __m256d dx, __m256
 // Link i of lanes [k, k + 4): front = joint i + 1, back = joint i (just placed).
 SNAKEPLAN_AVX2 inline void scan_link(MotionScan* scan, ChunkScan* chunk, const ChunkState* front,
                                      const ChunkState* back, const int* segment, int k, int i, int n, size_t at,
-                                     size_t stride, int lanes) {
+                                     size_t stride, int lanes, Places* places) {
   const __m256d bx = _mm256_load_pd(back->x + k), by = _mm256_load_pd(back->y + k), bz = _mm256_load_pd(back->z + k);
   if (lanes == 4)
     avx2::store_joints4(bx, by, bz, _mm256_load_pd(back->arc + k), segment + k, scan->joints, scan->joint_arcs,
@@ -107,7 +112,7 @@ SNAKEPLAN_AVX2 inline void scan_link(MotionScan* scan, ChunkScan* chunk, const C
   const __m256d excess = _mm256_sub_pd(_mm256_mul_pd(span, span), scan->l2);
   // std::max(deviation, excess): excess where deviation < excess.
   scan->deviation = _mm256_blendv_pd(scan->deviation, excess, _mm256_cmp_pd(scan->deviation, excess, _CMP_LT_OQ));
-  store_places(avx2::place_word(bx, by, bz, scan->test), scan->places, at, stride, lanes);
+  add_places(places, bx, by, bz, scan->test, k);
 }
 
 // The bend at joint 0 (rail to the first link), then the chunk's poses in order into out.
@@ -140,9 +145,10 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
   alignas(32) int segment[kChunk];
   chunk::load_tips(path, tips, p0, count, lanes, n, now, segment, joints, joint_arcs, joint_segments);
   [[maybe_unused]] ChunkScan chunk;
+  [[maybe_unused]] Places front_places;  // of joint i + 1
+  [[maybe_unused]] const uint64_t counted = count == kChunk ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
   if constexpr (kScan)
-    for (int k = 0; k < lanes; k += K)
-      scan_tips(scan, &chunk, now, k, (p0 + k) * stride + n, stride, std::min(K, count - k));
+    for (int k = 0; k < lanes; k += K) scan_tips(scan, &chunk, now, k, &front_places);
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
   const __m256d vl2 = _mm256_set1_pd(l2), tolerance = _mm256_set1_pd(kNodeTolerance),
                 minus_tolerance = _mm256_set1_pd(-kNodeTolerance);
@@ -204,9 +210,14 @@ SNAKEPLAN_AVX2 bool place_chunk(const GuidePath& path, const PathLocation* tips,
     }
     // (3) solve_behind where the root is on an earlier segment.
     if (unsolved != 0 && !chunk::solve_behind(path, l2, unsolved, now, next, segment)) return false;
-    if constexpr (kScan)
+    if constexpr (kScan) {
+      Places places;
       for (int k = 0; k < lanes; k += K)
-        scan_link(scan, &chunk, now, next, segment, k, i, n, (p0 + k) * stride + i, stride, std::min(K, count - k));
+        scan_link(scan, &chunk, now, next, segment, k, i, n, (p0 + k) * stride + i, stride, std::min(K, count - k),
+                  &places);
+      scan->unsettled[static_cast<size_t>(p0 / kChunk) * n + i] = unsettled_links(places, front_places) & counted;
+      front_places = places;
+    }
     std::swap(now, next);
     // (With a scan, whole groups of four were stored by it.)
     chunk::store_joints(p0, kScan ? count / K * K : 0, count, i, n, now, segment, joints, joint_arcs, joint_segments);
@@ -229,7 +240,7 @@ bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int pose
 SNAKEPLAN_AVX2 bool place_and_scan_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links,
                                                double link_length, Vec3* joints, double* joint_arcs,
                                                int* joint_segments, const JointPlaceTest& test,
-                                               unsigned char* places, BendScan* out) noexcept {
+                                               uint64_t* unsettled, BendScan* out) noexcept {
   const Vec3& rail = path.rail_direction;
   MotionScan scan{avx2::broadcast(test),
                   _mm256_set1_pd(1.0 / link_length),
@@ -238,7 +249,7 @@ SNAKEPLAN_AVX2 bool place_and_scan_motion_avx2(const GuidePath& path, const Path
                   _mm256_set1_pd(rail.y()),
                   _mm256_set1_pd(rail.z()),
                   _mm256_set1_pd(out->deviation),
-                  places,
+                  unsettled,
                   out,
                   joints,
                   joint_arcs,
@@ -262,7 +273,7 @@ bool place_motion_avx2(const GuidePath&, const PathLocation*, int, int, double, 
 }
 
 bool place_and_scan_motion_avx2(const GuidePath&, const PathLocation*, int, int, double, Vec3*, double*, int*,
-                                const JointPlaceTest&, unsigned char*, BendScan*) noexcept {
+                                const JointPlaceTest&, uint64_t*, BendScan*) noexcept {
   return false;
 }
 

@@ -25,11 +25,11 @@ Status place_motion_with(PlacementKernel kernel, const GuidePath& path, const Pa
 
 /// place_motion_with, then scan_joints of what it placed (the evaluator's first two passes), the
 /// same results in one pass where the AVX2 kernel runs (Automatic or Avx2 when available): it
-/// scans each joint as it places it. Writes *out (the scan; undefined on failure) and places as
-/// scan_joints does.
+/// scans each joint as it places it. Writes *out (the scan; undefined on failure) and the
+/// unsettled link masks as scan_joints does.
 Status place_and_scan_motion(PlacementKernel kernel, const GuidePath& path, const PathLocation* tips, int poses,
                              int num_links, double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
-                             const JointPlaceTest& test, unsigned char* places, BendScan* out,
+                             const JointPlaceTest& test, uint64_t* unsettled, BendScan* out,
                              int* failed_pose) noexcept;
 
 /// The whole motion with the AVX2 kernel: writes every pose's joints, arcs and segments and
@@ -40,9 +40,9 @@ bool place_motion_avx2(const GuidePath& path, const PathLocation* tips, int pose
                        Vec3* joints, double* joint_arcs, int* joint_segments) noexcept;
 
 /// place_motion_avx2 that also scans each joint once placed (place_and_scan_motion's kernel); on
-/// false `out` and the places are partly written.
+/// false `out` and the masks are partly written.
 bool place_and_scan_motion_avx2(const GuidePath& path, const PathLocation* tips, int poses, int num_links,
                                 double link_length, Vec3* joints, double* joint_arcs, int* joint_segments,
-                                const JointPlaceTest& test, unsigned char* places, BendScan* out) noexcept;
+                                const JointPlaceTest& test, uint64_t* unsettled, BendScan* out) noexcept;
 
 }  // namespace snakeplan::detail

@@ -1,7 +1,9 @@
-// The per-joint pass of an evaluation (bends, chord deviation, joint places) with each kernel
-// against a plain loop written as the evaluator had it: the same values bit for bit.
+// The per-joint pass of an evaluation (bends, chord deviation, the links the joints' places leave
+// unsettled) with each kernel against a plain loop written as the evaluator had it: the same
+// values bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -15,7 +17,6 @@
 using namespace snakeplan;
 using detail::BendScan;
 using detail::JointPlaceTest;
-using detail::ScanKernel;
 
 namespace {
 
@@ -55,6 +56,20 @@ BendScan plain_scan(const Points& joints, const std::vector<double>& arcs, int p
     }
   }
   return out;
+}
+
+// The unsettled link masks of those places (evaluation_scan.hpp), from their definition: link i
+// of pose p is measured unless its joints are both inside or both on the rail.
+std::vector<uint64_t> unsettled_of(const std::vector<unsigned char>& places, int poses, int n) {
+  const size_t stride = static_cast<size_t>(n) + 1;
+  std::vector<uint64_t> words(detail::unsettled_words(poses, n), 0);
+  for (int p = 0; p < poses; ++p)
+    for (int i = 0; i < n; ++i) {
+      const unsigned char a = places[p * stride + i], b = places[p * stride + i + 1];
+      const bool settled = a == b && (a == detail::kInside || a == detail::kOnRail);
+      if (!settled) words[(p / 64) * n + i] |= uint64_t{1} << (p % 64);
+    }
+  return words;
 }
 
 // A random motion to scan: an arm, a tank curve's guide path (portions random when asked), the
@@ -100,30 +115,29 @@ ScanCase random_scan_case(std::mt19937_64& rng, int trial, bool random_portions)
 
 }  // namespace
 
-TEST(EvaluationScan, EveryKernelMatchesThePlainLoopBitForBit) {
+TEST(EvaluationScan, TheScanMatchesThePlainLoopBitForBit) {
   std::mt19937_64 rng(2718);
-  int kernels_run = 0;
+  int every_place = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const ScanCase c = random_scan_case(rng, trial, false);
     const auto& [arm, curve, path, tips, poses, joints, arcs, segments, test] = c;
     const int n = arm.num_links;
     std::vector<unsigned char> expected_places;
     const BendScan expected = plain_scan(joints, arcs, poses, n, arm.link_length, path.rail_direction, test, &expected_places);
-    for (const ScanKernel kernel : {ScanKernel::Automatic, ScanKernel::Scalar, ScanKernel::Avx2}) {
-      if (kernel == ScanKernel::Avx2 && !detail::avx2_scan_available()) continue;
-      ++kernels_run;
-      std::vector<unsigned char> places(joints.size(), 255);
-      const BendScan got = detail::scan_joints(kernel, joints.data(), arcs.data(), poses, n, arm.link_length,
-                                               path.rail_direction, test, places.data());
-      const std::string what = test_support::describe(curve) + " kernel " + std::to_string(static_cast<int>(kernel));
-      EXPECT_EQ(std::memcmp(&got.worst_bend, &expected.worst_bend, sizeof(double)), 0) << what;
-      EXPECT_EQ(std::memcmp(&got.deviation, &expected.deviation, sizeof(double)), 0) << what;
-      EXPECT_EQ(got.pose, expected.pose) << what;
-      EXPECT_EQ(got.joint, expected.joint) << what;
-      EXPECT_EQ(places, expected_places) << what;
-    }
+    every_place += std::count(expected_places.begin(), expected_places.end(), detail::kInside) > 0 &&
+                   std::count(expected_places.begin(), expected_places.end(), detail::kOnRail) > 0 &&
+                   std::count(expected_places.begin(), expected_places.end(), detail::kElsewhere) > 0;
+    std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n), 0xA5A5A5A5A5A5A5A5ull);  // all written
+    const BendScan got = detail::scan_joints(joints.data(), arcs.data(), poses, n, arm.link_length,
+                                             path.rail_direction, test, unsettled.data());
+    const std::string what = test_support::describe(curve);
+    EXPECT_EQ(std::memcmp(&got.worst_bend, &expected.worst_bend, sizeof(double)), 0) << what;
+    EXPECT_EQ(std::memcmp(&got.deviation, &expected.deviation, sizeof(double)), 0) << what;
+    EXPECT_EQ(got.pose, expected.pose) << what;
+    EXPECT_EQ(got.joint, expected.joint) << what;
+    EXPECT_EQ(unsettled, unsettled_of(expected_places, poses, n)) << what;
   }
-  EXPECT_GE(kernels_run, 120);
+  EXPECT_GE(every_place, 10);  // the cases meet all three places together
 }
 
 TEST(EvaluationScan, TiesGoToTheFirstPoseAndJoint) {
@@ -139,40 +153,19 @@ TEST(EvaluationScan, TiesGoToTheFirstPoseAndJoint) {
       arcs[p * stride + i] = 2.0 * i + p;
     }
   const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
-  for (const ScanKernel kernel : {ScanKernel::Scalar, ScanKernel::Avx2}) {
-    std::vector<unsigned char> places(joints.size());
-    const BendScan got = detail::scan_joints(kernel, joints.data(), arcs.data(), poses, n, 2.0, Vec3::UnitZ(), test, places.data());
-    EXPECT_EQ(got.worst_bend, 0.0);
-    EXPECT_EQ(got.pose, 0);
-    EXPECT_EQ(got.joint, 0);
-    EXPECT_EQ(got.deviation, 0.0);
-  }
-}
-
-TEST(LinksToMeasure, FlagsExactlyTheLinksThePlainTestMeasures) {
-  // Random places (runs of one place with a few changes, as along an arm, and fully random),
-  // every arm length up to past one word of links, read in the middle of a padded buffer.
-  std::mt19937_64 rng(14);
-  for (int trial = 0; trial < 4000; ++trial) {
-    const int n = 1 + trial % 64;
-    std::vector<unsigned char> places(n + 1 + 8);
-    std::uniform_int_distribution<int> place(0, 2), coin(0, 9);
-    unsigned char current = static_cast<unsigned char>(place(rng));
-    for (unsigned char& p : places) {
-      if (trial % 2 || coin(rng) == 0) current = static_cast<unsigned char>(place(rng));
-      p = current;
-    }
-    uint64_t want = 0;
-    for (int i = 0; i < n; ++i)
-      if (!(places[i] == places[i + 1] && places[i] != detail::kElsewhere)) want |= uint64_t{1} << i;
-    ASSERT_EQ(detail::links_to_measure(places.data(), n), want) << "trial " << trial << " n " << n;
-  }
+  std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n));
+  const BendScan got = detail::scan_joints(joints.data(), arcs.data(), poses, n, 2.0, Vec3::UnitZ(), test, unsettled.data());
+  EXPECT_EQ(got.worst_bend, 0.0);
+  EXPECT_EQ(got.pose, 0);
+  EXPECT_EQ(got.joint, 0);
+  EXPECT_EQ(got.deviation, 0.0);
 }
 
 TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) {
   // The evaluator's fused pass (the AVX2 placement kernel scans each joint as it places it) and
-  // its scalar fallback, against place_motion then the plain loop: joints, arcs, segments,
-  // places and the scan bit for bit, on pose counts across the 64-pose chunks and 4-pose lanes.
+  // its scalar fallback, against place_motion then the plain loop: joints, arcs, segments, the
+  // unsettled masks and the scan bit for bit, on pose counts across the 64-pose chunks and
+  // 4-pose lanes.
   std::mt19937_64 rng(31415);
   int fused_runs = 0;
   for (int trial = 0; trial < 80; ++trial) {
@@ -186,11 +179,11 @@ TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) 
       Points got_joints(joints.size(), Vec3::Constant(7.0));
       std::vector<double> got_arcs(joints.size(), 7.0);
       std::vector<int> got_segments(joints.size(), 7);
-      std::vector<unsigned char> places(joints.size(), 255);
+      std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n), 0xA5A5A5A5A5A5A5A5ull);  // all written
       BendScan got;
       got.worst_bend = 99.0;  // written, not continued
       ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, got_joints.data(),
-                                              got_arcs.data(), got_segments.data(), test, places.data(), &got, nullptr),
+                                              got_arcs.data(), got_segments.data(), test, unsettled.data(), &got, nullptr),
                 Status::Ok);
       const std::string what = test_support::describe(curve) + " n " + std::to_string(n) + " poses " +
                                std::to_string(poses) + (kernel == detail::PlacementKernel::Scalar ? " [scalar]" : "");
@@ -201,7 +194,7 @@ TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) 
       EXPECT_EQ(std::memcmp(&got.deviation, &expected.deviation, sizeof(double)), 0) << what;
       EXPECT_EQ(got.pose, expected.pose) << what;
       EXPECT_EQ(got.joint, expected.joint) << what;
-      EXPECT_EQ(places, expected_places) << what;
+      EXPECT_EQ(unsettled, unsettled_of(expected_places, poses, n)) << what;
     }
   }
   if (detail::avx2_placement_available()) EXPECT_EQ(fused_runs, 80);
@@ -224,12 +217,12 @@ TEST(EvaluationScan, OnePassTiesGoToTheFirstPoseAndJoint) {
   Points joints(poses * stride);
   std::vector<double> arcs(joints.size());
   std::vector<int> segments(joints.size());
-  std::vector<unsigned char> places(joints.size() + 16);
+  std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n));
   const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
   for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
     BendScan got;
     ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, joints.data(),
-                                            arcs.data(), segments.data(), test, places.data(), &got, nullptr),
+                                            arcs.data(), segments.data(), test, unsettled.data(), &got, nullptr),
               Status::Ok);
     EXPECT_EQ(got.worst_bend, 0.0);
     EXPECT_EQ(got.pose, 0);

@@ -135,7 +135,7 @@ class PathEvaluator {
   PathEvaluation run(const GuidePath& path, bool brute_force);
   PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
   int total_poses(const GuidePath& path) const;
-  // Places the poses and scans their joints (bends, chord deviations, places_).
+  // Places the poses and scans their joints (bends, chord deviations, unsettled_).
   bool place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan, PathEvaluation* out);
   void measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
@@ -156,7 +156,7 @@ class PathEvaluator {
   std::vector<double> arcs_;
   std::vector<int> segments_;     // polyline segment of each joint (pose-major, like joints_)
   std::vector<PathLocation> tips_;
-  std::vector<unsigned char> places_;  // where each joint of each pose lies (containment fast path)
+  std::vector<uint64_t> unsettled_;  // links the joints' places do not settle (detail::unsettled_words)
   double max_chord_deviation_ = 0.0;
   double worst_bend_ = -1.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;

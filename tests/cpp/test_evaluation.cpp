@@ -145,6 +145,54 @@ TEST(Evaluation, WorkspaceAndEntranceViolationsAreLocated) {
   EXPECT_FALSE(flat.feasible);
 }
 
+// The containment pass reads the links to measure link by link within each block of 64 poses;
+// the violations must still name the first (pose, link) in pose-major order, as a plain loop over
+// every link of every pose does. A path up through the ceiling and along above it: every link
+// out there at the same height has the same excess, at links of many poses.
+TEST(Evaluation, ContainmentTiesNameTheFirstPoseAndLinkAsThePlainLoop) {
+  const CollisionWorld world = make_world({});
+  const Manipulator arm;
+  for (const double height : {38.0, 40.0, 45.0}) {
+    const BezierChain chain = chain_of({{Vec3(0, 0, 0), Vec3(0, 0, height)}, {Vec3(0, 0, height), Vec3(50, 0, height)}});
+    GuidePath path;
+    ASSERT_TRUE(build_guide_path(chain, arm, GuideOptions{}, &path).ok());
+    PathEvaluator evaluator(arm, world);
+    const PathEvaluation e = evaluator.evaluate(path);
+    ASSERT_EQ(e.status, Status::Ok) << e.message;
+    ASSERT_GT(e.num_poses, 64);  // more than one block of poses
+    // The plain loop: every link of every pose, pose-major, strict >.
+    const ContainmentLimits limits(world.tank(), world.link_radius(), path.rail_direction);
+    const int n = arm.num_links;
+    Points joints(n + 1);
+    double workspace = 0.0, entrance = 0.0;
+    int workspace_at[2] = {-1, -1}, entrance_at[2] = {-1, -1};
+    std::vector<std::pair<int, int>> worst;  // every (pose, link) at the largest workspace excess
+    std::vector<ContainmentExcess> excess(static_cast<size_t>(e.num_poses) * n);
+    for (int p = 0; p < e.num_poses; ++p) {
+      ASSERT_EQ(place_arm(path, locate_point(path, path.stops[p]), n, arm.link_length, joints.data()), Status::Ok);
+      for (int i = 0; i < n; ++i) {
+        const ContainmentExcess x = link_containment_excess(limits, joints[i], joints[i + 1]);
+        excess[static_cast<size_t>(p) * n + i] = x;
+        if (x.workspace > workspace) workspace = x.workspace, workspace_at[0] = p, workspace_at[1] = i;
+        if (x.entrance > entrance) entrance = x.entrance, entrance_at[0] = p, entrance_at[1] = i;
+      }
+    }
+    for (int p = 0; p < e.num_poses; ++p)
+      for (int i = 0; i < n; ++i)
+        if (excess[static_cast<size_t>(p) * n + i].workspace == workspace) worst.push_back({p, i});
+    // The case is a test of the order: some later pose holds the largest excess at a lower link.
+    ASSERT_TRUE(std::any_of(worst.begin(), worst.end(), [&](const auto& w) { return w.second < worst.front().second; }))
+        << "height " << height << ": " << worst.size() << " links at the largest excess";
+    EXPECT_GT(workspace, 0.0);
+    EXPECT_EQ(e.workspace_violation, workspace) << "height " << height;
+    EXPECT_EQ(e.workspace_step, workspace_at[0]) << "height " << height;
+    EXPECT_EQ(e.workspace_link, workspace_at[1]) << "height " << height;
+    EXPECT_EQ(e.entrance_violation, entrance) << "height " << height;
+    EXPECT_EQ(e.entrance_step, entrance_at[0]) << "height " << height;
+    EXPECT_EQ(e.entrance_link, entrance_at[1]) << "height " << height;
+  }
+}
+
 TEST(Evaluation, DenseRecheckCatchesACollisionBetweenStops) {
   // One portion per segment: the stops put the tip at the corner and at the end. Between them
   // the chord that cuts the corner sweeps towards the obstacle placed on the bisector.

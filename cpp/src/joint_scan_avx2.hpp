@@ -71,7 +71,11 @@ SNAKEPLAN_AVX2 inline void store_joints4(__m256d x, __m256d y, __m256d z, __m256
   _mm_storeu_pd(d, _mm256_extractf128_pd(xy13, 1)), _mm_storeh_pd(d + 2, z23);
   _mm_storel_pd(joint_arcs + at, a01), _mm_storeh_pd(joint_arcs + at + stride, a01);
   _mm_storel_pd(joint_arcs + at + 2 * stride, a23), _mm_storeh_pd(joint_arcs + at + 3 * stride, a23);
-  for (int k = 0; k < 4; ++k) joint_segments[at + k * stride] = segment[k];
+  const __m128i segments = _mm_loadu_si128(reinterpret_cast<const __m128i*>(segment));
+  joint_segments[at] = _mm_cvtsi128_si32(segments);
+  joint_segments[at + stride] = _mm_extract_epi32(segments, 1);
+  joint_segments[at + 2 * stride] = _mm_extract_epi32(segments, 2);
+  joint_segments[at + 3 * stride] = _mm_extract_epi32(segments, 3);
 }
 
 }  // namespace snakeplan::detail::avx2

@@ -229,3 +229,37 @@ TEST(EvaluationScan, OnePassTiesGoToTheFirstPoseAndJoint) {
     EXPECT_EQ(got.joint, 0);
   }
 }
+
+TEST(EvaluationScan, OnePassNamesTheFirstPoseThatCannotBePlacedAsTheScalarKernel) {
+  // Tips along a straight path, each far enough from its start but the last: the first pose that
+  // cannot hold the arm is the last one, in a full register of four or a padded one, in the first
+  // chunk of 64 poses or a later one, and either kernel names it.
+  Manipulator arm;
+  arm.num_links = 7;
+  arm.link_length = 3.0;
+  GuidePath path;
+  Points line;
+  for (int k = 0; k <= 160; ++k) line.push_back(Vec3(0, 0, 0.5 * k));
+  ASSERT_TRUE(guide_path_from_polyline(line, &path).ok());
+  const int n = arm.num_links;
+  const size_t stride = static_cast<size_t>(n) + 1;
+  const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
+  for (const int poses : {1, 2, 3, 4, 5, 7, 61, 63, 64, 65, 66, 67, 68, 129}) {
+    std::vector<PathLocation> tips;
+    for (int p = 0; p + 1 < poses; ++p) tips.push_back(locate_arc(path, 79.0 - 0.25 * p));
+    tips.push_back(locate_arc(path, 10.0));  // behind it the path is shorter than the arm (21)
+    Points joints(poses * stride);
+    std::vector<double> arcs(joints.size());
+    std::vector<int> segments(joints.size());
+    std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n));
+    for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
+      BendScan got;
+      int failed = -1;
+      EXPECT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, joints.data(),
+                                              arcs.data(), segments.data(), test, unsettled.data(), &got, &failed),
+                Status::ErrorPathTooShort)
+          << poses << " poses";
+      EXPECT_EQ(failed, poses - 1) << poses << " poses" << (kernel == detail::PlacementKernel::Scalar ? " [scalar]" : "");
+    }
+  }
+}

@@ -50,6 +50,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/placement.hpp"
+#include "sphere_link_distance.hpp"
 
 namespace snakeplan {
 namespace {
@@ -63,16 +64,23 @@ constexpr double kInitialSlackInLinkRadii = 0.25;
 constexpr int kSeedsPerMesh = 4;
 
 // Calls f(pose, link, that pose's joints) for every link whose arc span [arc[i], arc[i + 1]] meets
-// [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major).
+// [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major; the
+// arcs increase along each pose).
 template <class F>
 void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, int n, double lo, double hi, F&& f) {
   const size_t stride = static_cast<size_t>(n) + 1;
+  int i = 0;  // from the previous pose's first link: consecutive poses move little along the path
   for (int p = 0; p < poses; ++p) {
     const double* arc = &arcs[p * stride];
     if (arc[n] < lo || arc[0] > hi) continue;
     const Vec3* joint = &joints[p * stride];
-    int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, lo) - (arc + 1));
+    // The first link whose tip arc is >= lo (std::lower_bound over arc[1..n]): after the two
+    // walks i == 0 or arc[i] < lo, and i == n or arc[i + 1] >= lo.
+    while (i > 0 && !(arc[i] < lo)) --i;
+    while (i < n && arc[i + 1] < lo) ++i;
+    const int first = i;
     for (; i < n && arc[i] <= hi; ++i) f(p, i, joint);
+    i = first;
   }
 }
 
@@ -297,7 +305,31 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   for (const Interval& interval : intervals_) {
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
-    const bool sphere = obstacle.type == ObstacleType::Sphere, mesh = obstacle.type == ObstacleType::Mesh;
+    if (obstacle.type == ObstacleType::Sphere) {
+      // Four links at a time (detail::link_point_distances: segment_point_distance's very bits),
+      // recorded in the same order as one by one.
+      const double* links[4];
+      int pose_of[4], link_of[4], filled = 0;
+      double distance[4];
+      const auto flush = [&] {
+        for (int j = filled; j < 4; ++j) links[j] = links[0];
+        detail::link_point_distances(links, obstacle.center.data(), distance);
+        for (int j = 0; j < filled; ++j)
+          record(distance[j] - obstacle.radius - inflation, pose_of[j], link_of[j], interval.obstacle);
+        out->clearance_checks += filled;
+        filled = 0;
+      };
+      for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
+                            [&](int p, int i, const Vec3* joint) {
+                              links[filled] = joint[i].data();
+                              pose_of[filled] = p;
+                              link_of[filled] = i;
+                              if (++filled == 4) flush();
+                            });
+      if (filled > 0) flush();
+      continue;
+    }
+    const bool mesh = obstacle.type == ObstacleType::Mesh;
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
                           [&](int p, int i, const Vec3* joint) {
       double clearance;
@@ -317,8 +349,7 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
         measured_[at] = 1;
         clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, above());
       } else {
-        clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-                           : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+        clearance = world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
       }
       ++out->clearance_checks;
       record(clearance, p, i, interval.obstacle);

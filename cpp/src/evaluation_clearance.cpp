@@ -69,18 +69,16 @@ constexpr int kSeedsPerMesh = 4;
 template <class F>
 void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, int n, double lo, double hi, F&& f) {
   const size_t stride = static_cast<size_t>(n) + 1;
-  int i = 0;  // from the previous pose's first link: consecutive poses move little along the path
+  int first = 0;  // from the previous pose's: consecutive poses move little along the path
   for (int p = 0; p < poses; ++p) {
     const double* arc = &arcs[p * stride];
     if (arc[n] < lo || arc[0] > hi) continue;
     const Vec3* joint = &joints[p * stride];
     // The first link whose tip arc is >= lo (std::lower_bound over arc[1..n]): after the two
-    // walks i == 0 or arc[i] < lo, and i == n or arc[i + 1] >= lo.
-    while (i > 0 && !(arc[i] < lo)) --i;
-    while (i < n && arc[i + 1] < lo) ++i;
-    const int first = i;
-    for (; i < n && arc[i] <= hi; ++i) f(p, i, joint);
-    i = first;
+    // walks first == 0 or arc[first] < lo, and first == n or arc[first + 1] >= lo.
+    while (first > 0 && !(arc[first] < lo)) --first;
+    while (first < n && arc[first + 1] < lo) ++first;
+    for (int i = first; i < n && arc[i] <= hi; ++i) f(p, i, joint);
   }
 }
 
@@ -306,27 +304,22 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
     if (obstacle.type == ObstacleType::Sphere) {
-      // Four links at a time (detail::link_point_distances: segment_point_distance's very bits),
-      // recorded in the same order as one by one.
-      const double* links[4];
-      int pose_of[4], link_of[4], filled = 0;
-      double distance[4];
-      const auto flush = [&] {
-        for (int j = filled; j < 4; ++j) links[j] = links[0];
-        detail::link_point_distances(links, obstacle.center.data(), distance);
-        for (int j = 0; j < filled; ++j)
-          record(distance[j] - obstacle.radius - inflation, pose_of[j], link_of[j], interval.obstacle);
-        out->clearance_checks += filled;
-        filled = 0;
-      };
+      // Only the first link of smallest clearance is recorded: record keeps the smallest clearance
+      // and, among equal ones, the first in (obstacle, pose, link) order, and within one interval
+      // later links come later in that order, so the others could change nothing (NaN: record
+      // ignores it). detail::nearest_link: segment_point_distance's very bits, four at a time.
+      if (sphere_links_.size() < static_cast<size_t>(poses) * n) sphere_links_.resize(static_cast<size_t>(poses) * n);
+      int* const links = sphere_links_.data();
+      int count = 0;
       for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
-                            [&](int p, int i, const Vec3* joint) {
-                              links[filled] = joint[i].data();
-                              pose_of[filled] = p;
-                              link_of[filled] = i;
-                              if (++filled == 4) flush();
-                            });
-      if (filled > 0) flush();
+                            [&](int p, int i, const Vec3*) { links[count++] = p * static_cast<int>(stride) + i; });
+      const detail::NearestLink nearest = detail::nearest_link(joints_.data()->data(), links, count, obstacle.center.data(),
+                                                               obstacle.radius, inflation);
+      if (nearest.index >= 0) {
+        const int at = links[nearest.index];
+        record(nearest.clearance, at / static_cast<int>(stride), at % static_cast<int>(stride), interval.obstacle);
+      }
+      out->clearance_checks += count;
       continue;
     }
     const bool mesh = obstacle.type == ObstacleType::Mesh;

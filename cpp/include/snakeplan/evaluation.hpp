@@ -165,6 +165,7 @@ class PathEvaluator {
   std::vector<int> last_interval_;  // per obstacle: index into intervals_ of its open interval
   std::vector<int> last_segment_;   // per obstacle: last polyline segment marked
   std::vector<Seed> seeds_;
+  std::vector<int> sphere_links_;  // a sphere interval's links to measure (pose * (n + 1) + link)
   // Meshes (see mesh_link_bound): each mesh obstacle's slot (-1: not a mesh), per slot and
   // polyline segment a lower bound of the mesh's signed distance over the segment (level 0: not
   // yet known, 1: the cheap bound, 2: the exact one below its cutoff), and per slot, pose and link whether that

@@ -425,6 +425,19 @@ void CollisionWorld::overlapping_boxes(const Vec3& lo, const Vec3& hi, std::vect
   else query_box(lo, hi, indices);
 }
 
+void CollisionWorld::overlapping_boxes_each(const Vec3* lo, const Vec3* hi, int count,
+                                            std::vector<std::pair<int, int>>* pairs, std::vector<int>* scratch) const {
+  if (impl_->flat) {
+    impl_->flat_boxes.overlapping_each(lo, hi, count, pairs);
+    return;
+  }
+  for (int q = 0; q < count; ++q) {
+    scratch->clear();
+    query_box(lo[q], hi[q], scratch);
+    for (const int index : *scratch) pairs->emplace_back(index, q);
+  }
+}
+
 bool CollisionWorld::flat_broadphase() const noexcept { return impl_->flat; }
 
 ContainmentExcess CollisionWorld::containment_excess(const Vec3& a, const Vec3& b,

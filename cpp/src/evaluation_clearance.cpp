@@ -178,12 +178,15 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   const std::vector<Obstacle>& obstacles = world_->obstacles();
 
   // (2) + (3): arc intervals of the polyline near each obstacle. One broadphase query per chunk
-  // of consecutive segments (the chunk's AABB grown by the reach contains every segment's), then
-  // the exact segment test per candidate; an obstacle's segments arrive in increasing order.
+  // of consecutive segments (the chunk's AABB grown by the reach contains every segment's), all
+  // chunks at once, then the exact segment test per candidate; an obstacle's chunks, and so its
+  // segments, arrive in increasing order.
   const int first_segment = locate_arc(path, min_base_arc_).segment;
   const int last_segment = locate_arc(path, max_tip_arc_).segment;
   const double chunk_length = std::max(reach, arm_.link_length);
-  intervals_.clear();
+  chunk_begin_.clear();
+  chunk_lo_.clear();
+  chunk_hi_.clear();
   for (int begin = first_segment; begin <= last_segment;) {
     int end = begin + 1;  // segments [begin, end)
     while (end <= last_segment && path.arc[end + 1] - path.arc[begin] <= chunk_length) ++end;
@@ -192,25 +195,30 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       lo = lo.cwiseMin(path.points[k]);
       hi = hi.cwiseMax(path.points[k]);
     }
-    candidates_.clear();
-    world_->overlapping_boxes(lo.array() - reach, hi.array() + reach, &candidates_);
-    for (const int o : candidates_) {
-      const BoundingSphere& bound = world_->bound(o);
-      for (int j = begin; j < end; ++j) {
-        const double gap = segment_point_distance(path.points[j], path.points[j + 1], bound.center) - bound.radius;
-        if (gap > reach) continue;
-        const int open = last_interval_[o];
-        if (open >= 0 && last_segment_[o] == j - 1) {
-          intervals_[open].arc_hi = path.arc[j + 1];
-          intervals_[open].lower_bound = std::min(intervals_[open].lower_bound, gap);
-        } else {
-          last_interval_[o] = static_cast<int>(intervals_.size());
-          intervals_.push_back({o, path.arc[j], path.arc[j + 1], gap});
-        }
-        last_segment_[o] = j;
-      }
-    }
+    chunk_begin_.push_back(begin);
+    chunk_lo_.push_back(lo.array() - reach);
+    chunk_hi_.push_back(hi.array() + reach);
     begin = end;
+  }
+  chunk_begin_.push_back(last_segment + 1);
+  near_.clear();
+  world_->overlapping_boxes_each(chunk_lo_.data(), chunk_hi_.data(), static_cast<int>(chunk_lo_.size()), &near_, &candidates_);
+  intervals_.clear();
+  for (const auto& [o, chunk] : near_) {
+    const BoundingSphere& bound = world_->bound(o);
+    for (int j = chunk_begin_[chunk]; j < chunk_begin_[chunk + 1]; ++j) {
+      const double gap = segment_point_distance(path.points[j], path.points[j + 1], bound.center) - bound.radius;
+      if (gap > reach) continue;
+      const int open = last_interval_[o];
+      if (open >= 0 && last_segment_[o] == j - 1) {
+        intervals_[open].arc_hi = path.arc[j + 1];
+        intervals_[open].lower_bound = std::min(intervals_[open].lower_bound, gap);
+      } else {
+        last_interval_[o] = static_cast<int>(intervals_.size());
+        intervals_.push_back({o, path.arc[j], path.arc[j + 1], gap});
+      }
+      last_segment_[o] = j;
+    }
   }
   // (5) Nearest first: an interval's lower bound is min over its segments of dist(segment,
   // bounding centre) - bounding radius - delta_max - inflation; by (1) and the 1-Lipschitz signed

@@ -352,5 +352,55 @@ TEST(CollisionWorld, FlatBroadphaseScanFindsTheTreesSet) {
   EXPECT_EQ(found, std::vector<int>{0});
 }
 
+// overlapping_boxes_each (many queries at once: the clearance pass's chunks) gives the pairs of
+// one overlapping_boxes call per query, each obstacle's queries in increasing order, with the flat
+// scan (blocks of 16 queries, partial last blocks) and with the tree, a NaN bound included.
+TEST(CollisionWorld, BroadphaseForManyQueriesGivesTheOneByOnePairs) {
+  std::mt19937_64 rng(515);
+  std::uniform_real_distribution<double> x(-60, 60), y(-40, 40), z(0, 30), size(0.1, 3), q(0, 20);
+  std::uniform_int_distribution<int> count_of(0, 40);
+  for (const int obstacles_count : {1, 3, 42, 70, 203}) {
+    std::vector<Obstacle> obstacles;
+    for (int k = 0; k < obstacles_count; ++k) {
+      const Vec3 c(x(rng), y(rng), z(rng));
+      if (k % 2 == 0) obstacles.push_back(Obstacle::sphere(k, c, size(rng)));
+      else obstacles.push_back(Obstacle::box(k, c, Vec3(size(rng), size(rng), size(rng)), test_support::random_rotation(rng)));
+    }
+    for (const bool flat : {true, false}) {
+      BroadphaseOptions options;
+      options.flat_scan_max_obstacles = flat ? obstacles_count : 0;
+      CollisionWorld world;
+      ASSERT_TRUE(CollisionWorld::build(Tank{}, obstacles, 2.0, 1.0, &world, MeshFieldOptions{}, options).ok());
+      ASSERT_EQ(world.flat_broadphase(), flat);
+      long pairs_seen = 0;
+      for (int trial = 0; trial < 60; ++trial) {
+        Points lo, hi;
+        const int count = count_of(rng);
+        for (int k = 0; k < count; ++k) {
+          lo.emplace_back(x(rng), y(rng), z(rng));
+          hi.push_back(lo.back() + Vec3(q(rng), q(rng), q(rng)));
+          if (trial == 7 && k == 2) lo.back().y() = std::numeric_limits<double>::quiet_NaN();
+        }
+        std::vector<std::pair<int, int>> pairs, expected;
+        std::vector<int> scratch, one;
+        world.overlapping_boxes_each(lo.data(), hi.data(), count, &pairs, &scratch);
+        for (int k = 0; k < count; ++k) {
+          one.clear();
+          world.overlapping_boxes(lo[k], hi[k], &one);
+          for (const int o : one) expected.emplace_back(o, k);
+        }
+        // Each obstacle's queries in increasing order (a stable sort by obstacle keeps the order).
+        std::stable_sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (size_t k = 1; k < pairs.size(); ++k)
+          if (pairs[k].first == pairs[k - 1].first) ASSERT_LT(pairs[k - 1].second, pairs[k].second);
+        std::sort(expected.begin(), expected.end());
+        ASSERT_EQ(pairs, expected) << obstacles_count << " obstacles, flat " << flat << ", trial " << trial;
+        pairs_seen += static_cast<long>(pairs.size());
+      }
+      EXPECT_GT(pairs_seen, obstacles_count >= 42 ? 200 : 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace snakeplan

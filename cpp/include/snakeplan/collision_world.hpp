@@ -4,6 +4,7 @@
 // link_radius + safety_margin from the obstacle's surface. FCL stays behind the pimpl.
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "snakeplan/obstacle.hpp"
@@ -133,6 +134,11 @@ class CollisionWorld {
   /// flat scan in increasing index order in small worlds (BroadphaseOptions), else by query_box
   /// in the tree's order.
   void overlapping_boxes(const Vec3& lo, const Vec3& hi, std::vector<int>* indices) const;
+  /// overlapping_boxes for `count` query boxes [lo[q], hi[q]] at once: a pair (index, q) appended
+  /// to pairs for every index it would find for query q, each index's queries in increasing order
+  /// (the order among indices unspecified). `scratch` is working space for the tree's queries.
+  void overlapping_boxes_each(const Vec3* lo, const Vec3* hi, int count, std::vector<std::pair<int, int>>* pairs,
+                              std::vector<int>* scratch) const;
   /// Whether overlapping_boxes scans the boxes (true) or asks the tree.
   bool flat_broadphase() const noexcept;
 

@@ -161,6 +161,9 @@ class PathEvaluator {
   double worst_bend_ = -1.0;
   double min_base_arc_ = 0.0, max_tip_arc_ = 0.0;
   std::vector<int> candidates_;
+  std::vector<int> chunk_begin_;           // the clearance pass's chunks of polyline segments, then the end
+  Points chunk_lo_, chunk_hi_;             // each chunk's box grown by the reach
+  std::vector<std::pair<int, int>> near_;  // (obstacle, chunk) pairs of the broadphase
   std::vector<Interval> intervals_;
   std::vector<int> last_interval_;  // per obstacle: index into intervals_ of its open interval
   std::vector<int> last_segment_;   // per obstacle: last polyline segment marked

@@ -318,9 +318,10 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       // ignores it). detail::nearest_link: segment_point_distance's very bits, four at a time.
       if (sphere_links_.size() < static_cast<size_t>(poses) * n) sphere_links_.resize(static_cast<size_t>(poses) * n);
       int* const links = sphere_links_.data();
-      int count = 0;
+      int* write = links;
       for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
-                            [&](int p, int i, const Vec3*) { links[count++] = p * static_cast<int>(stride) + i; });
+                            [&](int p, int i, const Vec3*) { *write++ = p * static_cast<int>(stride) + i; });
+      const int count = static_cast<int>(write - links);
       const detail::NearestLink nearest = detail::nearest_link(joints_.data()->data(), links, count, obstacle.center.data(),
                                                                obstacle.radius, inflation);
       if (nearest.index >= 0) {

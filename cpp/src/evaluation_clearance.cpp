@@ -11,9 +11,11 @@
 //     segment j the broadphase returns (a superset of) the obstacles whose AABB meets segment j's
 //     AABB grown by r, kept if dist(segment j, bounding-sphere centre) - bounding radius <= r.
 //     Every obstacle NOT kept for segment j is farther than r from every point of segment j.
-//     The broadphase (CollisionWorld::overlapping_boxes) is a flat scan of the obstacles' FCL
-//     boxes in small worlds and FCL's tree in large ones: the same closed overlap test on the
-//     same boxes, so the same set either way (tests: FlatBroadphaseScanFindsTheTreesSet).
+//     The broadphase (CollisionWorld::overlapping_boxes_each, all chunks of segments in one call)
+//     is a flat scan of the obstacles' FCL boxes in small worlds and FCL's tree in large ones: the
+//     same closed overlap test on the same boxes, so the same set either way, and the same pairs
+//     as one overlapping_boxes call per chunk (tests: FlatBroadphaseScanFindsTheTreesSet,
+//     BroadphaseForManyQueriesGivesTheOneByOnePairs).
 // (3) Each obstacle's kept segments form arc intervals; a link is checked against an obstacle
 //     when its arc span [s0, s1] meets one of them (closed intervals). A link not checked has
 //     its whole polyline piece in segments not kept, so by (1) and (2) its axis is farther than
@@ -43,6 +45,12 @@
 //     of the proofs that answer "not below" (those answers are then above the best), so every link
 //     at the best is measured exactly, and equal clearances name the first link in (obstacle,
 //     pose, link) order, as the brute force does.
+// (9) Spheres, what only changes the cost: all links of an interval are measured (and counted in
+//     clearance_checks) four at a time with segment_point_distance's bits (sphere_link_distance.hpp),
+//     and only the first of smallest clearance among them is passed to record: record keeps the
+//     smallest value and, on equal values, the first in (obstacle, pose, link) order, and the
+//     interval's links come in increasing (pose, link) order of one obstacle, so none of the
+//     others could have changed the result, the best so far or a tie's winner.
 #include <algorithm>
 #include <cmath>
 #include <tuple>

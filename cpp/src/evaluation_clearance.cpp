@@ -192,9 +192,14 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   const int first_segment = locate_arc(path, min_base_arc_).segment;
   const int last_segment = locate_arc(path, max_tip_arc_).segment;
   const double chunk_length = std::max(reach, arm_.link_length);
-  chunk_begin_.clear();
-  chunk_lo_.clear();
-  chunk_hi_.clear();
+  // At most one chunk per segment (sized once, written in place).
+  const size_t most = static_cast<size_t>(std::max(0, last_segment - first_segment + 1));
+  if (chunk_begin_.size() < most + 1) {
+    chunk_begin_.resize(most + 1);
+    chunk_lo_.resize(most);
+    chunk_hi_.resize(most);
+  }
+  int chunks = 0;
   for (int begin = first_segment; begin <= last_segment;) {
     int end = begin + 1;  // segments [begin, end)
     while (end <= last_segment && path.arc[end + 1] - path.arc[begin] <= chunk_length) ++end;
@@ -203,14 +208,15 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       lo = lo.cwiseMin(path.points[k]);
       hi = hi.cwiseMax(path.points[k]);
     }
-    chunk_begin_.push_back(begin);
-    chunk_lo_.push_back(lo.array() - reach);
-    chunk_hi_.push_back(hi.array() + reach);
+    chunk_begin_[chunks] = begin;
+    chunk_lo_[chunks] = lo.array() - reach;
+    chunk_hi_[chunks] = hi.array() + reach;
+    ++chunks;
     begin = end;
   }
-  chunk_begin_.push_back(last_segment + 1);
+  chunk_begin_[chunks] = last_segment + 1;
   near_.clear();
-  world_->overlapping_boxes_each(chunk_lo_.data(), chunk_hi_.data(), static_cast<int>(chunk_lo_.size()), &near_, &candidates_);
+  world_->overlapping_boxes_each(chunk_lo_.data(), chunk_hi_.data(), chunks, &near_, &candidates_);
   intervals_.clear();
   for (const auto& [o, chunk] : near_) {
     const BoundingSphere& bound = world_->bound(o);

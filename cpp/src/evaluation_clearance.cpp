@@ -86,7 +86,11 @@ void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, in
     // walks first == 0 or arc[first] < lo, and first == n or arc[first + 1] >= lo.
     while (first > 0 && !(arc[first] < lo)) --first;
     while (first < n && arc[first + 1] < lo) ++first;
-    for (int i = first; i < n && arc[i] <= hi; ++i) f(p, i, joint);
+    if (arc[n] <= hi) {
+      for (int i = first; i < n; ++i) f(p, i, joint);
+    } else {  // some arc[i] > hi with i <= n stops the loop
+      for (int i = first; arc[i] <= hi; ++i) f(p, i, joint);
+    }
   }
 }
 

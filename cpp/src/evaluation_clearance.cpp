@@ -11,9 +11,11 @@
 //     segment j the broadphase returns (a superset of) the obstacles whose AABB meets segment j's
 //     AABB grown by r, kept if dist(segment j, bounding-sphere centre) - bounding radius <= r.
 //     Every obstacle NOT kept for segment j is farther than r from every point of segment j.
-//     The broadphase (CollisionWorld::overlapping_boxes) is a flat scan of the obstacles' FCL
-//     boxes in small worlds and FCL's tree in large ones: the same closed overlap test on the
-//     same boxes, so the same set either way (tests: FlatBroadphaseScanFindsTheTreesSet).
+//     The broadphase (CollisionWorld::overlapping_boxes_each, all chunks of segments in one call)
+//     is a flat scan of the obstacles' FCL boxes in small worlds and FCL's tree in large ones: the
+//     same closed overlap test on the same boxes, so the same set either way, and the same pairs
+//     as one overlapping_boxes call per chunk (tests: FlatBroadphaseScanFindsTheTreesSet,
+//     BroadphaseForManyQueriesGivesTheOneByOnePairs).
 // (3) Each obstacle's kept segments form arc intervals; a link is checked against an obstacle
 //     when its arc span [s0, s1] meets one of them (closed intervals). A link not checked has
 //     its whole polyline piece in segments not kept, so by (1) and (2) its axis is farther than
@@ -43,6 +45,12 @@
 //     of the proofs that answer "not below" (those answers are then above the best), so every link
 //     at the best is measured exactly, and equal clearances name the first link in (obstacle,
 //     pose, link) order, as the brute force does.
+// (9) Spheres, what only changes the cost: all links of an interval are measured (and counted in
+//     clearance_checks) four at a time with segment_point_distance's bits (sphere_link_distance.hpp),
+//     and only the first of smallest clearance among them is passed to record: record keeps the
+//     smallest value and, on equal values, the first in (obstacle, pose, link) order, and the
+//     interval's links come in increasing (pose, link) order of one obstacle, so none of the
+//     others could have changed the result, the best so far or a tie's winner.
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -50,6 +58,7 @@
 #include "snakeplan/distance.hpp"
 #include "snakeplan/evaluation.hpp"
 #include "snakeplan/placement.hpp"
+#include "sphere_link_distance.hpp"
 
 namespace snakeplan {
 namespace {
@@ -63,16 +72,25 @@ constexpr double kInitialSlackInLinkRadii = 0.25;
 constexpr int kSeedsPerMesh = 4;
 
 // Calls f(pose, link, that pose's joints) for every link whose arc span [arc[i], arc[i + 1]] meets
-// [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major).
+// [lo, hi], poses in order, links base first (arcs and joints: poses x (n + 1), pose-major; the
+// arcs increase along each pose).
 template <class F>
 void for_each_link_meeting(const double* arcs, const Vec3* joints, int poses, int n, double lo, double hi, F&& f) {
   const size_t stride = static_cast<size_t>(n) + 1;
+  int first = 0;  // from the previous pose's: consecutive poses move little along the path
   for (int p = 0; p < poses; ++p) {
     const double* arc = &arcs[p * stride];
     if (arc[n] < lo || arc[0] > hi) continue;
     const Vec3* joint = &joints[p * stride];
-    int i = static_cast<int>(std::lower_bound(arc + 1, arc + n + 1, lo) - (arc + 1));
-    for (; i < n && arc[i] <= hi; ++i) f(p, i, joint);
+    // The first link whose tip arc is >= lo (std::lower_bound over arc[1..n]): after the two
+    // walks first == 0 or arc[first] < lo, and first == n or arc[first + 1] >= lo.
+    while (first > 0 && !(arc[first] < lo)) --first;
+    while (first < n && arc[first + 1] < lo) ++first;
+    if (arc[n] <= hi) {
+      for (int i = first; i < n; ++i) f(p, i, joint);
+    } else {  // some arc[i] > hi with i <= n stops the loop
+      for (int i = first; arc[i] <= hi; ++i) f(p, i, joint);
+    }
   }
 }
 
@@ -172,12 +190,20 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   const std::vector<Obstacle>& obstacles = world_->obstacles();
 
   // (2) + (3): arc intervals of the polyline near each obstacle. One broadphase query per chunk
-  // of consecutive segments (the chunk's AABB grown by the reach contains every segment's), then
-  // the exact segment test per candidate; an obstacle's segments arrive in increasing order.
+  // of consecutive segments (the chunk's AABB grown by the reach contains every segment's), all
+  // chunks at once, then the exact segment test per candidate; an obstacle's chunks, and so its
+  // segments, arrive in increasing order.
   const int first_segment = locate_arc(path, min_base_arc_).segment;
   const int last_segment = locate_arc(path, max_tip_arc_).segment;
   const double chunk_length = std::max(reach, arm_.link_length);
-  intervals_.clear();
+  // At most one chunk per segment (sized once, written in place).
+  const size_t most = static_cast<size_t>(std::max(0, last_segment - first_segment + 1));
+  if (chunk_begin_.size() < most + 1) {
+    chunk_begin_.resize(most + 1);
+    chunk_lo_.resize(most);
+    chunk_hi_.resize(most);
+  }
+  int chunks = 0;
   for (int begin = first_segment; begin <= last_segment;) {
     int end = begin + 1;  // segments [begin, end)
     while (end <= last_segment && path.arc[end + 1] - path.arc[begin] <= chunk_length) ++end;
@@ -186,25 +212,31 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
       lo = lo.cwiseMin(path.points[k]);
       hi = hi.cwiseMax(path.points[k]);
     }
-    candidates_.clear();
-    world_->overlapping_boxes(lo.array() - reach, hi.array() + reach, &candidates_);
-    for (const int o : candidates_) {
-      const BoundingSphere& bound = world_->bound(o);
-      for (int j = begin; j < end; ++j) {
-        const double gap = segment_point_distance(path.points[j], path.points[j + 1], bound.center) - bound.radius;
-        if (gap > reach) continue;
-        const int open = last_interval_[o];
-        if (open >= 0 && last_segment_[o] == j - 1) {
-          intervals_[open].arc_hi = path.arc[j + 1];
-          intervals_[open].lower_bound = std::min(intervals_[open].lower_bound, gap);
-        } else {
-          last_interval_[o] = static_cast<int>(intervals_.size());
-          intervals_.push_back({o, path.arc[j], path.arc[j + 1], gap});
-        }
-        last_segment_[o] = j;
-      }
-    }
+    chunk_begin_[chunks] = begin;
+    chunk_lo_[chunks] = lo.array() - reach;
+    chunk_hi_[chunks] = hi.array() + reach;
+    ++chunks;
     begin = end;
+  }
+  chunk_begin_[chunks] = last_segment + 1;
+  near_.clear();
+  world_->overlapping_boxes_each(chunk_lo_.data(), chunk_hi_.data(), chunks, &near_, &candidates_);
+  intervals_.clear();
+  for (const auto& [o, chunk] : near_) {
+    const BoundingSphere& bound = world_->bound(o);
+    for (int j = chunk_begin_[chunk]; j < chunk_begin_[chunk + 1]; ++j) {
+      const double gap = segment_point_distance(path.points[j], path.points[j + 1], bound.center) - bound.radius;
+      if (gap > reach) continue;
+      const int open = last_interval_[o];
+      if (open >= 0 && last_segment_[o] == j - 1) {
+        intervals_[open].arc_hi = path.arc[j + 1];
+        intervals_[open].lower_bound = std::min(intervals_[open].lower_bound, gap);
+      } else {
+        last_interval_[o] = static_cast<int>(intervals_.size());
+        intervals_.push_back({o, path.arc[j], path.arc[j + 1], gap});
+      }
+      last_segment_[o] = j;
+    }
   }
   // (5) Nearest first: an interval's lower bound is min over its segments of dist(segment,
   // bounding centre) - bounding radius - delta_max - inflation; by (1) and the 1-Lipschitz signed
@@ -297,7 +329,27 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
   for (const Interval& interval : intervals_) {
     if (interval.lower_bound >= found) break;
     const Obstacle& obstacle = obstacles[interval.obstacle];
-    const bool sphere = obstacle.type == ObstacleType::Sphere, mesh = obstacle.type == ObstacleType::Mesh;
+    if (obstacle.type == ObstacleType::Sphere) {
+      // Only the first link of smallest clearance is recorded: record keeps the smallest clearance
+      // and, among equal ones, the first in (obstacle, pose, link) order, and within one interval
+      // later links come later in that order, so the others could change nothing (NaN: record
+      // ignores it). detail::nearest_link: segment_point_distance's very bits, four at a time.
+      if (sphere_links_.size() < static_cast<size_t>(poses) * n) sphere_links_.resize(static_cast<size_t>(poses) * n);
+      int* const links = sphere_links_.data();
+      int* write = links;
+      for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
+                            [&](int p, int i, const Vec3*) { *write++ = p * static_cast<int>(stride) + i; });
+      const int count = static_cast<int>(write - links);
+      const detail::NearestLink nearest = detail::nearest_link(joints_.data()->data(), links, count, obstacle.center.data(),
+                                                               obstacle.radius, inflation);
+      if (nearest.index >= 0) {
+        const int at = links[nearest.index];
+        record(nearest.clearance, at / static_cast<int>(stride), at % static_cast<int>(stride), interval.obstacle);
+      }
+      out->clearance_checks += count;
+      continue;
+    }
+    const bool mesh = obstacle.type == ObstacleType::Mesh;
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
                           [&](int p, int i, const Vec3* joint) {
       double clearance;
@@ -317,8 +369,7 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
         measured_[at] = 1;
         clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, above());
       } else {
-        clearance = sphere ? segment_point_distance(joint[i], joint[i + 1], obstacle.center) - obstacle.radius - inflation
-                           : world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
+        clearance = world_->link_clearance(joint[i], joint[i + 1], interval.obstacle);
       }
       ++out->clearance_checks;
       record(clearance, p, i, interval.obstacle);

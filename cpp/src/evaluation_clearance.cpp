@@ -308,11 +308,16 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
         // triangle tree stops early. (Capping this at the pass's slack as well reported a wrong minimum:
         // random_invariants --seed 1 --only 2063.)
         const size_t at = (static_cast<size_t>(mesh_slot_[interval.obstacle]) * poses + p) * n + i;
-        if (measured_[at] != 0) return;
-        // The cheap bound from the seeds' scan first (segment bounds only ever rise since).
+        if (measured_[at] != 0) return;  // measured, or settled by its bound in this or an earlier pass
+        // The cheap bound from the seeds' scan first (segment bounds only ever rise since). A link
+        // so settled stays settled in later passes (its bound only rises, the best so far only
+        // falls): marked, it is neither scanned nor asked again.
         if (std::isfinite(found)) {
           const double need = std::max(found, 0.0);
-          if (link_bounds_[at] > need || mesh_link_bound(path, interval.obstacle, p, i, need) > need) return;
+          if (link_bounds_[at] > need || mesh_link_bound(path, interval.obstacle, p, i, need) > need) {
+            measured_[at] = 2;
+            return;
+          }
         }
         measured_[at] = 1;
         clearance = world_->link_clearance_below(joint[i], joint[i + 1], interval.obstacle, above());

@@ -7,20 +7,34 @@
 // f'(0) >= 0, k = 1 when f'(1) <= 0, else the root of f' on the bracket between the last crossing
 // where f' <= 0 and the first where f' > 0 (no crossing inside it, so f' is linear there). The
 // value at that k is the minimum to rounding (f' vanishes there: an error in k costs its square).
+#include <algorithm>
+
 #include "snakeplan/types.hpp"
 
 namespace snakeplan::detail {
 
 class SegmentBoxGap {
  public:
-  SegmentBoxGap(const Vec3& a, const Vec3& b) : a_(a), d_(b - a) {}
+  SegmentBoxGap(const Vec3& a, const Vec3& b) : a_(a), b_(a + (b - a)), d_(b - a) {}
 
   /// min over the segment of the squared distance to [lo, hi] (0 when they meet).
+  /// The excesses at the ends are those of x(0) = a and x(1) = a + d (b_ holds that sum, so the
+  /// values are those of the formula at k = 0 and 1 bit for bit), each computed once for both the
+  /// slope and the value; the excess as max(x - hi, 0) + min(x - lo, 0), the same number as the
+  /// branches x > hi ? x - hi : (x < lo ? x - lo : 0) (one term is 0, added exactly).
   double squared(const Vec3& lo, const Vec3& hi) const {
-    const double s0 = slope(0.0, lo, hi);
-    if (s0 >= 0.0) return value(0.0, lo, hi);
-    const double s1 = slope(1.0, lo, hi);
-    if (s1 <= 0.0) return value(1.0, lo, hi);
+    double e0[3], s0 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      e0[i] = excess(a_[i], lo[i], hi[i]);
+      s0 += d_[i] * e0[i];
+    }
+    if (s0 >= 0.0) return e0[0] * e0[0] + e0[1] * e0[1] + e0[2] * e0[2];
+    double e1[3], s1 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      e1[i] = excess(b_[i], lo[i], hi[i]);
+      s1 += d_[i] * e1[i];
+    }
+    if (s1 <= 0.0) return e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
     double kl = 0.0, sl = s0, kr = 1.0, sr = s1;
     for (int i = 0; i < 3; ++i) {
       if (d_[i] == 0.0) continue;
@@ -38,7 +52,7 @@ class SegmentBoxGap {
   }
 
  private:
-  static double excess(double x, double lo, double hi) { return x > hi ? x - hi : (x < lo ? x - lo : 0.0); }
+  static double excess(double x, double lo, double hi) { return std::max(x - hi, 0.0) + std::min(x - lo, 0.0); }
   double slope(double k, const Vec3& lo, const Vec3& hi) const {
     double s = 0.0;
     for (int i = 0; i < 3; ++i) s += d_[i] * excess(a_[i] + k * d_[i], lo[i], hi[i]);
@@ -53,7 +67,7 @@ class SegmentBoxGap {
     return f;
   }
 
-  Vec3 a_, d_;
+  Vec3 a_, b_, d_;
 };
 
 }  // namespace snakeplan::detail

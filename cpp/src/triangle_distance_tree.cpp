@@ -16,8 +16,10 @@ namespace {
 // (compared squared, best > 0), else the exact segment-box distance (the sort-free closed form of
 // segment_box_gap.hpp, equal to segment_aabb_distance to rounding). Squares, not distances: the
 // pruning compares them with best^2 (rounding far below the boxes' margin), no square root.
-double node_gap2(const Vec3& a, const Vec3& b, const SegmentBoxGap& exact, const Vec3& lo, const Vec3& hi, double best2) {
-  const double gap2 = (lo - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - hi).cwiseMax(0.0).squaredNorm();
+// (smin, smax: the segment's own box, a.cwiseMin(b) and a.cwiseMax(b), formed once per search.)
+double node_gap2(const Vec3& smin, const Vec3& smax, const SegmentBoxGap& exact, const Vec3& lo, const Vec3& hi,
+                 double best2) {
+  const double gap2 = (lo - smax).cwiseMax(smin - hi).cwiseMax(0.0).squaredNorm();
   return gap2 < best2 ? exact.squared(lo, hi) : std::numeric_limits<double>::infinity();
 }
 
@@ -59,6 +61,7 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
   // triangle touches: then nothing is nearer).
   if (!(best > 0.0)) return best;
   const SegmentBoxGap exact(pa, pb);
+  const Vec3 smin = pa.cwiseMin(pb), smax = pa.cwiseMax(pb);
   // Nearest child first, the farther one kept with its squared gap so it is skipped once best drops.
   struct Entry {
     int node;
@@ -67,7 +70,7 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
   Entry stack[128];
   int top = 0;
   double best2 = best * best;
-  stack[top++] = {0, node_gap2(pa, pb, exact, tree_.nodes[0].lo, tree_.nodes[0].hi, best2)};
+  stack[top++] = {0, node_gap2(smin, smax, exact, tree_.nodes[0].lo, tree_.nodes[0].hi, best2)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (!(entry.gap2 < best2)) continue;
@@ -93,8 +96,8 @@ double TriangleDistanceTree::distance(const Points& /*vertices*/, const std::vec
       continue;
     }
     // Median splits: depth <= log2(triangles) + 1, far below the stack size.
-    const double gl = node_gap2(pa, pb, exact, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best2);
-    const double gr = node_gap2(pa, pb, exact, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best2);
+    const double gl = node_gap2(smin, smax, exact, tree_.nodes[node.left].lo, tree_.nodes[node.left].hi, best2);
+    const double gr = node_gap2(smin, smax, exact, tree_.nodes[node.right].lo, tree_.nodes[node.right].hi, best2);
     // A skipped child (+inf) is not stacked.
     if (gl <= gr) {
       if (gr < best2) stack[top++] = {node.right, gr};

@@ -73,6 +73,62 @@ TEST(SegmentBoxGap, AgreesWithTheSortedClosedForm) {
   EXPECT_GT(meeting, 500);
 }
 
+// The form before the end excesses were shared and the no-crossing case skipped the search:
+// slope and value recomputed at k = 0 and 1, every crossing tried. The same number, bit for bit.
+double reference_gap2(const Vec3& a, const Vec3& b, const Vec3& lo, const Vec3& hi) {
+  const Vec3 d = b - a;
+  const auto excess = [](double x, double l, double h) { return x > h ? x - h : (x < l ? x - l : 0.0); };
+  const auto slope = [&](double k) {
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) s += d[i] * excess(a[i] + k * d[i], lo[i], hi[i]);
+    return s;
+  };
+  const auto value = [&](double k) {
+    double f = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double e = excess(a[i] + k * d[i], lo[i], hi[i]);
+      f += e * e;
+    }
+    return f;
+  };
+  const double s0 = slope(0.0);
+  if (s0 >= 0.0) return value(0.0);
+  const double s1 = slope(1.0);
+  if (s1 <= 0.0) return value(1.0);
+  double kl = 0.0, sl = s0, kr = 1.0, sr = s1;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) continue;
+    for (const double k : {(lo[i] - a[i]) / d[i], (hi[i] - a[i]) / d[i]}) {
+      if (!(k > kl && k < kr)) continue;
+      const double s = slope(k);
+      if (s <= 0.0) kl = k, sl = s;
+      else kr = k, sr = s;
+    }
+  }
+  return value(kl + (kr - kl) * (-sl / (sr - sl)));
+}
+
+// Random, snapped (segments on face planes, parallel to faces, ends on planes, points) and tiny
+// segments near a box: bit-identical to the reference form, both with and without crossings.
+TEST(SegmentBoxGap, BitIdenticalToTheReferenceForm) {
+  std::mt19937_64 rng(78);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), h(0.0, 3.0), tiny(-1e-9, 1e-9);
+  std::uniform_int_distribution<int> grid(-4, 4), kind(0, 2);
+  for (int trial = 0; trial < 50000; ++trial) {
+    const int k = kind(rng);
+    const auto coordinate = [&] { return k == 1 ? 1.5 * grid(rng) : u(rng); };
+    const Vec3 a(coordinate(), coordinate(), coordinate());
+    Vec3 b(coordinate(), coordinate(), coordinate());
+    if (k == 2) b = a + Vec3(tiny(rng), tiny(rng), tiny(rng));
+    if (trial % 11 == 0) b[trial % 3] = a[trial % 3];
+    const Vec3 centre(coordinate(), coordinate(), coordinate());
+    const auto extent = [&] { return k == 1 ? 1.5 * ((grid(rng) + 4) % 3) : h(rng); };
+    const Vec3 half(extent(), extent(), extent()), lo = centre - half, hi = centre + half;
+    const double expected = reference_gap2(a, b, lo, hi), got = detail::SegmentBoxGap(a, b).squared(lo, hi);
+    ASSERT_EQ(got, expected) << "trial " << trial;
+  }
+}
+
 TEST(SegmentBoxGap, ClosedFormCases) {
   const Vec3 lo(-1, -2, -3), hi(1, 2, 3);
   const auto gap = [&](const Vec3& a, const Vec3& b) { return std::sqrt(detail::SegmentBoxGap(a, b).squared(lo, hi)); };

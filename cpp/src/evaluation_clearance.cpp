@@ -114,6 +114,19 @@ void PathEvaluator::measure_clearance(const GuidePath& path, PathEvaluation* out
   }
 }
 
+void PathEvaluator::fill_segment_bound(const GuidePath& path, int obstacle, int segment) {
+  // Segment j's cheap bound (mesh_clearance_lower_bound and an estimate, see
+  // CollisionWorld::mesh_segment_cheap_bounds: the field sampled once per polyline point, if at all).
+  const int slot = mesh_slot_[obstacle];
+  SegmentBound& bound = segment_bounds_[static_cast<size_t>(slot) * (path.points.size() - 1) + segment];
+  CollisionWorld::MeshFieldSample* samples = &point_samples_[static_cast<size_t>(slot) * path.points.size()];
+  double lower = 0.0;
+  world_->mesh_segment_cheap_bounds(path.points[segment], path.points[segment + 1], obstacle, &samples[segment],
+                                    &samples[segment + 1], &lower, &bound.estimate);
+  bound.value = lower + world_->inflation();
+  bound.level = 1;
+}
+
 double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need) {
   const size_t stride = static_cast<size_t>(arm_.num_links) + 1, at = pose * stride + link;
   const Vec3 &a = joints_[at], &b = joints_[at + 1];
@@ -125,29 +138,10 @@ double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int p
   const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1);
   const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
   SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
-  CollisionWorld::MeshFieldSample* samples = &point_samples_[static_cast<size_t>(mesh_slot_[obstacle]) * path.points.size()];
-  // Segment j's bound, at least the cheap one (mesh_clearance_lower_bound and an estimate, see
-  // CollisionWorld::mesh_segment_cheap_bounds: the field sampled once per polyline point, if at all).
-  const auto cheap = [&](int j) -> SegmentBound& {
-    SegmentBound& bound = bounds[j];
-    if (bound.level == 0) {
-      double lower = 0.0;
-      world_->mesh_segment_cheap_bounds(path.points[j], path.points[j + 1], obstacle, &samples[j], &samples[j + 1],
-                                        &lower, &bound.estimate);
-      bound.value = lower + inflation;
-      bound.level = 1;
-    }
-    return bound;
-  };
   double least = std::numeric_limits<double>::infinity();
-  if (need == -std::numeric_limits<double>::infinity()) {
-    // The seeds' scan (no target: no exact search, no early stop, as the loop below would do):
-    // the least known bound over the piece.
-    for (int j = first; j <= last; ++j) least = std::min(least, cheap(j).value);
-    return least - delta - inflation;
-  }
   for (int j = first; j <= last; ++j) {
-    SegmentBound& bound = cheap(j);
+    SegmentBound& bound = bounds[j];  // at least the cheap bound
+    if (bound.level == 0) fill_segment_bound(path, obstacle, j);
     // The exact bound, when the cheap one does not settle it (or an earlier exact search stopped
     // at a cutoff below this target). The cutoff covers the targets of the later links (the best
     // so far only decreases; delta is at most about the largest over the motion).
@@ -264,11 +258,25 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
     const int slot = mesh_slot_[interval.obstacle];
     Seed* seed = &seeds_[static_cast<size_t>(slot) * kSeedsPerMesh];
     const unsigned char* done = &measured_[static_cast<size_t>(slot) * poses * n];
+    const SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(slot) * (path.points.size() - 1)];
+    const int last_segment_index = static_cast<int>(path.points.size()) - 2;
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
-                          [&](int p, int i, const Vec3*) {
+                          [&](int p, int i, const Vec3* joint) {
                             if (done[p * n + i] != 0) return;
-                            const double bound = mesh_link_bound(path, interval.obstacle, p, i,
-                                                                 -std::numeric_limits<double>::infinity());
+                            // The least known bound over the link's piece minus its delta (7), as
+                            // mesh_link_bound has it but with no target: no exact search, no early stop.
+                            const size_t at = p * stride + i;
+                            const double span = arcs_[at + 1] - arcs_[at] + arc_tolerance_;
+                            const double delta =
+                                0.5 * std::sqrt(std::max(0.0, span * span - (joint[i + 1] - joint[i]).squaredNorm()));
+                            const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, last_segment_index);
+                            const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, last_segment_index);
+                            double least = std::numeric_limits<double>::infinity();
+                            for (int j = first; j <= last; ++j) {
+                              if (bounds[j].level == 0) fill_segment_bound(path, interval.obstacle, j);
+                              least = std::min(least, bounds[j].value);
+                            }
+                            const double bound = least - delta - inflation;
                             link_bounds_[(static_cast<size_t>(slot) * poses + p) * n + i] = bound;
                             if (!(bound < seed[kSeedsPerMesh - 1].bound)) return;
                             int k = kSeedsPerMesh - 1;

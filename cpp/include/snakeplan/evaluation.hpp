@@ -142,6 +142,7 @@ class PathEvaluator {
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out);
   double mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need);
+  void fill_segment_bound(const GuidePath& path, int obstacle, int segment);
   void measure_approach(const BezierChain& chain, PathEvaluation* out) const;
   void finish(PathEvaluation* out) const;
 

@@ -38,7 +38,10 @@
 //     kSeedsPerMesh links of smallest cheap bound, in every pass); whether a segment's exact
 //     search runs (skipped when the field's interpolated estimate of its distance is already
 //     below the target: the links it would settle are measured instead); the cheap bound of a link
-//     kept from the seeds' scan (segment bounds only rise, so it stays a lower bound). Ties: a mesh
+//     kept from the seeds' scan (segment bounds only rise, so it stays a lower bound); a mesh link
+//     settled by its bound in one pass is neither scanned nor asked in a later one (its bound only
+//     rises and the best so far only falls, so it would be settled again; it is no seed either, a
+//     seed's bound being below the best so far). Ties: a mesh
 //     link is asked below the best so far plus 1e-9 (1 + |best| + inflation), far above the rounding
 //     of the proofs that answer "not below" (those answers are then above the best), so every link
 //     at the best is measured exactly, and equal clearances name the first link in (obstacle,

@@ -169,7 +169,7 @@ class PathEvaluator {
   // Meshes (see mesh_link_bound): each mesh obstacle's slot (-1: not a mesh), per slot and
   // polyline segment a lower bound of the mesh's signed distance over the segment (level 0: not
   // yet known, 1: the cheap bound, 2: the exact one below its cutoff), and per slot, pose and link whether that
-  // pair was measured in this evaluation.
+  // pair was measured in this evaluation (1) or settled by its bound in some pass (2).
   struct SegmentBound {
     double value, cutoff;  // exact (level 2) when below the cutoff of its search
     double estimate;       // level >= 1: the field's estimate of the exact value (+inf: none)

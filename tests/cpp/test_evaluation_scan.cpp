@@ -113,6 +113,35 @@ ScanCase random_scan_case(std::mt19937_64& rng, int trial, bool random_portions)
   return c;
 }
 
+// A path straight up the rail axis, points 0.5 apart, and an arm of 7 links of 3 (21 long); the
+// joint test: a thin box above the floor around the axis, the rail cylinder below it.
+struct StraightRail {
+  Manipulator arm;
+  GuidePath path;
+  JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
+};
+
+// What a placement of `poses` poses of n links writes.
+struct MotionBuffers {
+  MotionBuffers(int poses, int n)
+      : joints(poses * (static_cast<size_t>(n) + 1)), arcs(joints.size()), segments(joints.size()),
+        unsettled(detail::unsettled_words(poses, n)) {}
+  Points joints;
+  std::vector<double> arcs;
+  std::vector<int> segments;
+  std::vector<uint64_t> unsettled;
+};
+
+StraightRail straight_rail(int points) {
+  StraightRail r;
+  r.arm.num_links = 7;
+  r.arm.link_length = 3.0;
+  Points line;
+  for (int k = 0; k < points; ++k) line.push_back(Vec3(0, 0, 0.5 * k));
+  EXPECT_TRUE(guide_path_from_polyline(line, &r.path).ok());
+  return r;
+}
+
 }  // namespace
 
 TEST(EvaluationScan, TheScanMatchesThePlainLoopBitForBit) {
@@ -203,26 +232,16 @@ TEST(EvaluationScan, PlacingAndScanningInOnePassMatchesPlacingThenThePlainLoop) 
 TEST(EvaluationScan, OnePassTiesGoToTheFirstPoseAndJoint) {
   // A straight path up the rail: every bend of every pose is 0, so the fused pass (joints placed
   // tip first) must still name joint 0 of pose 0.
-  Manipulator arm;
-  arm.num_links = 7;
-  arm.link_length = 3.0;
-  GuidePath path;
-  Points line;
-  for (int k = 0; k <= 140; ++k) line.push_back(Vec3(0, 0, 0.5 * k));
-  ASSERT_TRUE(guide_path_from_polyline(line, &path).ok());
+  const auto [arm, path, test] = straight_rail(141);
   std::vector<PathLocation> tips;
   for (int k = 60; k <= 140; ++k) tips.push_back(locate_point(path, k));
   const int poses = static_cast<int>(tips.size()), n = arm.num_links;
-  const size_t stride = static_cast<size_t>(n) + 1;
-  Points joints(poses * stride);
-  std::vector<double> arcs(joints.size());
-  std::vector<int> segments(joints.size());
-  std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n));
-  const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
+  MotionBuffers out(poses, n);
   for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
     BendScan got;
-    ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, joints.data(),
-                                            arcs.data(), segments.data(), test, unsettled.data(), &got, nullptr),
+    ASSERT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, out.joints.data(),
+                                            out.arcs.data(), out.segments.data(), test, out.unsettled.data(), &got,
+                                            nullptr),
               Status::Ok);
     EXPECT_EQ(got.worst_bend, 0.0);
     EXPECT_EQ(got.pose, 0);
@@ -234,29 +253,19 @@ TEST(EvaluationScan, OnePassNamesTheFirstPoseThatCannotBePlacedAsTheScalarKernel
   // Tips along a straight path, each far enough from its start but the last: the first pose that
   // cannot hold the arm is the last one, in a full register of four or a padded one, in the first
   // chunk of 64 poses or a later one, and either kernel names it.
-  Manipulator arm;
-  arm.num_links = 7;
-  arm.link_length = 3.0;
-  GuidePath path;
-  Points line;
-  for (int k = 0; k <= 160; ++k) line.push_back(Vec3(0, 0, 0.5 * k));
-  ASSERT_TRUE(guide_path_from_polyline(line, &path).ok());
+  const auto [arm, path, test] = straight_rail(161);
   const int n = arm.num_links;
-  const size_t stride = static_cast<size_t>(n) + 1;
-  const JointPlaceTest test{Vec3(-1, -1, 0), Vec3(1, 1, 100), 0.0, Vec3::Zero(), Vec3::UnitZ(), 1.0};
   for (const int poses : {1, 2, 3, 4, 5, 7, 61, 63, 64, 65, 66, 67, 68, 129}) {
     std::vector<PathLocation> tips;
     for (int p = 0; p + 1 < poses; ++p) tips.push_back(locate_arc(path, 79.0 - 0.25 * p));
     tips.push_back(locate_arc(path, 10.0));  // behind it the path is shorter than the arm (21)
-    Points joints(poses * stride);
-    std::vector<double> arcs(joints.size());
-    std::vector<int> segments(joints.size());
-    std::vector<uint64_t> unsettled(detail::unsettled_words(poses, n));
+    MotionBuffers out(poses, n);
     for (const auto kernel : {detail::PlacementKernel::Automatic, detail::PlacementKernel::Scalar}) {
       BendScan got;
       int failed = -1;
-      EXPECT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, joints.data(),
-                                              arcs.data(), segments.data(), test, unsettled.data(), &got, &failed),
+      EXPECT_EQ(detail::place_and_scan_motion(kernel, path, tips.data(), poses, n, arm.link_length, out.joints.data(),
+                                              out.arcs.data(), out.segments.data(), test, out.unsettled.data(), &got,
+                                              &failed),
                 Status::ErrorPathTooShort)
           << poses << " poses";
       EXPECT_EQ(failed, poses - 1) << poses << " poses" << (kernel == detail::PlacementKernel::Scalar ? " [scalar]" : "");

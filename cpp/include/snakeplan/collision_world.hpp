@@ -36,7 +36,7 @@ struct MeshFieldOptions {
 struct BroadphaseOptions {
   /// Worlds of at most this many obstacles scan every obstacle's box (kept as arrays, compared
   /// branch-free), which there costs less than a query of FCL's tree; larger ones ask the tree.
-  /// 0: always the tree.
+  /// 0 or less: always the tree.
   int flat_scan_max_obstacles = 256;
 };
 

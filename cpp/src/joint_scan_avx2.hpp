@@ -2,9 +2,8 @@
 // AVX2 pieces of the joint scan (evaluation_scan.hpp) that the placement kernel does as it places
 // each joint (placement_motion_avx2.cpp): where four joints lie and their stores; and, for every
 // AVX2 kernel (Bezier samples, containment, stop locations too), the AVX2 target macros and
-// Eigen's order of a 3-vector dot product. Include
-// only from a file whose callers check the CPU for AVX2 at run time; the functions are marked
-// target("avx2").
+// Eigen's order of a 3-vector dot product. Include only from a file whose callers check the CPU
+// for AVX2 at run time; the functions are marked target("avx2").
 #include <cstddef>
 #include <cstdint>
 

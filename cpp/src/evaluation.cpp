@@ -117,8 +117,10 @@ int PathEvaluator::total_poses(const GuidePath& path) const { return (path.num_s
 PathEvaluation PathEvaluator::run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force) {
   PathEvaluation out;
   detail::BendScan scan;
-  if (!place_poses(path, first_pose, end_pose, &scan, &out)) return out;
-  measure_angles_and_containment(path, scan, &out);
+  // world_->containment_excess's limits, for the joints' places and the links they leave unsettled.
+  const ContainmentLimits limits(world_->tank(), world_->link_radius(), path.rail_direction);
+  if (!place_poses(path, first_pose, end_pose, limits, &scan, &out)) return out;
+  measure_angles_and_containment(path, limits, scan, &out);
   if (brute_force)
     measure_clearance_brute_force(&out);
   else
@@ -146,8 +148,8 @@ PathEvaluation PathEvaluator::evaluate_poses(const GuidePath& path, int first_po
   return run_range(path, first_pose, end_pose, false);
 }
 
-bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan,
-                                PathEvaluation* out) {
+bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_pose, const ContainmentLimits& limits,
+                                detail::BendScan* scan, PathEvaluation* out) {
   const int n = arm_.num_links, sub = options_.substeps;
   const int poses = end_pose - first_pose;
   const size_t stride = static_cast<size_t>(n) + 1;
@@ -174,8 +176,7 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   unsettled_.resize(detail::unsettled_words(poses, n));
   const Status placed = detail::place_and_scan_motion(
       detail::PlacementKernel::Automatic, path, tips_.data(), poses, n, arm_.link_length, joints_.data(), arcs_.data(),
-      segments_.data(), joint_place_test(ContainmentLimits(world_->tank(), world_->link_radius(), path.rail_direction)),
-      unsettled_.data(), scan, &failed_pose);
+      segments_.data(), joint_place_test(limits), unsettled_.data(), scan, &failed_pose);
   if (placed != Status::Ok) {
     *out = failed(Outcome::error(placed, "pose " + str(first_pose + failed_pose) + ": the path behind the tip is shorter than the arm"));
     return false;
@@ -183,41 +184,30 @@ bool PathEvaluator::place_poses(const GuidePath& path, int first_pose, int end_p
   return true;
 }
 
-void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan,
-                                                   PathEvaluation* out) {
+void PathEvaluator::measure_angles_and_containment(const GuidePath& path, const ContainmentLimits& limits,
+                                                   const detail::BendScan& scan, PathEvaluation* out) {
   const int n = arm_.num_links, poses = out->num_poses;
   const size_t stride = static_cast<size_t>(n) + 1;
   const Vec3 rail = path.rail_direction;
   // The bends were scanned as |u - v|^2 = 2 (1 - cos theta) for unit u, v: monotone in theta and
   // free of cancellation near 0; the exact angle is taken once, for the worst joint.
-  const Tank& tank = world_->tank();
   const double worst_bend = scan.worst_bend, deviation = scan.deviation;
   out->max_theta_step = scan.pose;
   out->max_theta_joint = scan.joint;
-  const ContainmentLimits limits(tank, world_->link_radius(), rail);  // world_->containment_excess's
   min_base_arc_ = arcs_[0];
   max_tip_arc_ = arcs_[n];
   // The links the places do not settle, four at a time: the plainly contained floor crossings
   // (one per pose, mostly) settled together, the others measured. They come link by link within
   // each block of poses; a tie goes to the first link in (pose, link) order, as in a pose-major
   // scan with strict >.
-  const auto before = [](int p, int i, int step, int link) { return p != step ? p < step : i < link; };
+  const auto keep = [](double excess, int p, int i, double* worst, int* step, int* link) {
+    const bool first = p != *step ? p < *step : i < *link;
+    if (excess > *worst || (excess == *worst && excess > 0.0 && first)) *worst = excess, *step = p, *link = i;
+  };
   const auto record = [&](int p, int i) {
     const ContainmentExcess excess = link_containment_excess(limits, joints_[p * stride + i], joints_[p * stride + i + 1]);
-    if (excess.workspace > out->workspace_violation ||
-        (excess.workspace == out->workspace_violation && excess.workspace > 0.0 &&
-         before(p, i, out->workspace_step, out->workspace_link))) {
-      out->workspace_violation = excess.workspace;
-      out->workspace_step = p;
-      out->workspace_link = i;
-    }
-    if (excess.entrance > out->entrance_violation ||
-        (excess.entrance == out->entrance_violation && excess.entrance > 0.0 &&
-         before(p, i, out->entrance_step, out->entrance_link))) {
-      out->entrance_violation = excess.entrance;
-      out->entrance_step = p;
-      out->entrance_link = i;
-    }
+    keep(excess.workspace, p, i, &out->workspace_violation, &out->workspace_step, &out->workspace_link);
+    keep(excess.entrance, p, i, &out->entrance_violation, &out->entrance_step, &out->entrance_link);
   };
   int pending = 0, pending_pose[4], pending_link[4];
   const Vec3* from[4];

@@ -135,9 +135,11 @@ class PathEvaluator {
   PathEvaluation run(const GuidePath& path, bool brute_force);
   PathEvaluation run_range(const GuidePath& path, int first_pose, int end_pose, bool brute_force);
   int total_poses(const GuidePath& path) const;
-  // Places the poses and scans their joints (bends, chord deviations, unsettled_).
-  bool place_poses(const GuidePath& path, int first_pose, int end_pose, detail::BendScan* scan, PathEvaluation* out);
-  void measure_angles_and_containment(const GuidePath& path, const detail::BendScan& scan, PathEvaluation* out);
+  // Places the poses and scans their joints (bends, chord deviations, unsettled_ against `limits`).
+  bool place_poses(const GuidePath& path, int first_pose, int end_pose, const ContainmentLimits& limits,
+                   detail::BendScan* scan, PathEvaluation* out);
+  void measure_angles_and_containment(const GuidePath& path, const ContainmentLimits& limits,
+                                      const detail::BendScan& scan, PathEvaluation* out);
   void measure_clearance(const GuidePath& path, PathEvaluation* out);
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out);

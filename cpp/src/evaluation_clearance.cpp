@@ -148,16 +148,19 @@ void PathEvaluator::fill_segment_bound(const GuidePath& path, int obstacle, int 
   bound.level = 1;
 }
 
-double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need) {
+inline PathEvaluator::LinkPiece PathEvaluator::link_piece(int pose, int link, int segments) const {
   const size_t stride = static_cast<size_t>(arm_.num_links) + 1, at = pose * stride + link;
-  const Vec3 &a = joints_[at], &b = joints_[at + 1];
   const double span = arcs_[at + 1] - arcs_[at] + arc_tolerance_;
-  const double delta = 0.5 * std::sqrt(std::max(0.0, span * span - (b - a).squaredNorm()));
+  const double delta = 0.5 * std::sqrt(std::max(0.0, span * span - (joints_[at + 1] - joints_[at]).squaredNorm()));
+  return {delta, std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1),
+          std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1)};
+}
+
+double PathEvaluator::mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need) {
+  const int segments = static_cast<int>(path.points.size()) - 1;
+  const auto [delta, first, last] = link_piece(pose, link, segments);
   const double inflation = world_->inflation();
   const double target = need + inflation + delta;  // every segment at least this settles the link
-  const int segments = static_cast<int>(path.points.size()) - 1;
-  const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, segments - 1);
-  const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, segments - 1);
   SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(mesh_slot_[obstacle]) * segments];
   double least = std::numeric_limits<double>::infinity();
   for (int j = first; j <= last; ++j) {
@@ -293,19 +296,14 @@ double PathEvaluator::clearance_pass(const GuidePath& path, double slack, double
     const int slot = mesh_slot_[interval.obstacle];
     Seed* seed = &seeds_[static_cast<size_t>(slot) * kSeedsPerMesh];
     const unsigned char* done = &measured_[static_cast<size_t>(slot) * poses * n];
-    const SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(slot) * (path.points.size() - 1)];
-    const int last_segment_index = static_cast<int>(path.points.size()) - 2;
+    const int segments = static_cast<int>(path.points.size()) - 1;
+    const SegmentBound* bounds = &segment_bounds_[static_cast<size_t>(slot) * segments];
     for_each_link_meeting(arcs_.data(), joints_.data(), poses, n, interval.arc_lo, interval.arc_hi,
-                          [&](int p, int i, const Vec3* joint) {
+                          [&](int p, int i, const Vec3*) {
                             if (done[p * n + i] != 0) return;
                             // The least known bound over the link's piece minus its delta (7), as
                             // mesh_link_bound has it but with no target: no exact search, no early stop.
-                            const size_t at = p * stride + i;
-                            const double span = arcs_[at + 1] - arcs_[at] + arc_tolerance_;
-                            const double delta =
-                                0.5 * std::sqrt(std::max(0.0, span * span - (joint[i + 1] - joint[i]).squaredNorm()));
-                            const int first = std::clamp(std::min(segments_[at], segments_[at + 1]), 0, last_segment_index);
-                            const int last = std::clamp(std::max(segments_[at], segments_[at + 1]), 0, last_segment_index);
+                            const auto [delta, first, last] = link_piece(p, i, segments);
                             double least = std::numeric_limits<double>::infinity();
                             for (int j = first; j <= last; ++j) {
                               if (bounds[j].level == 0) fill_segment_bound(path, interval.obstacle, j);

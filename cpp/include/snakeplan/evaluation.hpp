@@ -144,6 +144,13 @@ class PathEvaluator {
   void measure_clearance_brute_force(PathEvaluation* out) const;
   double clearance_pass(const GuidePath& path, double slack, double found, PathEvaluation* out);
   double mesh_link_bound(const GuidePath& path, int obstacle, int pose, int link, double need);
+  // Link (pose, link)'s polyline piece: how far its axis may stray from the piece (see (1) in
+  // evaluation_clearance.cpp, the arcs' rounding added) and the segments its joints lie on.
+  struct LinkPiece {
+    double delta;
+    int first, last;
+  };
+  LinkPiece link_piece(int pose, int link, int segments) const;
   void fill_segment_bound(const GuidePath& path, int obstacle, int segment);
   void measure_approach(const BezierChain& chain, PathEvaluation* out) const;
   void finish(PathEvaluation* out) const;

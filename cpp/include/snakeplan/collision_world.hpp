@@ -31,8 +31,8 @@ struct MeshFieldOptions {
   long max_nodes = 2'000'000;
 };
 
-/// How CollisionWorld::overlapping_boxes (the evaluator's broadphase) finds the obstacles whose box
-/// meets a query box. It never changes the set found, only its cost.
+/// How CollisionWorld::overlapping_boxes_each (the evaluator's broadphase) and overlapping_boxes
+/// find the obstacles whose box meets a query box. It never changes the set found, only its cost.
 struct BroadphaseOptions {
   /// Worlds of at most this many obstacles scan every obstacle's box (kept as arrays, compared
   /// branch-free), which there costs less than a query of FCL's tree; larger ones ask the tree.

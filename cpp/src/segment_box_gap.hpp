@@ -20,7 +20,7 @@ class SegmentBoxGap {
   /// min over the segment of the squared distance to [lo, hi] (0 when they meet).
   /// The excesses at the ends are those of x(0) = a and x(1) = a + d (b_ holds that sum, so the
   /// values are those of the formula at k = 0 and 1 bit for bit), each computed once for both the
-  /// slope and the value; the excess as max(x - hi, 0) + min(x - lo, 0), the same number as the
+  /// slope and the value; the excess as max(0, x - hi) + min(0, x - lo), the same number as the
   /// branches x > hi ? x - hi : (x < lo ? x - lo : 0) (one term is 0, added exactly).
   double squared(const Vec3& lo, const Vec3& hi) const {
     double e0[3], s0 = 0.0;
@@ -52,7 +52,9 @@ class SegmentBoxGap {
   }
 
  private:
-  static double excess(double x, double lo, double hi) { return std::max(x - hi, 0.0) + std::min(x - lo, 0.0); }
+  // 0 first: std::max and std::min return their first argument unless the second is ordered
+  // beyond it, so a NaN x gives 0 here, as the branches did.
+  static double excess(double x, double lo, double hi) { return std::max(0.0, x - hi) + std::min(0.0, x - lo); }
   double slope(double k, const Vec3& lo, const Vec3& hi) const {
     double s = 0.0;
     for (int i = 0; i < 3; ++i) s += d_[i] * excess(a_[i] + k * d_[i], lo[i], hi[i]);

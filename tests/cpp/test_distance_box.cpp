@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "../../cpp/src/segment_box_gap.hpp"
@@ -126,6 +128,13 @@ TEST(SegmentBoxGap, BitIdenticalToTheReferenceForm) {
     const Vec3 half(extent(), extent(), extent()), lo = centre - half, hi = centre + half;
     const double expected = reference_gap2(a, b, lo, hi), got = detail::SegmentBoxGap(a, b).squared(lo, hi);
     ASSERT_EQ(got, expected) << "trial " << trial;
+  }
+  // A NaN coordinate: the branches' excess is 0 on that axis, and so is this one's.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec3& a : {Vec3(nan, 5, 5), Vec3(5, nan, 5), Vec3(5, 5, nan)}) {
+    const Vec3 b(6, 7, 8), lo(-1, -1, -1), hi(1, 1, 1);
+    const double expected = reference_gap2(a, b, lo, hi), got = detail::SegmentBoxGap(a, b).squared(lo, hi);
+    EXPECT_TRUE(got == expected || (std::isnan(got) && std::isnan(expected))) << got << " vs " << expected;
   }
 }
 

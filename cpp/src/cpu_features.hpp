@@ -1,6 +1,7 @@
 #pragma once
 // Whether the CPU this runs on has AVX2: the one check behind every run-time choice of an AVX2
-// kernel (placement, joint scan, Bezier samples, floor crossings, the flat broadphase).
+// kernel (placement with its joint scan, Bezier samples, stop locations, floor crossings, the flat
+// broadphase, sphere link distances).
 
 namespace snakeplan::detail {
 
